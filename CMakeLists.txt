@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(vtherapist VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(VT_WERROR "Treat warnings in the project's own code as errors" ON)
+option(VT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VT_BUILD_TESTS "Build the tests" ON)
+option(VT_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+
+if(VT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Warnings for the project's own targets (not for the libraries they include).
+function(vt_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wconversion -Wno-sign-conversion)
+  if(VT_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# Paths the tests and the main job read: the shared real recordings and the shipped config.
+set(VT_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real recordings (shared/data)")
+set(VT_CONFIG_DIR "${CMAKE_SOURCE_DIR}/config" CACHE PATH "Shipped configuration and exercise library")
+
+add_subdirectory(motion)
+add_subdirectory(daemon)
+
+if(VT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
