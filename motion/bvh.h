@@ -57,9 +57,12 @@ std::vector<BvhJointLayout> DefaultBvhLayout(const Skeleton& skeleton);
 // Writes `doc` as BVH text (tabs, standard layout, `Frame Time`), lengths divided by
 // metres_per_unit. Euler angles are unwrapped frame to frame, so continuous motion gives
 // continuous channels. A leaf joint that is not an End Site is written as a JOINT followed by an
-// End Site at zero offset, so readers that require End Sites accept the file.
+// End Site at zero offset, so readers that require End Sites accept the file. A layout whose size
+// differs from the skeleton's is replaced by DefaultBvhLayout(); a clip whose joint count differs
+// from the skeleton's is written as zero frames (WriteBvhFile refuses it).
 std::string FormatBvh(const BvhDocument& doc);
-// Writes FormatBvh(doc) to `path`; the error names the path.
+// Writes FormatBvh(doc) to `path` (through a temporary file renamed over it); the error names the
+// path. Refuses a clip that does not match the skeleton or holds non-finite values.
 Result<bool> WriteBvhFile(const std::string& path, const BvhDocument& doc);
 
 }  // namespace vt::motion

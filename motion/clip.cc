@@ -5,13 +5,15 @@
 
 namespace vt::motion {
 
-Clip::Clip(const Skeleton& skeleton, double fps, int frame_count)
+Clip::Clip(int joint_count, double fps, int frame_count)
     : fps_(fps),
       frame_count_(frame_count),
-      joint_count_(skeleton.joint_count()),
-      translations_(static_cast<size_t>(frame_count) * skeleton.joint_count()),
-      rotations_(static_cast<size_t>(frame_count) * skeleton.joint_count(),
-                 Eigen::Quaterniond::Identity()) {
+      joint_count_(joint_count),
+      translations_(static_cast<size_t>(frame_count) * joint_count, Eigen::Vector3d::Zero()),
+      rotations_(static_cast<size_t>(frame_count) * joint_count, Eigen::Quaterniond::Identity()) {}
+
+Clip::Clip(const Skeleton& skeleton, double fps, int frame_count)
+    : Clip(skeleton.joint_count(), fps, frame_count) {
   for (int f = 0; f < frame_count; ++f) {
     for (int j = 0; j < joint_count_; ++j) translation(f, j) = skeleton.rest_offset(j);
   }

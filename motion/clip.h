@@ -21,6 +21,9 @@ class Clip {
   // A clip of `frame_count` frames at `fps` (> 0) frames per second, every frame at the
   // skeleton's rest pose (rest offsets, identity rotations).
   Clip(const Skeleton& skeleton, double fps, int frame_count);
+  // A clip of `frame_count` frames of `joint_count` joints at zero translation and identity
+  // rotation, to be filled in by the caller.
+  Clip(int joint_count, double fps, int frame_count);
 
   double fps() const { return fps_; }
   int frame_count() const { return frame_count_; }

@@ -1,0 +1,31 @@
+// vtherapist: the offline command-line tool (DESIGN.md, "Command-line contracts").
+#include <iostream>
+
+#include "daemon/cli/command.h"
+
+namespace vt::cli {
+
+int Fail(int status, const std::string& message) {
+  std::cerr << "vtherapist: " << message << "\n";
+  return status;
+}
+
+}  // namespace vt::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"vtherapist: analyse, correct, parameterize and convert therapy exercises"};
+  app.set_version_flag("--version", std::string("vtherapist ") + VT_VERSION);
+  app.require_subcommand(1);
+  int exit_status = vt::cli::kExitOk;
+  vt::cli::AddAnalyzeCommand(app, &exit_status);
+  vt::cli::AddParameterizeCommand(app, &exit_status);
+  vt::cli::AddCorrectCommand(app, &exit_status);
+  vt::cli::AddConvertCommand(app, &exit_status);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : vt::cli::kExitUsage;
+  }
+  return exit_status;
+}
