@@ -24,8 +24,8 @@ int FrameAtDistance(const std::vector<Vector3d>& t, int i, int step, double span
 // Searches frames from `begin` toward `end` (exclusive; step +1 or -1) for an apex: a sharp
 // turn between the direction into frame i and the direction out of it (in search order),
 // confirmed by the next k frames (in search order) staying within d_t of frame i.
-std::optional<int> Search(const std::vector<Vector3d>& t, int begin, int end, int step, int k,
-                          const ApexDetectionOptions& options) {
+std::optional<int> Search(const std::vector<Vector3d>& t, std::span<const Vector3d> raw,
+                          int begin, int end, int step, int k, const ApexDetectionOptions& options) {
   const double cos_threshold = std::cos(options.apex_angle_deg * std::numbers::pi / 180.0);
   const int n = static_cast<int>(t.size());
   // Amplitude is measured from where the search starts (the first or the last frame).
@@ -46,7 +46,18 @@ std::optional<int> Search(const std::vector<Vector3d>& t, int begin, int end, in
       if (f < 0 || f >= n) break;  // the recording ends: nothing contradicts the apex
       confirmed = (t[f] - t[i]).norm() < options.stationary_distance_m;
     }
-    if (confirmed) return i;
+    if (!confirmed) continue;
+    // The apex is the point of maximum amplitude (§3.3): the turn is seen up to a span before
+    // it, so settle on the frame farthest from the origin within the confirmation window, on
+    // the unsmoothed trajectory (smoothing carries the motion a few frames into a hold).
+    const Vector3d raw_origin = step > 0 ? raw.front() : raw.back();
+    int apex = i;
+    for (int j = 1; j <= k; ++j) {
+      const int f = i + j * step;
+      if (f < 0 || f >= n || f == end) break;
+      if ((raw[f] - raw_origin).norm() > (raw[apex] - raw_origin).norm()) apex = f;
+    }
+    return apex;
   }
   return std::nullopt;
 }
@@ -72,7 +83,7 @@ ApexDetection DetectApices(std::span<const Vector3d> wrist, double fps,
                  std::to_string(options.stationary_distance_m) + " m from where it starts";
     return out;
   }
-  const auto apex1 = Search(t, start, n - 1, +1, k, options);
+  const auto apex1 = Search(t, wrist, start, n - 1, +1, k, options);
   if (!apex1) {
     out.reason = "no apex: the wrist never turns sharply (the motion may end before it returns)";
     return out;
@@ -82,7 +93,7 @@ ApexDetection DetectApices(std::span<const Vector3d> wrist, double fps,
   while (finish > *apex1 && (t[finish] - t[n - 1]).norm() <= options.stationary_distance_m) {
     --finish;
   }
-  const auto apex2 = Search(t, finish, *apex1, -1, k, options);
+  const auto apex2 = Search(t, wrist, finish, *apex1, -1, k, options);
   out.found = true;
   out.apex1 = *apex1;
   out.apex2 = apex2.value_or(*apex1);

@@ -28,10 +28,11 @@ struct ApexDetectionOptions {
   // The incoming and outgoing directions at a frame are taken to the nearest frames before and
   // after it that lie at least this far away (metres). §4 uses consecutive frames; on 30 Hz
   // Kinect data a human arm reverses over several frames with no single per-frame step turning
-  // by 75 degrees (7 of 69 real recordings had an apex that way), while steps spanning a few
-  // centimetres show the reversal clearly. Where no such frame exists, the direction is a null
-  // vector: a stationary pose, skipped (§4).
-  double direction_span_m = 0.03;
+  // by 75 degrees (7 of 69 real single-repetition recordings had an apex that way), while steps
+  // spanning several centimetres show the reversal clearly: 3-5 cm finds 66 of 69, 8 cm all 67
+  // that return (the other two stop before the arm comes back). Where no such frame exists,
+  // the direction is a null vector: a stationary pose, skipped (§4).
+  double direction_span_m = 0.08;
 };
 
 struct ApexDetection {

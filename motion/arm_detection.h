@@ -15,8 +15,11 @@ std::string_view MovingArmName(MovingArm arm);
 struct ArmDetectionOptions {
   // An arm moves when the diagonal of its wrist's bounding box exceeds this (metres).
   double min_extent_m = 0.10;
-  // Both arms move when the smaller extent is more than this fraction of the larger.
-  double both_ratio = 0.6;
+  // Both arms move when the smaller extent is more than this fraction of the larger. On the real
+  // recordings in shared/data the one-armed exercises reach at most 0.63 (UI-PRMD m08, whose
+  // far arm Kinect loses behind the body) and the two-armed ones at least 0.86: 0.75 splits
+  // the gap.
+  double both_ratio = 0.75;
 };
 
 struct ArmDetection {

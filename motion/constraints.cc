@@ -69,7 +69,8 @@ BoneCloudFit FitBoneCloud(const Skeleton& skeleton, const Clip& clip, int joint,
   }
   fit.plane.deviation_m = distance / count;
   fit.point.eigenvalues = fit.plane.eigenvalues;
-  fit.plane_valid = std::sqrt(lambda(1)) >= options.plane_min_spread_m;
+  fit.plane_valid = std::sqrt(lambda(2)) >= options.plane_min_spread_m &&
+                    lambda(0) <= options.plane_max_flatness * lambda(1);
   return fit;
 }
 

@@ -47,8 +47,11 @@ struct ConstraintDetectionOptions {
   // β (§3.1): a plane constraint when the mean distance to the plane is below it.
   double plane_distance_m = 0.02;
   // "The magnitude of λ is used to validate the plane" (§3.1): the cloud must spread at least
-  // this far (metres, √λ₂) along the plane's second axis, or it is a line or a point, not a plane.
+  // this far (metres, √λ₁) within the plane, or it is a point rather than a plane...
   double plane_min_spread_m = 0.05;
+  // ...and be flat across it: λ₃ at most this fraction of λ₂, so the normal is well defined
+  // (an arc of a circle qualifies; a noisy line or a blob does not).
+  double plane_max_flatness = 0.25;
 };
 
 // Both fits of one bone's child cloud over clip frames [first, last] of a constant-rate clip:
@@ -56,7 +59,7 @@ struct ConstraintDetectionOptions {
 struct BoneCloudFit {
   Constraint point;
   Constraint plane;
-  // √λ₂ ≥ plane_min_spread_m: the cloud is spread enough to define a plane.
+  // √λ₁ ≥ plane_min_spread_m and λ₃ ≤ plane_max_flatness·λ₂: the cloud defines a plane.
   bool plane_valid = false;
 };
 BoneCloudFit FitBoneCloud(const Skeleton& skeleton, const Clip& clip, int joint, int first,
