@@ -99,26 +99,33 @@ Result<ParameterizedPlayer> ParameterizedPlayer::Prepare(const Skeleton& skeleto
   // Amplitude as a fraction of the wrist's path (§4): the init phase is left where the path
   // from the start reaches a·(init path); the return phase is entered at its own posture of
   // matching amplitude, where the path still to go to the end is a·(return path) (Fig. 5b).
-  std::vector<double> cum(n, 0.0);
-  for (int f = 1; f < n; ++f) {
-    cum[f] = cum[f - 1] + (analysis.effector_path[f] - analysis.effector_path[f - 1]).norm();
+  // Path lengths on the trajectory smoothed within each phase (sensor jitter would otherwise
+  // count as travel; smoothing across the apex would round it off).
+  const std::span<const Eigen::Vector3d> path(analysis.effector_path);
+  const auto init_path = MovingMean(path.subspan(0, a1 + 1), ApexDetectionOptions{}.smoothing_window);
+  const auto return_path = MovingMean(path.subspan(a2), ApexDetectionOptions{}.smoothing_window);
+  std::vector<double> cum(n, 0.0);  // path from frame 0 (init) or from a2 (return)
+  for (int f = 1; f <= a1; ++f) cum[f] = cum[f - 1] + (init_path[f] - init_path[f - 1]).norm();
+  for (int f = a2 + 1; f < n; ++f) {
+    cum[f] = cum[f - 1] + (return_path[f - a2] - return_path[f - a2 - 1]).norm();
   }
   const double a = prescription.amplitude;
   p.init_cut_ = FrameWhere(cum, 0, a1, a * cum[a1]) / fps;
-  const double total = cum[n - 1];
-  // Path to go from the return entry to the end = a·(total - cum[a2]).
-  p.return_entry_ = FrameWhere(cum, a2, n - 1, total - a * (total - cum[a2])) / fps;
+  // The path still to go from the return entry to the end is a·(return path).
+  p.return_entry_ = FrameWhere(cum, a2, n - 1, (1 - a) * cum[n - 1]) / fps;
   p.clip_end_ = (n - 1) / fps;
 
   p.init_duration_ = p.init_cut_ / prescription.speed;
-  p.return_duration_ = (p.clip_end_ - p.return_entry_) / prescription.speed;
+  p.return_blend_ =
+      std::min(kReturnBlendS, (p.clip_end_ - p.return_entry_) / 2) / prescription.speed;
+  p.return_duration_ = p.return_blend_ + (p.clip_end_ - p.return_entry_) / prescription.speed;
   p.repetition_duration_ =
       p.init_duration_ + prescription.hold_s + p.return_duration_ + prescription.wait_s;
   p.duration_ = prescription.repetitions * p.repetition_duration_ - prescription.wait_s;
-  p.return_blend_ = std::min(kReturnBlendS, p.return_duration_ / 2);
   p.start_blend_ = std::min(kReturnBlendS, p.init_duration_ / 2);
 
   clip.Sample(p.init_cut_, &p.held_);
+  clip.Sample(p.return_entry_, &p.return_start_);
   clip.FramePose(0, &p.start_);
   clip.FramePose(n - 1, &p.end_);
   // Breathing on two spine joints: one near the root, one mid-torso (§4).
@@ -188,10 +195,15 @@ void ParameterizedPlayer::Sample(double time_s, LocalPose* pose) const {
       Breathe(t, prescription_.hold_s, pose);
       return;
     case PlaybackPhase::kReturn:
-      SampleClip(return_entry_ +
-                     Ease(t / return_duration_, kEaseFraction) * (clip_end_ - return_entry_),
+      if (t < return_blend_) {
+        CopyPose(return_start_, pose);
+        BlendFrom(held_, SmoothStep(t / return_blend_), pose);
+        return;
+      }
+      SampleClip(return_entry_ + Ease((t - return_blend_) / (return_duration_ - return_blend_),
+                                      kEaseFraction) *
+                                     (clip_end_ - return_entry_),
                  pose);
-      if (return_blend_ > 0) BlendFrom(held_, SmoothStep(t / return_blend_), pose);
       return;
     case PlaybackPhase::kWait:
       CopyPose(start_, pose);

@@ -52,7 +52,9 @@ class ParameterizedPlayer {
   // runs at 1 / (1 - kEaseFraction) of the original speed so the phase keeps its duration.
   static constexpr double kEaseFraction = 0.2;
   // Longest blend from the held posture into the return posture at the matching amplitude
-  // (§4, Fig. 5c-d), seconds; at most half the return phase.
+  // (§4, Fig. 5c-d), seconds at speed 1. It opens the return phase, between two still
+  // postures, so it neither shortens the hold nor adds speed to the return motion; it lasts at
+  // most half the original return and scales with the speed like the rest of the return.
   static constexpr double kReturnBlendS = 0.5;
 
   // Prepares playback of `clip` (constant rate) with `analysis` of that clip, which must be
@@ -87,7 +89,7 @@ class ParameterizedPlayer {
   double init_cut_ = 0, return_entry_ = 0, clip_end_ = 0;
   double init_duration_ = 0, return_duration_ = 0, repetition_duration_ = 0, duration_ = 0;
   double return_blend_ = 0, start_blend_ = 0;
-  LocalPose held_, start_, end_;
+  LocalPose held_, return_start_, start_, end_;
   std::vector<int> breathing_joints_;
 };
 

@@ -55,8 +55,10 @@ const std::vector<JointRule>& Topology() {
          false, true},
         {"SpineMid", "SpineBase", y, {"SpineShoulder", "Neck", "Head"}, Twist::kShoulderLine, x,
          false, true},
-        {"SpineShoulder", "SpineMid", y, {"Neck", "Head"}, Twist::kShoulderLine, x, false, true},
-        {"Neck", "SpineShoulder", y, {"Head"}, Twist::kParentX, x, false, true},
+        // The neck bone keeps its observed direction: it can be as short as 7 mm (UI-PRMD),
+        // too short to aim at from a corrected position.
+        {"SpineShoulder", "SpineMid", y, {"Neck", "Head"}, Twist::kShoulderLine, x},
+        {"Neck", "SpineShoulder", y, {"Head"}, Twist::kParentX, x},
         {"Head", "Neck", y, {}, Twist::kParentX, x},
     };
     for (const bool left : {true, false}) {
@@ -333,11 +335,22 @@ class Fitter {
     if (!standard) return;
     targets_[upper].resize(frames_);
     targets_[mid].resize(frames_);
+    // Where Kinect loses a shoulder (occluded behind the body) its position jumps by
+    // decimetres; the torso must not follow that far, so each correction is limited.
+    constexpr double kMaxTorsoCorrectionM = 0.10;
+    auto limited = [](const Vector3d& observed, const Vector3d& target) {
+      const Vector3d shift = target - observed;
+      const double norm = shift.norm();
+      return norm <= kMaxTorsoCorrectionM ? target
+                                          : Vector3d(observed + shift * (kMaxTorsoCorrectionM / norm));
+    };
     for (int f = 0; f < frames_; ++f) {
-      targets_[upper][f] = SphereMeeting(targets_[left][f], lengths_[left], targets_[right][f],
-                                         lengths_[right], Position(f, upper));
-      targets_[mid][f] = TwoBoneMiddle(Position(f, 0), targets_[upper][f], lengths_[mid],
-                                       lengths_[upper], Position(f, mid));
+      targets_[upper][f] = limited(
+          Position(f, upper), SphereMeeting(targets_[left][f], lengths_[left], targets_[right][f],
+                                            lengths_[right], Position(f, upper)));
+      targets_[mid][f] = limited(
+          Position(f, mid), TwoBoneMiddle(Position(f, 0), targets_[upper][f], lengths_[mid],
+                                          lengths_[upper], Position(f, mid)));
     }
   }
 
