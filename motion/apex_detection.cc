@@ -24,8 +24,8 @@ int FrameAtDistance(const std::vector<Vector3d>& t, int i, int step, double span
 // Searches frames from `begin` toward `end` (exclusive; step +1 or -1) for an apex: a sharp
 // turn between the direction into frame i and the direction out of it (in search order),
 // confirmed by the next k frames (in search order) staying within d_t of frame i.
-std::optional<int> Search(const std::vector<Vector3d>& t, std::span<const Vector3d> raw,
-                          int begin, int end, int step, int k, const ApexDetectionOptions& options) {
+std::optional<int> Search(const std::vector<Vector3d>& t, std::span<const Vector3d> raw, int begin,
+                          int end, int step, int k, const ApexDetectionOptions& options) {
   const double cos_threshold = std::cos(options.apex_angle_deg * std::numbers::pi / 180.0);
   const int n = static_cast<int>(t.size());
   // Amplitude is measured from where the search starts (the first or the last frame).

@@ -1,4 +1,5 @@
-// BVH reading: the whole text is scanned once with pointers, numbers parsed by std::from_chars
+// BVH reading: the whole text is scanned once with pointers, numbers parsed by ParsePlainDecimal
+// (and std::from_chars for other forms)
 // (locale-independent), every error tied to its 1-based line.
 #include <algorithm>
 #include <array>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "motion/bvh.h"
+#include "motion/decimal.h"
 #include "motion/euler.h"
 
 namespace vt::motion {
@@ -401,8 +403,14 @@ MaybeError BvhParser::ParseFrameLine(int frame) {
     if (found < value_count_) {
       double value = 0.0;
       const char* first = (*p_ == '+' && p_ + 1 < end_ && p_[1] != '-') ? p_ + 1 : p_;
-      const auto [ptr, ec] = std::from_chars(first, end_, value);
-      p_ = ptr;
+      std::errc ec{};
+      if (const char* fast = ParsePlainDecimal(first, end_, &value)) {
+        p_ = fast;
+      } else {
+        const auto parsed = std::from_chars(first, end_, value);
+        p_ = parsed.ptr;
+        ec = parsed.ec;
+      }
       const bool ends_token = p_ == end_ || IsBlank(*p_) || *p_ == '\n';
       if (ec != std::errc() || !ends_token || !std::isfinite(value)) {
         while (p_ < end_ && !IsBlank(*p_) && *p_ != '\n') ++p_;

@@ -14,7 +14,8 @@ using Eigen::Vector3d;
 // The child's position in the frame of the joint's parent: the joint's translation plus its
 // rotation applied to the child's offset. No forward kinematics needed.
 Vector3d ChildInReference(const Clip& clip, int frame, int joint, int child) {
-  return clip.translation(frame, joint) + clip.rotation(frame, joint) * clip.translation(frame, child);
+  return clip.translation(frame, joint) +
+         clip.rotation(frame, joint) * clip.translation(frame, child);
 }
 
 int FirstChild(const Skeleton& skeleton, int joint) {

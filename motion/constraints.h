@@ -78,8 +78,7 @@ std::optional<Constraint> DetectConstraint(const Skeleton& skeleton, const Clip&
 // at the point nearest its current position (plane constraint; the child moves on a sphere
 // around the joint, so it is aimed at where that sphere meets the plane, the paper's projection
 // made exact). The twist about the bone is kept. 0 % leaves the clip unchanged.
-Clip AlignConstraints(const Clip& clip, const std::vector<Constraint>& constraints,
-                      double percent);
+Clip AlignConstraints(const Clip& clip, const std::vector<Constraint>& constraints, double percent);
 
 // σ and mean plane distance of a constraint's child trajectory in `clip`, for checking
 // alignment: returns the deviation measured the way `constraint` defines it.

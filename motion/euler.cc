@@ -15,6 +15,7 @@ int Index(Axis axis) { return static_cast<int>(axis); }
 
 // The rotation by `angle` radians about coordinate axis `axis` (0 = x, 1 = y, 2 = z).
 Eigen::Quaterniond AxisRotation(int axis, double angle) {
+  if (angle == 0.0) return Eigen::Quaterniond::Identity();  // common in BVH files: skip sin/cos
   Eigen::Quaterniond q(std::cos(0.5 * angle), 0.0, 0.0, 0.0);
   q.vec()[axis] = std::sin(0.5 * angle);
   return q;

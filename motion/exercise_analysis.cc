@@ -34,8 +34,8 @@ Result<ExerciseAnalysis> AnalyzeExercise(const Skeleton& skeleton, const Clip& c
                                          const ExerciseAnalysisOptions& options) {
   auto roles = ResolveJointRoles(skeleton, options.roles);
   if (!roles.ok()) return roles.error();
-  for (JointRole role : {JointRole::kShoulderLeft, JointRole::kShoulderRight,
-                         JointRole::kWristLeft, JointRole::kWristRight}) {
+  for (JointRole role : {JointRole::kShoulderLeft, JointRole::kShoulderRight, JointRole::kWristLeft,
+                         JointRole::kWristRight}) {
     if (!roles->has(role)) {
       return Error{"", 0,
                    "the skeleton has no " + std::string(JointRoleName(role)) +
@@ -67,9 +67,9 @@ Result<ExerciseAnalysis> AnalyzeExercise(const Skeleton& skeleton, const Clip& c
                  std::to_string(options.arm.min_extent_m) + " m of their shoulders' frame";
     return out;
   }
-  const bool left_leads = out.arm.arm == MovingArm::kLeft ||
-                          (out.arm.arm == MovingArm::kBoth &&
-                           out.arm.left_extent_m > out.arm.right_extent_m);
+  const bool left_leads =
+      out.arm.arm == MovingArm::kLeft ||
+      (out.arm.arm == MovingArm::kBoth && out.arm.left_extent_m > out.arm.right_extent_m);
   out.effector = roles->joint(left_leads ? JointRole::kWristLeft : JointRole::kWristRight);
   out.effector_path = left_leads ? wrist_l : wrist_r;
   for (const auto& p : out.effector_path) {
@@ -87,7 +87,8 @@ Result<ExerciseAnalysis> AnalyzeExercise(const Skeleton& skeleton, const Clip& c
     out.init_path_m = PathLength(out.effector_path, 0, out.apex.apex1);
     out.return_path_m = PathLength(out.effector_path, out.apex.apex2, out.frames - 1);
     ranges.push_back({ExercisePhase::kInit, {0, out.apex.apex1}});
-    if (out.apex.has_hold()) ranges.push_back({ExercisePhase::kHold, {out.apex.apex1, out.apex.apex2}});
+    if (out.apex.has_hold())
+      ranges.push_back({ExercisePhase::kHold, {out.apex.apex1, out.apex.apex2}});
     ranges.push_back({ExercisePhase::kReturn, {out.apex.apex2, out.frames - 1}});
   }
   std::vector<int> joints;

@@ -23,10 +23,13 @@ const std::vector<RoleNames>& Table() {
     std::vector<RoleNames> t(kJointRoleCount);
     auto set = [&](JointRole role, std::string name, std::optional<std::string> kinect,
                    std::vector<std::string_view> candidates) {
-      t[static_cast<int>(role)] = RoleNames{std::move(name), std::move(kinect), std::move(candidates)};
+      t[static_cast<int>(role)] =
+          RoleNames{std::move(name), std::move(kinect), std::move(candidates)};
     };
-    set(JointRole::kPelvis, "Pelvis", "SpineBase", {"spinebase", "hips", "hip", "pelvis", "waist", "root"});
-    set(JointRole::kSpine, "Spine", "SpineMid", {"spinemid", "spine", "lowerback", "abdomen", "spine1", "torso"});
+    set(JointRole::kPelvis, "Pelvis", "SpineBase",
+        {"spinebase", "hips", "hip", "pelvis", "waist", "root"});
+    set(JointRole::kSpine, "Spine", "SpineMid",
+        {"spinemid", "spine", "lowerback", "abdomen", "spine1", "torso"});
     set(JointRole::kChest, "Chest", "SpineShoulder",
         {"spineshoulder", "chest", "spine2", "upperchest", "spine1", "thorax"});
     set(JointRole::kNeck, "Neck", "Neck", {"neck", "neck1", "lowerneck"});
@@ -36,40 +39,65 @@ const std::vector<RoleNames>& Table() {
       const std::string_view s = left ? "Left" : "Right";
       auto named = [&](std::string_view base) { return std::string(base) + std::string(s); };
       auto kin = [&](std::string_view base) -> std::optional<std::string> { return named(base); };
-      const std::vector<std::string_view> clavicle = left
-          ? std::vector<std::string_view>{"clavicleleft", "leftclavicle", "leftcollar", "leftshoulder", "lclavicle", "lcollar"}
-          : std::vector<std::string_view>{"clavicleright", "rightclavicle", "rightcollar", "rightshoulder", "rclavicle", "rcollar"};
-      set(side(JointRole::kClavicleLeft, JointRole::kClavicleRight), named("Clavicle"), std::nullopt, clavicle);
-      set(side(JointRole::kShoulderLeft, JointRole::kShoulderRight), named("Shoulder"), kin("Shoulder"),
-          left ? std::vector<std::string_view>{"shoulderleft", "leftarm", "leftuparm", "leftupperarm", "lhumerus", "lshoulder", "leftshoulder"}
-               : std::vector<std::string_view>{"shoulderright", "rightarm", "rightuparm", "rightupperarm", "rhumerus", "rshoulder", "rightshoulder"});
+      const std::vector<std::string_view> clavicle =
+          left ? std::vector<std::string_view>{"clavicleleft", "leftclavicle", "leftcollar",
+                                               "leftshoulder", "lclavicle",    "lcollar"}
+               : std::vector<std::string_view>{"clavicleright", "rightclavicle", "rightcollar",
+                                               "rightshoulder", "rclavicle",     "rcollar"};
+      set(side(JointRole::kClavicleLeft, JointRole::kClavicleRight), named("Clavicle"),
+          std::nullopt, clavicle);
+      set(side(JointRole::kShoulderLeft, JointRole::kShoulderRight), named("Shoulder"),
+          kin("Shoulder"),
+          left ? std::vector<std::string_view>{"shoulderleft", "leftarm", "leftuparm",
+                                               "leftupperarm", "lhumerus", "lshoulder",
+                                               "leftshoulder"}
+               : std::vector<std::string_view>{"shoulderright", "rightarm", "rightuparm",
+                                               "rightupperarm", "rhumerus", "rshoulder",
+                                               "rightshoulder"});
       set(side(JointRole::kElbowLeft, JointRole::kElbowRight), named("Elbow"), kin("Elbow"),
-          left ? std::vector<std::string_view>{"elbowleft", "leftforearm", "leftlowarm", "leftlowerarm", "leftelbow", "lradius", "lelbow"}
-               : std::vector<std::string_view>{"elbowright", "rightforearm", "rightlowarm", "rightlowerarm", "rightelbow", "rradius", "relbow"});
+          left ? std::vector<std::string_view>{"elbowleft", "leftforearm", "leftlowarm",
+                                               "leftlowerarm", "leftelbow", "lradius", "lelbow"}
+               : std::vector<std::string_view>{"elbowright", "rightforearm", "rightlowarm",
+                                               "rightlowerarm", "rightelbow", "rradius", "relbow"});
       set(side(JointRole::kWristLeft, JointRole::kWristRight), named("Wrist"), kin("Wrist"),
-          left ? std::vector<std::string_view>{"wristleft", "leftwrist", "lwrist", "lefthand", "lhand"}
-               : std::vector<std::string_view>{"wristright", "rightwrist", "rwrist", "righthand", "rhand"});
+          left ? std::vector<std::string_view>{"wristleft", "leftwrist", "lwrist", "lefthand",
+                                               "lhand"}
+               : std::vector<std::string_view>{"wristright", "rightwrist", "rwrist", "righthand",
+                                               "rhand"});
       set(side(JointRole::kHandLeft, JointRole::kHandRight), named("Hand"), kin("Hand"),
-          left ? std::vector<std::string_view>{"handleft", "lefthandindex1", "lefthandmiddle1", "leftfingerbase"}
-               : std::vector<std::string_view>{"handright", "righthandindex1", "righthandmiddle1", "rightfingerbase"});
+          left ? std::vector<std::string_view>{"handleft", "lefthandindex1", "lefthandmiddle1",
+                                               "leftfingerbase"}
+               : std::vector<std::string_view>{"handright", "righthandindex1", "righthandmiddle1",
+                                               "rightfingerbase"});
       set(side(JointRole::kHandTipLeft, JointRole::kHandTipRight), named("HandTip"), kin("HandTip"),
           left ? std::vector<std::string_view>{"handtipleft", "lefthandindex1end", "lefthandend"}
-               : std::vector<std::string_view>{"handtipright", "righthandindex1end", "righthandend"});
+               : std::vector<std::string_view>{"handtipright", "righthandindex1end",
+                                               "righthandend"});
       set(side(JointRole::kThumbLeft, JointRole::kThumbRight), named("Thumb"), kin("Thumb"),
           left ? std::vector<std::string_view>{"thumbleft", "lthumb", "lefthandthumb1", "leftthumb"}
-               : std::vector<std::string_view>{"thumbright", "rthumb", "righthandthumb1", "rightthumb"});
+               : std::vector<std::string_view>{"thumbright", "rthumb", "righthandthumb1",
+                                               "rightthumb"});
       set(side(JointRole::kHipLeft, JointRole::kHipRight), named("Hip"), kin("Hip"),
-          left ? std::vector<std::string_view>{"hipleft", "leftupleg", "leftupperleg", "leftthigh", "lefthip", "lfemur", "lhip"}
-               : std::vector<std::string_view>{"hipright", "rightupleg", "rightupperleg", "rightthigh", "righthip", "rfemur", "rhip"});
+          left ? std::vector<std::string_view>{"hipleft", "leftupleg", "leftupperleg", "leftthigh",
+                                               "lefthip", "lfemur", "lhip"}
+               : std::vector<std::string_view>{"hipright", "rightupleg", "rightupperleg",
+                                               "rightthigh", "righthip", "rfemur", "rhip"});
       set(side(JointRole::kKneeLeft, JointRole::kKneeRight), named("Knee"), kin("Knee"),
-          left ? std::vector<std::string_view>{"kneeleft", "leftleg", "leftlowleg", "leftlowerleg", "leftshin", "leftknee", "ltibia", "lknee"}
-               : std::vector<std::string_view>{"kneeright", "rightleg", "rightlowleg", "rightlowerleg", "rightshin", "rightknee", "rtibia", "rknee"});
+          left ? std::vector<std::string_view>{"kneeleft", "leftleg", "leftlowleg", "leftlowerleg",
+                                               "leftshin", "leftknee", "ltibia", "lknee"}
+               : std::vector<std::string_view>{"kneeright", "rightleg", "rightlowleg",
+                                               "rightlowerleg", "rightshin", "rightknee", "rtibia",
+                                               "rknee"});
       set(side(JointRole::kAnkleLeft, JointRole::kAnkleRight), named("Ankle"), kin("Ankle"),
-          left ? std::vector<std::string_view>{"ankleleft", "leftankle", "leftfoot", "lfoot", "lankle"}
-               : std::vector<std::string_view>{"ankleright", "rightankle", "rightfoot", "rfoot", "rankle"});
+          left ? std::vector<std::string_view>{"ankleleft", "leftankle", "leftfoot", "lfoot",
+                                               "lankle"}
+               : std::vector<std::string_view>{"ankleright", "rightankle", "rightfoot", "rfoot",
+                                               "rankle"});
       set(side(JointRole::kFootLeft, JointRole::kFootRight), named("Foot"), kin("Foot"),
-          left ? std::vector<std::string_view>{"footleft", "lefttoebase", "lefttoe", "lefttoes", "ltoes", "ltoe"}
-               : std::vector<std::string_view>{"footright", "righttoebase", "righttoe", "righttoes", "rtoes", "rtoe"});
+          left ? std::vector<std::string_view>{"footleft", "lefttoebase", "lefttoe", "lefttoes",
+                                               "ltoes", "ltoe"}
+               : std::vector<std::string_view>{"footright", "righttoebase", "righttoe", "righttoes",
+                                               "rtoes", "rtoe"});
     }
     return t;
   }();
@@ -144,8 +172,9 @@ Result<JointRoles> ResolveJointRoles(const Skeleton& skeleton,
   }
   // "LeftShoulder" is the collar bone only where a shoulder joint proper ("LeftArm") exists;
   // in conventions without collar joints it is the shoulder.
-  for (auto [clavicle, shoulder] : {std::pair{JointRole::kClavicleLeft, JointRole::kShoulderLeft},
-                                    std::pair{JointRole::kClavicleRight, JointRole::kShoulderRight}}) {
+  for (auto [clavicle, shoulder] :
+       {std::pair{JointRole::kClavicleLeft, JointRole::kShoulderLeft},
+        std::pair{JointRole::kClavicleRight, JointRole::kShoulderRight}}) {
     if (roles.has(clavicle) && !roles.has(shoulder) && !overrides.contains(clavicle)) {
       roles.set(shoulder, roles.joint(clavicle));
       roles.set(clavicle, -1);

@@ -78,8 +78,7 @@ std::string_view PlaybackPhaseName(PlaybackPhase phase) {
   return "done";
 }
 
-Result<ParameterizedPlayer> ParameterizedPlayer::Prepare(const Skeleton& skeleton,
-                                                         const Clip& clip,
+Result<ParameterizedPlayer> ParameterizedPlayer::Prepare(const Skeleton& skeleton, const Clip& clip,
                                                          const ExerciseAnalysis& analysis,
                                                          const Prescription& prescription) {
   if (auto valid = ValidatePrescription(prescription); !valid.ok()) return valid.error();
@@ -102,7 +101,8 @@ Result<ParameterizedPlayer> ParameterizedPlayer::Prepare(const Skeleton& skeleto
   // Path lengths on the trajectory smoothed within each phase (sensor jitter would otherwise
   // count as travel; smoothing across the apex would round it off).
   const std::span<const Eigen::Vector3d> path(analysis.effector_path);
-  const auto init_path = MovingMean(path.subspan(0, a1 + 1), ApexDetectionOptions{}.smoothing_window);
+  const auto init_path =
+      MovingMean(path.subspan(0, a1 + 1), ApexDetectionOptions{}.smoothing_window);
   const auto return_path = MovingMean(path.subspan(a2), ApexDetectionOptions{}.smoothing_window);
   std::vector<double> cum(n, 0.0);  // path from frame 0 (init) or from a2 (return)
   for (int f = 1; f <= a1; ++f) cum[f] = cum[f - 1] + (init_path[f] - init_path[f - 1]).norm();
@@ -148,13 +148,13 @@ PlaybackState ParameterizedPlayer::StateAt(double time_s) const {
     return state;
   }
   time_s = std::max(time_s, 0.0);
-  state.repetition = std::min(static_cast<int>(time_s / repetition_duration_),
-                              prescription_.repetitions - 1);
+  state.repetition =
+      std::min(static_cast<int>(time_s / repetition_duration_), prescription_.repetitions - 1);
   double t = time_s - state.repetition * repetition_duration_;
   const double phases[] = {init_duration_, prescription_.hold_s, return_duration_,
                            prescription_.wait_s};
-  const PlaybackPhase names[] = {PlaybackPhase::kInit, PlaybackPhase::kHold,
-                                 PlaybackPhase::kReturn, PlaybackPhase::kWait};
+  const PlaybackPhase names[] = {PlaybackPhase::kInit, PlaybackPhase::kHold, PlaybackPhase::kReturn,
+                                 PlaybackPhase::kWait};
   for (int i = 0; i < 4; ++i) {
     if (t < phases[i] || i == 3) {
       state.phase = names[i];
@@ -200,9 +200,9 @@ void ParameterizedPlayer::Sample(double time_s, LocalPose* pose) const {
         BlendFrom(held_, SmoothStep(t / return_blend_), pose);
         return;
       }
-      SampleClip(return_entry_ + Ease((t - return_blend_) / (return_duration_ - return_blend_),
-                                      kEaseFraction) *
-                                     (clip_end_ - return_entry_),
+      SampleClip(return_entry_ +
+                     Ease((t - return_blend_) / (return_duration_ - return_blend_), kEaseFraction) *
+                         (clip_end_ - return_entry_),
                  pose);
       return;
     case PlaybackPhase::kWait:

@@ -41,7 +41,7 @@ std::string_view PlaybackPhaseName(PlaybackPhase phase);
 // Where playback is at one time.
 struct PlaybackState {
   PlaybackPhase phase = PlaybackPhase::kInit;
-  int repetition = 0;      // 0-based
+  int repetition = 0;       // 0-based
   double phase_time_s = 0;  // seconds since the phase began
 };
 

@@ -81,7 +81,8 @@ Result<Skeleton> BuildSkeleton(const RawSkeleton& raw) {
 RawSkeleton ToRawSkeleton(const Skeleton& skeleton) {
   RawSkeleton raw;
   for (int j = 0; j < skeleton.joint_count(); ++j) {
-    if (skeleton.parent(j) == Skeleton::kNoParent) AppendRaw(skeleton, j, &raw.roots.emplace_back());
+    if (skeleton.parent(j) == Skeleton::kNoParent)
+      AppendRaw(skeleton, j, &raw.roots.emplace_back());
   }
   return raw;
 }

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "motion/decimal.h"
 #include "motion/kinect_joints.h"
 
 namespace vt::motion {
@@ -175,10 +176,6 @@ std::string FieldName(const std::vector<std::string>& joint_names, size_t k) {
 }
 
 // Powers of ten that a double holds exactly (10^22 is the largest).
-constexpr std::array<double, 23> kExactPowersOfTen = {
-    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-
 enum class NumberStatus { kOk, kBad, kOutOfRange, kNonFinite };
 
 // Parses the whole of [first, end) as a finite decimal number with std::from_chars.
@@ -190,42 +187,17 @@ NumberStatus ParseNumber(const char* first, const char* end, double& value) {
   return NumberStatus::kOk;
 }
 
-bool IsDigit(char c) { return static_cast<unsigned>(c - '0') < 10u; }
-
 // Reads the non-empty field at `pos` (up to the next comma or `end`) as a number and leaves `pos`
-// at that comma or `end`. The format's own numbers, `[-]digits.digits` with at most 15 digits in
-// all, are parsed in the same pass: the digits as an integer m < 10^15 < 2^53 and 10^k are both
-// exact doubles, so m / 10^k is the correctly rounded value, the same double std::from_chars gives
-// (Clinger's fast path). Any other text goes to ParseNumber.
+// at that comma or `end`. The format's own numbers, `[-]digits.digits`, take the exact fast path
+// of ParsePlainDecimal in the same pass; any other text goes to ParseNumber.
 NumberStatus ReadNumberField(const char*& pos, const char* end, double& value) {
   const char* const begin = pos;
+  if (const char* p = ParsePlainDecimal(pos, end, &value);
+      p != nullptr && (p == end || *p == ',')) {
+    pos = p;
+    return NumberStatus::kOk;
+  }
   const char* p = pos;
-  const bool negative = p != end && *p == '-';
-  if (negative) ++p;
-  uint64_t mantissa = 0;
-  const char* const integer_begin = p;
-  while (p != end && IsDigit(*p)) {
-    mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
-    ++p;
-  }
-  const ptrdiff_t integer_digits = p - integer_begin;
-  if (integer_digits > 0 && p != end && *p == '.') {
-    ++p;
-    const char* const fraction_begin = p;
-    while (p != end && IsDigit(*p)) {
-      mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
-      ++p;
-    }
-    const ptrdiff_t fraction_digits = p - fraction_begin;
-    if ((p == end || *p == ',') && fraction_digits > 0 && integer_digits + fraction_digits <= 15) {
-      const double magnitude =
-          static_cast<double>(mantissa) / kExactPowersOfTen[static_cast<size_t>(fraction_digits)];
-      value = negative ? -magnitude : magnitude;
-      pos = p;
-      return NumberStatus::kOk;
-    }
-  }
-  // No comma lies before p: the field goes on from there.
   while (p != end && *p != ',') ++p;
   pos = p;
   return ParseNumber(begin, p, value);

@@ -24,7 +24,8 @@ Placement PlaceInFrontOfSensor(const std::vector<Vector3d>& frame0, const JointR
                                const StreamExportOptions& options) {
   Placement placement;
   const int pelvis = roles.joint(JointRole::kPelvis);
-  const int left = roles.joint(JointRole::kShoulderLeft), right = roles.joint(JointRole::kShoulderRight);
+  const int left = roles.joint(JointRole::kShoulderLeft),
+            right = roles.joint(JointRole::kShoulderRight);
   if (pelvis < 0 || left < 0 || right < 0) return placement;
   const Vector3d lateral = frame0[left] - frame0[right];  // toward the person's left
   Vector3d forward = lateral.cross(Vector3d::UnitY());
@@ -43,8 +44,7 @@ Placement PlaceInFrontOfSensor(const std::vector<Vector3d>& frame0, const JointR
 }  // namespace
 
 SkeletonStream ExportSkeletonStream(const Skeleton& skeleton, const Clip& clip,
-                                    const JointRoles& roles,
-                                    const StreamExportOptions& options) {
+                                    const JointRoles& roles, const StreamExportOptions& options) {
   // Kinect joints in JointType order, with the skeleton joint playing each.
   std::vector<std::pair<std::string_view, int>> columns;
   for (std::string_view kinect : kKinectJointNames) {
@@ -57,14 +57,15 @@ SkeletonStream ExportSkeletonStream(const Skeleton& skeleton, const Clip& clip,
   }
   SkeletonStream stream;
   for (const auto& [name, joint] : columns) stream.joint_names.emplace_back(name);
-  stream.metadata = {{"units", "m"},
-                     {"frame", "camera (x: sensor's left, y: up, z: from sensor toward the person)"},
-                     {"fps", std::to_string(static_cast<int>(std::lround(clip.fps())))}};
+  stream.metadata = {
+      {"units", "m"},
+      {"frame", "camera (x: sensor's left, y: up, z: from sensor toward the person)"},
+      {"fps", std::to_string(static_cast<int>(std::lround(clip.fps())))}};
   const auto model = ClipModelPositions(skeleton, clip);
   const int n = skeleton.joint_count();
   if (clip.frame_count() == 0) return stream;
-  const Placement placement = PlaceInFrontOfSensor(
-      std::vector<Vector3d>(model.begin(), model.begin() + n), roles, options);
+  const Placement placement =
+      PlaceInFrontOfSensor(std::vector<Vector3d>(model.begin(), model.begin() + n), roles, options);
   std::vector<Vector3d> positions(columns.size());
   const std::vector<uint8_t> tracked(columns.size(), 1);
   for (int f = 0; f < clip.frame_count(); ++f) {

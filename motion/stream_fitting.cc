@@ -1,8 +1,8 @@
 #include "motion/stream_fitting.h"
 
 #include <algorithm>
-#include <deque>
 #include <cmath>
+#include <deque>
 #include <numbers>
 #include <optional>
 #include <string_view>
@@ -51,10 +51,22 @@ const std::vector<JointRule>& Topology() {
     const Vector3d x = Vector3d::UnitX(), y = Vector3d::UnitY(), z = Vector3d::UnitZ();
     const Vector3d measured = Vector3d::Zero();
     std::vector<JointRule> r = {
-        {"SpineBase", "", measured, {"SpineMid", "SpineShoulder", "Neck"}, Twist::kHipLine, x,
-         false, true},
-        {"SpineMid", "SpineBase", y, {"SpineShoulder", "Neck", "Head"}, Twist::kShoulderLine, x,
-         false, true},
+        {"SpineBase",
+         "",
+         measured,
+         {"SpineMid", "SpineShoulder", "Neck"},
+         Twist::kHipLine,
+         x,
+         false,
+         true},
+        {"SpineMid",
+         "SpineBase",
+         y,
+         {"SpineShoulder", "Neck", "Head"},
+         Twist::kShoulderLine,
+         x,
+         false,
+         true},
         // The neck bone keeps its observed direction: it can be as short as 7 mm (UI-PRMD),
         // too short to aim at from a corrected position.
         {"SpineShoulder", "SpineMid", y, {"Neck", "Head"}, Twist::kShoulderLine, x},
@@ -74,7 +86,8 @@ const std::vector<JointRule>& Topology() {
                              elbow = name("Elbow"), wrist = name("Wrist"), hand = name("Hand"),
                              tip = name("HandTip"), thumb = name("Thumb"), hip = name("Hip"),
                              knee = name("Knee"), ankle = name("Ankle"), foot = name("Foot");
-      r.push_back({clavicle, "SpineShoulder", measured, {shoulder}, Twist::kParentY, y, true, true});
+      r.push_back(
+          {clavicle, "SpineShoulder", measured, {shoulder}, Twist::kParentY, y, true, true});
       r.push_back({shoulder, clavicle, out, {elbow}, Twist::kElbowBend, z});
       r.push_back({elbow, shoulder, out, {wrist}, Twist::kParentY, y});
       r.push_back({wrist, elbow, out, {hand, tip}, Twist::kParentY, y});
@@ -119,8 +132,8 @@ double SmoothStep(double edge0, double edge1, double x) {
 // One joint of the skeleton being fitted.
 struct FitJoint {
   const JointRule* rule;
-  int parent = -1;  // index among fitted joints
-  int column = -1;  // stream column, -1 for a collar
+  int parent = -1;   // index among fitted joints
+  int column = -1;   // stream column, -1 for a collar
   int aims_at = -1;  // fitted joint index of the aimed child, -1 for a leaf
 };
 
@@ -137,8 +150,7 @@ class Fitter {
       return name == "SpineBase" || name == "SpineMid" || name == "SpineShoulder" || name == "Neck";
     };
     if (joints_.empty() || !is_torso(joints_[0].rule->name)) {
-      return Error{"", 0,
-                   "no torso joint (SpineBase, SpineMid, SpineShoulder or Neck) is tracked"};
+      return Error{"", 0, "no torso joint (SpineBase, SpineMid, SpineShoulder or Neck) is tracked"};
     }
     frames_ = filled_.frame_count();
     ComputeArmTwistHints();
@@ -238,8 +250,7 @@ class Fitter {
       hints.assign(frames_, Vector3d::Zero());
       hints[start] = weight[start] > 0 ? bend[start] : Forward(start);
       auto step = [&](int from, int to) {
-        const Vector3d carried =
-            Quaterniond::FromTwoVectors(upper[from], upper[to]) * hints[from];
+        const Vector3d carried = Quaterniond::FromTwoVectors(upper[from], upper[to]) * hints[from];
         Vector3d h = weight[to] * bend[to] + (1 - weight[to]) * carried;
         h -= h.dot(upper[to]) * upper[to];
         hints[to] = h.norm() > 1e-9 ? h.normalized() : carried;
@@ -251,19 +262,19 @@ class Fitter {
 
   // The person's forward axis (away from their back) in frame `frame`.
   Vector3d Forward(int frame) const {
-    Vector3d lateral = Line(frame, "ShoulderLeft", "ShoulderRight")
-                           .value_or(Line(frame, "HipLeft", "HipRight").value_or(Vector3d::UnitX()));
+    Vector3d lateral =
+        Line(frame, "ShoulderLeft", "ShoulderRight")
+            .value_or(Line(frame, "HipLeft", "HipRight").value_or(Vector3d::UnitX()));
     const int spine = joints_[0].aims_at;
-    const Vector3d up = spine >= 0 ? Vector3d(Position(frame, spine) - Position(frame, 0))
-                                   : Vector3d::UnitY();
+    const Vector3d up =
+        spine >= 0 ? Vector3d(Position(frame, spine) - Position(frame, 0)) : Vector3d::UnitY();
     const Vector3d forward = lateral.cross(up.norm() > 1e-9 ? up : Vector3d::UnitY());
     return forward.norm() > 1e-9 ? forward.normalized() : Vector3d::UnitZ();
   }
 
   Vector3d Hint(int frame, int joint, const std::vector<Matrix3d>& frame_globals) const {
     const FitJoint& j = joints_[joint];
-    const Matrix3d parent =
-        j.parent >= 0 ? frame_globals[j.parent] : Matrix3d::Identity();
+    const Matrix3d parent = j.parent >= 0 ? frame_globals[j.parent] : Matrix3d::Identity();
     switch (j.rule->twist) {
       case Twist::kShoulderLine:
         return Line(frame, "ShoulderLeft", "ShoulderRight")
@@ -341,16 +352,17 @@ class Fitter {
     auto limited = [](const Vector3d& observed, const Vector3d& target) {
       const Vector3d shift = target - observed;
       const double norm = shift.norm();
-      return norm <= kMaxTorsoCorrectionM ? target
-                                          : Vector3d(observed + shift * (kMaxTorsoCorrectionM / norm));
+      return norm <= kMaxTorsoCorrectionM
+                 ? target
+                 : Vector3d(observed + shift * (kMaxTorsoCorrectionM / norm));
     };
     for (int f = 0; f < frames_; ++f) {
       targets_[upper][f] = limited(
           Position(f, upper), SphereMeeting(targets_[left][f], lengths_[left], targets_[right][f],
                                             lengths_[right], Position(f, upper)));
-      targets_[mid][f] = limited(
-          Position(f, mid), TwoBoneMiddle(Position(f, 0), targets_[upper][f], lengths_[mid],
-                                          lengths_[upper], Position(f, mid)));
+      targets_[mid][f] =
+          limited(Position(f, mid), TwoBoneMiddle(Position(f, 0), targets_[upper][f], lengths_[mid],
+                                                  lengths_[upper], Position(f, mid)));
     }
   }
 
@@ -488,7 +500,8 @@ class Fitter {
       nodes[j]->name = std::string(joints_[j].rule->name);
       nodes[j]->offset = offsets[j];
       nodes[j]->children.resize(children[j].size());
-      for (size_t c = 0; c < children[j].size(); ++c) nodes[children[j][c]] = &nodes[j]->children[c];
+      for (size_t c = 0; c < children[j].size(); ++c)
+        nodes[children[j][c]] = &nodes[j]->children[c];
     }
     auto skeleton = BuildSkeleton(raw);
     if (!skeleton.ok()) return skeleton.error();

@@ -8,10 +8,9 @@ Result<std::vector<Eigen::Vector3d>> JointTrajectory(const Skeleton& skeleton, c
                                                      int joint, int reference_joint) {
   const int n = skeleton.joint_count();
   if (joint < 0 || joint >= n) return Error{"", 0, "joint index out of range"};
-  if (reference_joint != kModelSpace &&
-      (reference_joint < 0 || reference_joint >= n || !skeleton.IsAncestor(reference_joint, joint))) {
-    return Error{"", 0,
-                 "reference joint is not an ancestor of '" + skeleton.name(joint) + "'"};
+  if (reference_joint != kModelSpace && (reference_joint < 0 || reference_joint >= n ||
+                                         !skeleton.IsAncestor(reference_joint, joint))) {
+    return Error{"", 0, "reference joint is not an ancestor of '" + skeleton.name(joint) + "'"};
   }
   std::vector<Eigen::Vector3d> out(clip.frame_count());
   LocalPose local;

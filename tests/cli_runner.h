@@ -20,8 +20,7 @@ struct CliRun {
 // Runs `vtherapist <args>` through the shell (args are pasted as they are).
 inline CliRun RunCli(const std::string& args) {
   const auto err_path = std::filesystem::temp_directory_path() / "vt_cli_stderr.txt";
-  const std::string command =
-      std::string(VT_CLI_BINARY) + " " + args + " 2>" + err_path.string();
+  const std::string command = std::string(VT_CLI_BINARY) + " " + args + " 2>" + err_path.string();
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;

@@ -49,8 +49,8 @@ inline ::testing::AssertionResult Near(const Eigen::Quaterniond& a, const Eigen:
                                        double tolerance_rad) {
   const double angle = a.angularDistance(b);
   if (angle <= tolerance_rad) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "rotations differ by " << angle << " rad > "
-                                       << tolerance_rad;
+  return ::testing::AssertionFailure()
+         << "rotations differ by " << angle << " rad > " << tolerance_rad;
 }
 
 }  // namespace vt::test

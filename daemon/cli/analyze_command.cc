@@ -25,9 +25,8 @@ int RunAnalyze(const AnalyzeArgs& args) {
     std::cout << out.dump(2) << "\n";
   } else {
     std::cout << args.input << ": " << out["frames"] << " frames, arm " << out["arm"]
-              << (analysis->parameterizable
-                      ? ", apex " + out["apex"].dump()
-                      : ", not parameterizable: " + analysis->reason)
+              << (analysis->parameterizable ? ", apex " + out["apex"].dump()
+                                            : ", not parameterizable: " + analysis->reason)
               << ", " << analysis->constraints.size() << " constraints\n";
   }
   return kExitOk;

@@ -11,10 +11,10 @@ namespace vt::cli {
 
 // Exit statuses from sysexits.h, so scripts can tell bad input from bad usage.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitUsage = 64;     // EX_USAGE
-inline constexpr int kExitDataErr = 65;   // EX_DATAERR: an input file is malformed
-inline constexpr int kExitNoInput = 66;   // EX_NOINPUT: an input file cannot be opened
-inline constexpr int kExitCantCreat = 73; // EX_CANTCREAT: an output file cannot be written
+inline constexpr int kExitUsage = 64;      // EX_USAGE
+inline constexpr int kExitDataErr = 65;    // EX_DATAERR: an input file is malformed
+inline constexpr int kExitNoInput = 66;    // EX_NOINPUT: an input file cannot be opened
+inline constexpr int kExitCantCreat = 73;  // EX_CANTCREAT: an output file cannot be written
 
 // Prints "vtherapist: <message>" on standard error and returns `status`.
 int Fail(int status, const std::string& message);

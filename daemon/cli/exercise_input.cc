@@ -47,8 +47,7 @@ nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
-nlohmann::json AnalysisJson(const motion::Skeleton& skeleton,
-                            const motion::ExerciseAnalysis& a) {
+nlohmann::json AnalysisJson(const motion::Skeleton& skeleton, const motion::ExerciseAnalysis& a) {
   using nlohmann::json;
   json out;
   out["frames"] = a.frames;
@@ -63,10 +62,9 @@ nlohmann::json AnalysisJson(const motion::Skeleton& skeleton,
   if (a.parameterizable) {
     const int last = a.frames - 1;
     out["apex"] = {a.apex.apex1, a.apex.apex2};
-    out["phases"] = {
-        {"init", {0, a.apex.apex1}},
-        {"hold", a.apex.has_hold() ? json{a.apex.apex1, a.apex.apex2} : json(nullptr)},
-        {"return", {a.apex.apex2, last}}};
+    out["phases"] = {{"init", {0, a.apex.apex1}},
+                     {"hold", a.apex.has_hold() ? json{a.apex.apex1, a.apex.apex2} : json(nullptr)},
+                     {"return", {a.apex.apex2, last}}};
     out["init_path_m"] = a.init_path_m;
     out["return_path_m"] = a.return_path_m;
   } else {

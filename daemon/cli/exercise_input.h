@@ -1,10 +1,9 @@
 // Loading the exercise a subcommand works on, with the command line's error conventions.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "motion/exercise_analysis.h"
 #include "motion/motion_file.h"

@@ -53,7 +53,8 @@ int RunParameterize(const ParameterizeArgs& args) {
 void AddParameterizeCommand(CLI::App& app, int* exit_status) {
   auto args = std::make_shared<ParameterizeArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "parameterize", "Write the exercise played with a prescription (amplitude, hold, wait, speed)");
+      "parameterize",
+      "Write the exercise played with a prescription (amplitude, hold, wait, speed)");
   cmd->add_option("FILE", args->input, "exercise motion (.bvh or .csv)")->required();
   cmd->add_option("--amplitude", args->prescription.amplitude,
                   "fraction of the demonstrated amplitude, in (0, 1]")

@@ -56,8 +56,9 @@ void BM_PlayerSamplePerTick(benchmark::State& state) {
     state.SkipWithError("the KIMORE repetition is not parameterizable");
     return;
   }
-  auto player = ParameterizedPlayer::Prepare(kimore->document.skeleton, clip, *analysis,
-                                             {.amplitude = 0.8, .hold_s = 2, .wait_s = 1, .repetitions = 3});
+  auto player =
+      ParameterizedPlayer::Prepare(kimore->document.skeleton, clip, *analysis,
+                                   {.amplitude = 0.8, .hold_s = 2, .wait_s = 1, .repetitions = 3});
   if (!player.ok()) {
     state.SkipWithError(player.error().Message().c_str());
     return;

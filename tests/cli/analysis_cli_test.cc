@@ -15,7 +15,8 @@ namespace {
 using nlohmann::json;
 using test::RunCli;
 
-const std::string kExercise = std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv";
+const std::string kExercise =
+    std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv";
 
 TEST(CliAnalyze, PrintsTheContractFields) {
   const auto run = RunCli("analyze " + kExercise + " --json");
@@ -40,8 +41,9 @@ TEST(CliAnalyze, PrintsTheContractFields) {
 }
 
 TEST(CliAnalyze, ReportsAMotionThatCannotBeParameterized) {
-  const auto run = RunCli("analyze " + test::SharedData("irds_215_shoulder-flexion-right_07_incorrect.csv") +
-                          " --json");
+  const auto run =
+      RunCli("analyze " + test::SharedData("irds_215_shoulder-flexion-right_07_incorrect.csv") +
+             " --json");
   ASSERT_EQ(run.status, 0) << run.err;
   const json out = json::parse(run.out);
   EXPECT_FALSE(out["parameterizable"].get<bool>());
@@ -73,14 +75,16 @@ TEST(CliParameterize, WritesThePrescribedMotion) {
   ASSERT_TRUE(doc.ok()) << doc.error().Message();
   EXPECT_EQ(doc->clip.frame_count(), summary["frames"].get<int>());
   const double duration = summary["duration_s"];
-  EXPECT_NEAR(duration, 2 * (summary["init_s"].get<double>() + 2 + summary["return_s"].get<double>()) + 1, 1e-9);
+  EXPECT_NEAR(duration,
+              2 * (summary["init_s"].get<double>() + 2 + summary["return_s"].get<double>()) + 1,
+              1e-9);
   EXPECT_NEAR(doc->clip.duration(), duration, 1.0 / 30);
 }
 
 TEST(CliParameterize, RefusesOutOfRangePrescriptions) {
   const auto dir = test::TempDir("cli_parameterize_bad");
-  auto run = RunCli("parameterize " + kExercise + " --amplitude 1.5 --hold 2 --wait 1 --speed 1 -o " +
-                    (dir / "p.bvh").string());
+  auto run = RunCli("parameterize " + kExercise +
+                    " --amplitude 1.5 --hold 2 --wait 1 --speed 1 -o " + (dir / "p.bvh").string());
   EXPECT_EQ(run.status, 64);
   EXPECT_NE(run.err.find("amplitude must be in (0, 1]"), std::string::npos) << run.err;
   run = RunCli("parameterize " + kExercise + " --amplitude 0.5 --hold 2 --wait 1 -o x.bvh");

@@ -62,8 +62,8 @@ TEST(CliConvert, MalformedInputNamesFileAndLine) {
 
 TEST(CliConvert, UnknownExtensionsAreRefused) {
   const auto dir = test::TempDir("cli_convert_ext");
-  auto run = RunCli("convert " + test::SharedData("kimore_es1_p1.csv") + " " +
-                    (dir / "out.fbx").string());
+  auto run =
+      RunCli("convert " + test::SharedData("kimore_es1_p1.csv") + " " + (dir / "out.fbx").string());
   EXPECT_EQ(run.status, 64);
   EXPECT_NE(run.err.find("unknown motion format"), std::string::npos) << run.err;
   run = RunCli("convert /nonexistent/in.bvh " + (dir / "out.csv").string());

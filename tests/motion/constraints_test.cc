@@ -14,8 +14,8 @@ namespace {
 TEST(FitBoneCloud, MeasuresSigmaAndPlaneOfAKnownCloud) {
   const auto ex = test::MakeAbduction();
   const int shoulder = ex.skeleton.Find("ShoulderRight");
-  const BoneCloudFit fit = FitBoneCloud(ex.skeleton, ex.clip, shoulder, 0,
-                                        ex.clip.frame_count() - 1, {});
+  const BoneCloudFit fit =
+      FitBoneCloud(ex.skeleton, ex.clip, shoulder, 0, ex.clip.frame_count() - 1, {});
   EXPECT_EQ(ex.skeleton.name(fit.point.child), "ElbowRight");
   EXPECT_EQ(ex.skeleton.name(fit.point.reference), "ClavicleRight");
   EXPECT_GT(fit.point.deviation_m, 0.05);  // the elbow sweeps a quarter circle
@@ -34,12 +34,13 @@ class ConstraintAlignment : public ::testing::Test {
     // Swing the upper arm forward and back a little: out of the frontal plane.
     const int shoulder = ex_.skeleton.Find("ShoulderRight");
     for (int f = 0; f < ex_.clip.frame_count(); ++f) {
-      ex_.clip.rotation(f, shoulder) =
-          Eigen::Quaterniond(Eigen::AngleAxisd(0.12 * std::sin(f * 0.3), Eigen::Vector3d::UnitY())) *
-          ex_.clip.rotation(f, shoulder);
+      ex_.clip.rotation(f, shoulder) = Eigen::Quaterniond(Eigen::AngleAxisd(
+                                           0.12 * std::sin(f * 0.3), Eigen::Vector3d::UnitY())) *
+                                       ex_.clip.rotation(f, shoulder);
     }
     const int last = ex_.clip.frame_count() - 1;
-    elbow_point_ = FitBoneCloud(ex_.skeleton, ex_.clip, ex_.skeleton.Find("ElbowRight"), 0, last, {}).point;
+    elbow_point_ =
+        FitBoneCloud(ex_.skeleton, ex_.clip, ex_.skeleton.Find("ElbowRight"), 0, last, {}).point;
     shoulder_plane_ = FitBoneCloud(ex_.skeleton, ex_.clip, shoulder, 0, last, {}).plane;
   }
   test::SyntheticExercise ex_;
@@ -80,10 +81,12 @@ TEST_F(ConstraintAlignment, KeepsTheTwistAboutTheBone) {
   const Clip out = AlignConstraints(ex_.clip, {elbow_point_}, 100);
   // The correction is the smallest rotation that moves the bone: the part of the rotation about
   // the bone's own axis is unchanged.
-  const Eigen::Vector3d bone = ex_.skeleton.rest_offset(ex_.skeleton.Find("WristRight")).normalized();
+  const Eigen::Vector3d bone =
+      ex_.skeleton.rest_offset(ex_.skeleton.Find("WristRight")).normalized();
   for (int f = 0; f < out.frame_count(); ++f) {
     const Eigen::Quaterniond q0 = ex_.clip.rotation(f, elbow), q1 = out.rotation(f, elbow);
-    const Eigen::Vector3d side0 = q0 * Eigen::Vector3d::UnitY(), side1 = q1 * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d side0 = q0 * Eigen::Vector3d::UnitY(),
+                          side1 = q1 * Eigen::Vector3d::UnitY();
     const Eigen::Vector3d axis0 = q0 * bone, axis1 = q1 * bone;
     // The side axis relative to the bone: transported by the minimal rotation it matches.
     const Eigen::Vector3d moved = Eigen::Quaterniond::FromTwoVectors(axis0, axis1) * side0;
@@ -93,11 +96,13 @@ TEST_F(ConstraintAlignment, KeepsTheTwistAboutTheBone) {
 
 // A real recording: the constraints detected on it, enforced at 100 %, hold within 1 mm.
 TEST(ConstraintAlignmentOnRealData, EnforcesTheDetectedConstraints) {
-  for (const char* name : {"uiprmd_m07_s01_e01_correct.csv", "irds_215_shoulder-flexion-left_03_correct.csv",
-                           "wmft_s01_healthy_task03.csv"}) {
+  for (const char* name :
+       {"uiprmd_m07_s01_e01_correct.csv", "irds_215_shoulder-flexion-left_03_correct.csv",
+        "wmft_s01_healthy_task03.csv"}) {
     auto file = ReadMotionFile(test::SharedData(name));
     ASSERT_TRUE(file.ok());
-    const Clip clip = ResampleAtTimes(file->document.clip, file->frame_times, file->document.clip.fps());
+    const Clip clip =
+        ResampleAtTimes(file->document.clip, file->frame_times, file->document.clip.fps());
     auto analysis = AnalyzeExercise(file->document.skeleton, clip);
     ASSERT_TRUE(analysis.ok());
     const auto constraints = WholeMotionConstraints(*analysis);

@@ -175,8 +175,8 @@ TEST(ExerciseAnalysis, MatchesTheRealRecordings) {
     hits += hit;
   }
   for (const auto& [dataset, counts] : per_dataset) {
-    RecordProperty(dataset + "_apex_hits", std::to_string(counts.first) + "/" +
-                                               std::to_string(counts.second));
+    RecordProperty(dataset + "_apex_hits",
+                   std::to_string(counts.first) + "/" + std::to_string(counts.second));
     std::cout << dataset << ": apex interval contains the peak in " << counts.first << " of "
               << counts.second << " single-repetition files\n";
   }

@@ -24,7 +24,8 @@ Skeleton Arm() {
 }
 
 Eigen::Quaterniond AboutZ(double degrees) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()));
+  return Eigen::Quaterniond(
+      Eigen::AngleAxisd(degrees * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()));
 }
 
 TEST(LocalToModel, RestPoseAddsOffsets) {

@@ -18,7 +18,8 @@ Skeleton Chain(std::initializer_list<const char*> names) {
       parent = root;
       continue;
     }
-    RawJoint* joint = parent == nullptr ? &raw.roots.emplace_back() : &parent->children.emplace_back();
+    RawJoint* joint =
+        parent == nullptr ? &raw.roots.emplace_back() : &parent->children.emplace_back();
     joint->name = name;
     joint->offset = {0, 0.1, 0};
     if (root == nullptr) root = joint;
@@ -77,7 +78,8 @@ TEST(JointRoles, WithoutCollarJointsLeftShoulderIsTheShoulder) {
 }
 
 TEST(JointRoles, ResolvesBiovisionAndMixamoNames) {
-  const Skeleton bio = Chain({"Hips", "Chest", "LeftCollar", "LeftUpArm", "LeftLowArm", "LeftHand"});
+  const Skeleton bio =
+      Chain({"Hips", "Chest", "LeftCollar", "LeftUpArm", "LeftLowArm", "LeftHand"});
   auto roles = ResolveJointRoles(bio);
   ASSERT_TRUE(roles.ok());
   EXPECT_EQ(RoleJoint(bio, *roles, JointRole::kClavicleLeft), "LeftCollar");
@@ -85,9 +87,10 @@ TEST(JointRoles, ResolvesBiovisionAndMixamoNames) {
   EXPECT_EQ(RoleJoint(bio, *roles, JointRole::kElbowLeft), "LeftLowArm");
   EXPECT_EQ(RoleJoint(bio, *roles, JointRole::kWristLeft), "LeftHand");
 
-  const Skeleton mixamo = Chain({"mixamorig:Hips", "mixamorig:Spine", "mixamorig:Spine1",
-                                 "mixamorig:Spine2", "mixamorig:RightShoulder", "mixamorig:RightArm",
-                                 "mixamorig:RightForeArm", "mixamorig:RightHand"});
+  const Skeleton mixamo =
+      Chain({"mixamorig:Hips", "mixamorig:Spine", "mixamorig:Spine1", "mixamorig:Spine2",
+             "mixamorig:RightShoulder", "mixamorig:RightArm", "mixamorig:RightForeArm",
+             "mixamorig:RightHand"});
   roles = ResolveJointRoles(mixamo);
   ASSERT_TRUE(roles.ok());
   EXPECT_EQ(RoleJoint(mixamo, *roles, JointRole::kChest), "mixamorig:Spine2");

@@ -66,8 +66,7 @@ TEST(StreamExport, PutsACharacterInFrontOfTheSensor) {
   ASSERT_TRUE(doc.ok()) << doc.error().Message();
   auto roles = ResolveJointRoles(doc->skeleton);
   ASSERT_TRUE(roles.ok());
-  const SkeletonStream stream =
-      ExportSkeletonStream(doc->skeleton, doc->clip.Slice(0, 9), *roles);
+  const SkeletonStream stream = ExportSkeletonStream(doc->skeleton, doc->clip.Slice(0, 9), *roles);
   ASSERT_EQ(stream.frame_count(), 10);
   const int pelvis = stream.JointIndex("SpineBase");
   const int left = stream.JointIndex("ShoulderLeft"), right = stream.JointIndex("ShoulderRight");

@@ -116,7 +116,8 @@ class RealExercisePlayback : public ::testing::TestWithParam<std::string> {
     const int n = skeleton_.joint_count();
     double step = 0;
     for (int f = 1; f < clip_.frame_count(); ++f) {
-      for (int j = 0; j < n; ++j) step = std::max(step, (input_[f * n + j] - input_[(f - 1) * n + j]).norm());
+      for (int j = 0; j < n; ++j)
+        step = std::max(step, (input_[f * n + j] - input_[(f - 1) * n + j]).norm());
     }
     return step;
   }
@@ -173,7 +174,8 @@ TEST_P(RealExercisePlayback, AmplitudeHoldSpeedAndSmoothness) {
   double largest = 0;
   for (int f = 1; f < out.frames; ++f) {
     for (int j = 0; j < out.joints; ++j) {
-      largest = std::max(largest, (out.model[f * out.joints + j] - out.model[(f - 1) * out.joints + j]).norm());
+      largest = std::max(
+          largest, (out.model[f * out.joints + j] - out.model[(f - 1) * out.joints + j]).norm());
     }
   }
   EXPECT_LE(largest, 1.5 * LargestInputStep());
@@ -184,8 +186,8 @@ TEST_P(RealExercisePlayback, AmplitudeHoldSpeedAndSmoothness) {
   ASSERT_TRUE(fast.ok());
   EXPECT_NEAR(fast->init_duration() + fast->return_duration(),
               (player->init_duration() + player->return_duration()) / 2, 1e-9);
-  EXPECT_NEAR(fast->duration() - 2.0,
-              (player->duration() - 2.0) / 2, 1e-9);  // one repetition: no wait
+  EXPECT_NEAR(fast->duration() - 2.0, (player->duration() - 2.0) / 2,
+              1e-9);  // one repetition: no wait
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -197,7 +199,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "irds_215_shoulder-forward-elevation_03_correct.csv"),
     [](const auto& param_info) {
       std::string name = param_info.param.substr(0, param_info.param.size() - 4);
-      std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+      std::replace_if(
+          name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
       return name;
     });
 

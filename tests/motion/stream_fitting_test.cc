@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
 #include <numbers>
 
 #include "motion/fit_quality.h"
@@ -120,8 +123,9 @@ TEST(FitSkeletonToStream, ElbowTurnsAboutItsHingeAndTwistIsContinuous) {
     // The upper arm's rotation changes smoothly, also through the straight-elbow frames at
     // the start and end, where its twist is carried.
     if (f > 0) {
-      EXPECT_LT(fit->clip.rotation(f, shoulder).angularDistance(fit->clip.rotation(f - 1, shoulder)),
-                4.0 * kPi / 180)
+      EXPECT_LT(
+          fit->clip.rotation(f, shoulder).angularDistance(fit->clip.rotation(f - 1, shoulder)),
+          4.0 * kPi / 180)
           << "frame " << f;
     }
   }
@@ -158,7 +162,11 @@ TEST(FillUntrackedJoints, LeavesNeverTrackedJointsUntracked) {
 TEST(FitSkeletonToStream, FitsEveryRealKinectRecording) {
   const auto files = test::SharedKinectRecordings();
   ASSERT_EQ(files.size(), 77u);
-  double worst_angle = 0, worst_wrist = 0;
+  struct Totals {
+    int files = 0;
+    double worst_angle = 0, wrist = 0, worst_wrist = 0, arm_lengths = 0, shoulder = 0;
+  };
+  std::map<std::string, Totals> datasets;
   for (const std::string& file : files) {
     auto stream = ReadSkeletonStreamCsvFile(file);
     ASSERT_TRUE(stream.ok()) << stream.error().Message();
@@ -166,15 +174,26 @@ TEST(FitSkeletonToStream, FitsEveryRealKinectRecording) {
     ASSERT_TRUE(fit.ok()) << file << ": " << fit.error().Message();
     const FitQuality q = MeasureFitQuality(*stream, *fit);
     ASSERT_EQ(q.bones.size(), 4u) << file;
+    const std::string name = std::filesystem::path(file).filename().string();
+    Totals& t = datasets[name.substr(0, name.find('_'))];
     for (const auto& bone : q.bones) {
       EXPECT_LE(bone.mean_deg, 1.0) << file << " " << bone.bone;
-      worst_angle = std::max(worst_angle, bone.mean_deg);
+      t.worst_angle = std::max(t.worst_angle, bone.mean_deg);
     }
     EXPECT_LE(q.mean_wrist_error_m, 0.02) << file;
-    worst_wrist = std::max(worst_wrist, q.mean_wrist_error_m);
+    ++t.files;
+    t.wrist += q.mean_wrist_error_m;
+    t.worst_wrist = std::max(t.worst_wrist, q.mean_wrist_error_m);
+    t.arm_lengths += q.mean_wrist_error_from_arm_lengths_m;
+    t.shoulder += q.mean_shoulder_error_m;
   }
-  RecordProperty("worst_mean_bone_angle_deg", std::to_string(worst_angle));
-  RecordProperty("worst_mean_wrist_error_m", std::to_string(worst_wrist));
+  for (const auto& [dataset, t] : datasets) {
+    std::printf(
+        "%-7s %2d files: bone angle worst mean %.4f deg; wrist error mean %.1f mm (worst file "
+        "%.1f mm); arm-length changes alone %.1f mm; shoulder error %.1f mm\n",
+        dataset.c_str(), t.files, t.worst_angle, 1000 * t.wrist / t.files, 1000 * t.worst_wrist,
+        1000 * t.arm_lengths / t.files, 1000 * t.shoulder / t.files);
+  }
 }
 
 }  // namespace

@@ -78,8 +78,8 @@ inline SyntheticExercise MakeAbduction(double fps = 30, double rest_s = 0.5, dou
     out.clip.rotation(f, sl) = Eigen::Quaterniond(Eigen::AngleAxisd(-pi / 2, Vector3d::UnitZ()));
     out.clip.rotation(f, sr) =
         Eigen::Quaterniond(Eigen::AngleAxisd(pi / 2 - elevation, Vector3d::UnitZ()));
-    out.clip.rotation(f, er) = Eigen::Quaterniond(Eigen::AngleAxisd(
-        elbow_wobble_rad * std::sin(2 * pi * f / fps), Vector3d::UnitY()));
+    out.clip.rotation(f, er) = Eigen::Quaterniond(
+        Eigen::AngleAxisd(elbow_wobble_rad * std::sin(2 * pi * f / fps), Vector3d::UnitY()));
   }
   return out;
 }
