@@ -2,31 +2,15 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
+#include "arm_fixture.h"
 #include "test_support.h"
 
 namespace vt::motion {
 namespace {
 
-// Root at the origin, a 0.3 m upper arm along +x and a 0.25 m forearm along +x.
-Skeleton Arm() {
-  RawSkeleton raw;
-  RawJoint& shoulder = raw.roots.emplace_back();
-  shoulder.name = "Shoulder";
-  RawJoint& elbow = shoulder.children.emplace_back();
-  elbow.name = "Elbow";
-  elbow.offset = {0.3, 0, 0};
-  RawJoint& wrist = elbow.children.emplace_back();
-  wrist.name = "Wrist";
-  wrist.offset = {0.25, 0, 0};
-  return BuildSkeleton(raw).value();
-}
+using test::AboutZ;
 
-Eigen::Quaterniond AboutZ(double degrees) {
-  return Eigen::Quaterniond(
-      Eigen::AngleAxisd(degrees * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()));
-}
+Skeleton Arm() { return test::ArmSkeleton(); }
 
 TEST(LocalToModel, RestPoseAddsOffsets) {
   const Skeleton arm = Arm();

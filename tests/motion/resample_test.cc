@@ -2,8 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
+#include "arm_fixture.h"
 #include "motion/trajectory.h"
 #include "test_support.h"
 
@@ -12,26 +11,9 @@ namespace {
 
 using Eigen::Vector3d;
 
-Skeleton Arm() {
-  RawSkeleton raw;
-  RawJoint& root = raw.roots.emplace_back();
-  root.name = "Root";
-  RawJoint& shoulder = root.children.emplace_back();
-  shoulder.name = "Shoulder";
-  shoulder.offset = {0, 0.5, 0};
-  RawJoint& elbow = shoulder.children.emplace_back();
-  elbow.name = "Elbow";
-  elbow.offset = {0.3, 0, 0};
-  RawJoint& wrist = elbow.children.emplace_back();
-  wrist.name = "Wrist";
-  wrist.offset = {0.25, 0, 0};
-  return BuildSkeleton(raw).value();
-}
+using test::AboutZ;
 
-Eigen::Quaterniond AboutZ(double degrees) {
-  return Eigen::Quaterniond(
-      Eigen::AngleAxisd(degrees * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()));
-}
+Skeleton Arm() { return test::ArmSkeleton(); }
 
 TEST(ResampleAtTimes, MakesIrregularFramesEvenlySpaced) {
   const Skeleton arm = Arm();
@@ -75,7 +57,7 @@ TEST(JointTrajectory, ExpressesAJointInItsAncestorsFrame) {
   EXPECT_TRUE(test::Near((*local)[1], {0.55, 0, 0}, 1e-12));
   auto model = JointTrajectory(arm, clip, wrist, kModelSpace);
   ASSERT_TRUE(model.ok());
-  EXPECT_TRUE(test::Near((*model)[1], {5 - 0.5, 0.55, 0}, 1e-12));
+  EXPECT_TRUE(test::Near((*model)[1], {5, 0.55, 0}, 1e-12));
 }
 
 TEST(JointTrajectory, RejectsAReferenceThatIsNotAnAncestor) {
