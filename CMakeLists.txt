@@ -36,7 +36,14 @@ endfunction()
 set(VT_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real recordings (shared/data)")
 set(VT_CONFIG_DIR "${CMAKE_SOURCE_DIR}/config" CACHE PATH "Shipped configuration and exercise library")
 
+# Dependencies point one way: daemon -> {hal, render, config} -> motion.
 add_subdirectory(motion)
+foreach(module hal render)
+  file(GLOB module_sources ${CMAKE_SOURCE_DIR}/${module}/*.cc)
+  if(module_sources)
+    add_subdirectory(${module})
+  endif()
+endforeach()
 add_subdirectory(daemon)
 
 if(VT_BUILD_TESTS)

@@ -16,6 +16,16 @@ target_link_libraries(motion_tests PRIVATE motion vt_test_support GTest::gtest_m
 vt_warnings(motion_tests)
 gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60)
 
+foreach(module hal render)
+  file(GLOB module_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  if(module_test_sources AND TARGET ${module})
+    add_executable(${module}_tests ${module_test_sources})
+    target_link_libraries(${module}_tests PRIVATE ${module} vt_test_support GTest::gtest_main)
+    vt_warnings(${module}_tests)
+    gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
 add_subdirectory(cli)
 
 if(VT_BUILD_BENCHMARKS)

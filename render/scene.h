@@ -1,0 +1,113 @@
+// The scene description: WHAT one kiosk frame shows, as plain data with no GL in it.
+//
+// The picture (paper Fig. 6): the blue virtual therapist demonstrating, the patient's tracked red
+// figure beside or superimposed on it, arrows giving the direction of correction, a highlighted
+// joint that violates a constraint, and text (instruction, "repetition 3 of 10", score). Scene
+// builders fill it in; the GL back ends only draw it. Positions are metres in the sensor frame
+// (DESIGN.md: x to the sensor's left, y up, z from the sensor toward the person).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/camera.h"
+
+namespace vt::render {
+
+// A colour, each channel in [0, 1], straight (not premultiplied) alpha; a = 1 is opaque.
+struct Rgba {
+  float r = 0.0f;
+  float g = 0.0f;
+  float b = 0.0f;
+  float a = 1.0f;
+};
+
+// The virtual therapist's figure (paper Fig. 6: the blue character).
+inline constexpr Rgba kTherapistBlue{0.20f, 0.45f, 0.85f, 1.0f};
+// The patient's tracked figure (paper Fig. 6: the red character).
+inline constexpr Rgba kPatientRed{0.85f, 0.22f, 0.20f, 1.0f};
+// A calm, light blue-grey behind everything.
+inline constexpr Rgba kCalmBackground{0.92f, 0.94f, 0.96f, 1.0f};
+// The floor plane, a little darker than the background.
+inline constexpr Rgba kFloorGrey{0.80f, 0.83f, 0.86f, 1.0f};
+// Arrows giving the direction of correction.
+inline constexpr Rgba kCorrectionGreen{0.15f, 0.70f, 0.30f, 1.0f};
+// The highlight on a joint that violates a constraint: amber, translucent so the joint shows.
+inline constexpr Rgba kViolationAmber{1.00f, 0.70f, 0.05f, 0.6f};
+// Text on the light background.
+inline constexpr Rgba kTextDark{0.12f, 0.14f, 0.18f, 1.0f};
+
+// A figure drawn as spheres at its joints and capsules along its bones, each capsule tapering from
+// one end joint's radius to the other's. Only the joints worth drawing are listed (no zero-length
+// collar joints, no untracked joints), so indices are the figure's own, not a skeleton's.
+struct FigureDrawable {
+  // Joint centres, metres.
+  std::vector<Eigen::Vector3d> joints;
+  // Bones as pairs of indices into `joints` (parent first).
+  std::vector<std::pair<int, int>> bones;
+  Rgba colour = kTherapistBlue;
+  // Sphere radius at each joint, metres (> 0), one per joint.
+  std::vector<double> joint_radius_m;
+  // Index into `joints` of the pelvis (the figure's root), or -1 when it is not known or not
+  // tracked. Layouts align figures by it.
+  int pelvis = -1;
+};
+
+// An arrow from `from` along `direction` (a unit vector) for `length_m` metres: the direction in
+// which the patient should move a joint.
+struct ArrowDrawable {
+  Eigen::Vector3d from = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitY();
+  double length_m = 0.2;
+  Rgba colour = kCorrectionGreen;
+};
+
+// A translucent sphere around a joint that violates a constraint.
+struct HighlightDrawable {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius_m = 0.08;
+  Rgba colour = kViolationAmber;
+};
+
+// A line of text on the screen, drawn over the 3D scene.
+struct TextDrawable {
+  // Which point of the text (x, y) names: its left end, its middle or its right end; y is always
+  // the top of the line.
+  enum class Align { kLeft, kCentre, kRight };
+
+  std::string text;  // UTF-8
+  // Anchor in normalised screen coordinates, [0, 1] each, from the top-left corner, y down.
+  double x = 0.5;
+  double y = 0.05;
+  // Line height as a fraction of the screen's height, (0, 1].
+  double height = 0.05;
+  Rgba colour = kTextDark;
+  Align align = Align::kCentre;
+};
+
+// Everything one frame shows.
+struct Scene {
+  Rgba background = kCalmBackground;
+  // Height of the floor plane (y, metres) the figures stand on.
+  double floor_height_m = 0.0;
+  std::vector<FigureDrawable> figures;
+  std::vector<ArrowDrawable> arrows;
+  std::vector<HighlightDrawable> highlights;
+  std::vector<TextDrawable> texts;
+  Camera camera;
+};
+
+// The axis-aligned box holding every joint sphere of `figure` (and so every bone, whose capsules
+// lie inside the spheres' hull), metres. Empty (isEmpty()) for a figure without joints.
+Eigen::AlignedBox3d FigureBounds(const FigureDrawable& figure);
+
+// The box holding every figure of `figures`; empty when none has a joint.
+Eigen::AlignedBox3d FiguresBounds(const std::vector<FigureDrawable>& figures);
+
+// Moves every joint of `figure` by `offset` (metres).
+void TranslateFigure(const Eigen::Vector3d& offset, FigureDrawable* figure);
+
+}  // namespace vt::render
