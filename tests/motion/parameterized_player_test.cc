@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "motion/breathing.h"
 #include "motion/forward_kinematics.h"
@@ -179,6 +180,10 @@ TEST_P(RealExercisePlayback, AmplitudeHoldSpeedAndSmoothness) {
     }
   }
   EXPECT_LE(largest, 1.5 * LargestInputStep());
+  std::printf(
+      "%s: amplitude reached %.3f of the init path; still hold %.2f s; largest step %.2fx the "
+      "input's\n",
+      GetParam().c_str(), travelled / along, longest / fps, largest / LargestInputStep());
 
   // --speed 2 halves init + return.
   auto fast = ParameterizedPlayer::Prepare(skeleton_, clip_, analysis_,
