@@ -77,6 +77,7 @@ Result<ExerciseAnalysis> AnalyzeExercise(const Skeleton& skeleton, const Clip& c
   }
 
   out.apex = DetectApices(out.effector_path, clip.fps(), options.apex);
+  out.smoothing_window = options.apex.smoothing_window;
   out.parameterizable = out.apex.found;
   if (!out.parameterizable) out.reason = out.apex.reason;
 

@@ -59,6 +59,8 @@ struct ExerciseAnalysis {
   std::vector<PhaseConstraint> constraints;
   // The effector's model-space trajectory, one point per clip frame.
   std::vector<Eigen::Vector3d> effector_path;
+  // The moving-mean window the apices were found with, frames (for path lengths elsewhere).
+  int smoothing_window = 1;
 };
 
 // Analyses `clip` (frames at clip.fps()) of `skeleton`. Errors when the skeleton lacks the

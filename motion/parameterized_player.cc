@@ -101,9 +101,8 @@ Result<ParameterizedPlayer> ParameterizedPlayer::Prepare(const Skeleton& skeleto
   // Path lengths on the trajectory smoothed within each phase (sensor jitter would otherwise
   // count as travel; smoothing across the apex would round it off).
   const std::span<const Eigen::Vector3d> path(analysis.effector_path);
-  const auto init_path =
-      MovingMean(path.subspan(0, a1 + 1), ApexDetectionOptions{}.smoothing_window);
-  const auto return_path = MovingMean(path.subspan(a2), ApexDetectionOptions{}.smoothing_window);
+  const auto init_path = MovingMean(path.subspan(0, a1 + 1), analysis.smoothing_window);
+  const auto return_path = MovingMean(path.subspan(a2), analysis.smoothing_window);
   std::vector<double> cum(n, 0.0);  // path from frame 0 (init) or from a2 (return)
   for (int f = 1; f <= a1; ++f) cum[f] = cum[f - 1] + (init_path[f] - init_path[f - 1]).norm();
   for (int f = a2 + 1; f < n; ++f) {
