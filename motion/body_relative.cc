@@ -1,5 +1,6 @@
 #include "motion/body_relative.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string_view>
 
@@ -25,8 +26,8 @@ std::optional<BodyAxes> BodyAxesFromJoints(const Eigen::Vector3d& shoulder_left,
                                            const Eigen::Vector3d& shoulder_right,
                                            const Eigen::Vector3d& spine_base_or_mid,
                                            double arm_length_m) {
-  if (!shoulder_left.allFinite() || !shoulder_right.allFinite() ||
-      !spine_base_or_mid.allFinite() || !std::isfinite(arm_length_m) || !(arm_length_m > 0.0)) {
+  if (!shoulder_left.allFinite() || !shoulder_right.allFinite() || !spine_base_or_mid.allFinite() ||
+      !std::isfinite(arm_length_m) || !(arm_length_m > 0.0)) {
     return std::nullopt;
   }
   const Eigen::Vector3d mid_shoulder = 0.5 * (shoulder_left + shoulder_right);

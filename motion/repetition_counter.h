@@ -4,6 +4,7 @@
 // gives the `reps` column of shared/data/labels.csv for KIMORE (shared/data/README.md).
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -37,7 +38,8 @@ class RepetitionCounter {
  public:
   explicit RepetitionCounter(const RepetitionCounterOptions& options);
 
-  // Adds the sample `value` (signal units) taken at `time_s` (seconds, non-decreasing).
+  // Adds the sample `value` (signal units) taken at `time_s` (seconds, non-decreasing; not
+  // checked, only reported back by last_repetition_time_s()).
   void Add(double time_s, double value);
 
   // Repetitions counted so far, >= 0.
@@ -72,7 +74,6 @@ class RepetitionCounter {
 // mean over `smoothing_window` samples), skipping non-finite samples; the other fields keep
 // their defaults. For a signal that falls during a repetition, swap the two levels. An empty (or
 // all non-finite) signal gives rest_level = top_level = 0, which never counts.
-RepetitionCounterOptions LevelsFromSignal(std::span<const double> signal,
-                                          int smoothing_window = 5);
+RepetitionCounterOptions LevelsFromSignal(std::span<const double> signal, int smoothing_window = 5);
 
 }  // namespace vt::motion
