@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,9 +18,11 @@ struct CliRun {
   std::string err;  // standard error
 };
 
-// Runs `vtherapist <args>` through the shell (args are pasted as they are).
+// Runs `vtherapist <args>` through the shell (args are pasted as they are). Standard error goes
+// through a file named after this process, so tests running in parallel keep theirs apart.
 inline CliRun RunCli(const std::string& args) {
-  const auto err_path = std::filesystem::temp_directory_path() / "vt_cli_stderr.txt";
+  const auto err_path = std::filesystem::temp_directory_path() /
+                        ("vt_cli_stderr_" + std::to_string(getpid()) + ".txt");
   const std::string command = std::string(VT_CLI_BINARY) + " " + args + " 2>" + err_path.string();
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
