@@ -165,10 +165,6 @@ PlaybackState ParameterizedPlayer::StateAt(double time_s) const {
   return state;
 }
 
-void ParameterizedPlayer::SampleClip(double clip_time_s, LocalPose* pose) const {
-  clip_->Sample(clip_time_s, pose);
-}
-
 void ParameterizedPlayer::Breathe(double t_s, double duration_s, LocalPose* pose) const {
   const double angle = kBreathingAmplitudeRad * BreathingOffset(t_s, duration_s);
   if (angle == 0.0) return;
@@ -183,7 +179,7 @@ void ParameterizedPlayer::Sample(double time_s, LocalPose* pose) const {
   const double t = state.phase_time_s;
   switch (state.phase) {
     case PlaybackPhase::kInit:
-      SampleClip(Ease(t / init_duration_, kEaseFraction) * init_cut_, pose);
+      clip_->Sample(Ease(t / init_duration_, kEaseFraction) * init_cut_, pose);
       // Without a wait, the next repetition starts from where the last one ended.
       if (state.repetition > 0 && prescription_.wait_s == 0.0 && start_blend_ > 0) {
         BlendFrom(end_, SmoothStep(t / start_blend_), pose);
@@ -199,10 +195,10 @@ void ParameterizedPlayer::Sample(double time_s, LocalPose* pose) const {
         BlendFrom(held_, SmoothStep(t / return_blend_), pose);
         return;
       }
-      SampleClip(return_entry_ +
-                     Ease((t - return_blend_) / (return_duration_ - return_blend_), kEaseFraction) *
-                         (clip_end_ - return_entry_),
-                 pose);
+      clip_->Sample(return_entry_ + Ease((t - return_blend_) / (return_duration_ - return_blend_),
+                                         kEaseFraction) *
+                                        (clip_end_ - return_entry_),
+                    pose);
       return;
     case PlaybackPhase::kWait:
       CopyPose(start_, pose);

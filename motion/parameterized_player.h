@@ -81,7 +81,6 @@ class ParameterizedPlayer {
 
  private:
   ParameterizedPlayer() = default;
-  void SampleClip(double clip_time_s, LocalPose* pose) const;
   void Breathe(double t_s, double duration_s, LocalPose* pose) const;
 
   const Clip* clip_ = nullptr;

@@ -91,14 +91,16 @@ nlohmann::json AnalysisJson(const motion::Skeleton& skeleton, const motion::Exer
 
 bool WriteOrFail(const ExerciseInput& input, const motion::Clip& clip, const std::string& path,
                  const std::string& source, int* exit_status) {
-  motion::BvhDocument document = input.file.document;
-  document.clip = clip;
+  if (auto format = motion::MotionFormatOf(path); !format.ok()) {
+    *exit_status = Fail(kExitUsage, format.error().Message());
+    return false;
+  }
+  // The input's skeleton and BVH layout with the new clip (not a copy of the input's clip).
+  const motion::BvhDocument& in = input.file.document;
+  const motion::BvhDocument document{in.skeleton, clip, in.layout, in.metres_per_unit};
   auto written = motion::WriteMotionFile(path, document, source);
   if (!written.ok()) {
-    *exit_status = Fail(written.error().reason.find("unknown motion format") != std::string::npos
-                            ? kExitUsage
-                            : kExitCantCreat,
-                        written.error().Message());
+    *exit_status = Fail(kExitCantCreat, written.error().Message());
     return false;
   }
   return true;
