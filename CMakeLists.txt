@@ -37,8 +37,9 @@ set(VT_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real rec
 set(VT_CONFIG_DIR "${CMAKE_SOURCE_DIR}/config" CACHE PATH "Shipped configuration and exercise library")
 
 # Dependencies point one way: daemon -> {hal, render, config} -> motion.
+find_package(PkgConfig REQUIRED)
 add_subdirectory(motion)
-foreach(module hal render)
+foreach(module config hal render)
   file(GLOB module_sources ${CMAKE_SOURCE_DIR}/${module}/*.cc)
   if(module_sources)
     add_subdirectory(${module})

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "motion/breathing.h"
+#include "motion/pose_blend.h"
 #include "motion/smoothing.h"
 
 namespace vt::motion {
@@ -17,20 +18,6 @@ double Ease(double u, double r) {
   if (u < r) return peak * u * u / (2 * r);
   if (u > 1 - r) return 1.0 - peak * (1 - u) * (1 - u) / (2 * r);
   return peak * (r / 2 + (u - r));
-}
-
-double SmoothStep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3 - 2 * x);
-}
-
-// pose = from blended toward pose by `weight` (0: from, 1: pose).
-void BlendFrom(const LocalPose& from, double weight, LocalPose* pose) {
-  if (weight >= 1.0) return;
-  for (size_t j = 0; j < pose->rotations.size(); ++j) {
-    pose->rotations[j] = from.rotations[j].slerp(weight, pose->rotations[j]);
-    pose->translations[j] = (1 - weight) * from.translations[j] + weight * pose->translations[j];
-  }
 }
 
 void CopyPose(const LocalPose& from, LocalPose* pose) {

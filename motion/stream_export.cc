@@ -7,22 +7,11 @@
 #include "motion/kinect_joints.h"
 
 namespace vt::motion {
-namespace {
-
 using Eigen::Vector3d;
 
-// A rigid placement: p' = rotation * (p - pivot) + target.
-struct Placement {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Vector3d pivot = Vector3d::Zero();
-  Vector3d target = Vector3d::Zero();
-  Vector3d Apply(const Vector3d& p) const { return rotation * (p - pivot) + target; }
-};
-
-// Chooses how to put frame 0 in front of the sensor (see the header).
-Placement PlaceInFrontOfSensor(const std::vector<Vector3d>& frame0, const JointRoles& roles,
-                               const StreamExportOptions& options) {
-  Placement placement;
+SensorPlacement PlaceInFrontOfSensor(std::span<const Vector3d> frame0, const JointRoles& roles,
+                                     const StreamExportOptions& options) {
+  SensorPlacement placement;
   const int pelvis = roles.joint(JointRole::kPelvis);
   const int left = roles.joint(JointRole::kShoulderLeft),
             right = roles.joint(JointRole::kShoulderRight);
@@ -40,8 +29,6 @@ Placement PlaceInFrontOfSensor(const std::vector<Vector3d>& frame0, const JointR
   placement.target = Vector3d(0, 0, options.sensor_distance_m);
   return placement;
 }
-
-}  // namespace
 
 SkeletonStream ExportSkeletonStream(const Skeleton& skeleton, const Clip& clip,
                                     const JointRoles& roles, const StreamExportOptions& options) {
@@ -64,8 +51,8 @@ SkeletonStream ExportSkeletonStream(const Skeleton& skeleton, const Clip& clip,
   const auto model = ClipModelPositions(skeleton, clip);
   const int n = skeleton.joint_count();
   if (clip.frame_count() == 0) return stream;
-  const Placement placement =
-      PlaceInFrontOfSensor(std::vector<Vector3d>(model.begin(), model.begin() + n), roles, options);
+  const SensorPlacement placement = PlaceInFrontOfSensor(
+      std::span<const Vector3d>(model.data(), static_cast<size_t>(n)), roles, options);
   std::vector<Vector3d> positions(columns.size());
   const std::vector<uint8_t> tracked(columns.size(), 1);
   for (int f = 0; f < clip.frame_count(); ++f) {

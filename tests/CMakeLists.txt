@@ -16,15 +16,33 @@ target_link_libraries(motion_tests PRIVATE motion vt_test_support GTest::gtest_m
 vt_warnings(motion_tests)
 gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60)
 
-foreach(module hal render)
-  file(GLOB module_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
-  if(module_test_sources AND TARGET ${module})
+# tests/<folder> tests the library target of the same name (daemon/core is `daemon_core`).
+foreach(folder config hal render daemon)
+  set(library ${folder})
+  if(folder STREQUAL "daemon")
+    set(library daemon_core)
+  endif()
+  file(GLOB module_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  if(module_test_sources AND TARGET ${library})
+    set(module ${folder})
     add_executable(${module}_tests ${module_test_sources})
-    target_link_libraries(${module}_tests PRIVATE ${module} vt_test_support GTest::gtest_main)
+    target_link_libraries(${module}_tests PRIVATE ${library} vt_test_support GTest::gtest_main)
     vt_warnings(${module}_tests)
     gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The systemd unit's test checks the shipped unit in systemd/.
+if(TARGET daemon_tests)
+  target_compile_definitions(daemon_tests PRIVATE VT_SYSTEMD_DIR="${CMAKE_SOURCE_DIR}/systemd")
+endif()
+
+# The service's end-to-end tests run the real vtherapistd.
+if(TARGET daemon_tests AND TARGET vtherapistd)
+  target_compile_definitions(daemon_tests PRIVATE VT_DAEMON_BINARY="$<TARGET_FILE:vtherapistd>")
+  target_link_libraries(daemon_tests PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(daemon_tests vtherapistd)
+endif()
 
 add_subdirectory(cli)
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "daemon/cli/command.h"
-#include "motion/resample.h"
+#include "motion/exercise.h"
 
 namespace vt::cli {
 
@@ -23,11 +23,17 @@ std::optional<ExerciseInput> LoadExercise(const std::string& path, int* exit_sta
     return std::nullopt;
   }
   ExerciseInput input{std::move(file).value(), {}};
-  const motion::Clip& clip = input.file.document.clip;
-  input.constant_rate = input.file.format == motion::MotionFormat::kBvh
-                            ? clip
-                            : motion::ResampleAtTimes(clip, input.file.frame_times, clip.fps());
+  input.constant_rate = motion::ConstantRateClip(input.file);
   return input;
+}
+
+std::optional<motion::Exercise> LoadAnalysedExercise(const std::string& path, int* exit_status) {
+  auto input = LoadExercise(path, exit_status);
+  if (!input) return std::nullopt;
+  auto analysis = AnalyzeOrFail(*input, input->constant_rate, path, exit_status);
+  if (!analysis) return std::nullopt;
+  return motion::Exercise{std::move(input->file), std::move(input->constant_rate),
+                          std::move(*analysis)};
 }
 
 std::optional<motion::ExerciseAnalysis> AnalyzeOrFail(const ExerciseInput& input,

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "motion/exercise.h"
 #include "motion/exercise_analysis.h"
 #include "motion/motion_file.h"
 
@@ -20,6 +21,9 @@ struct ExerciseInput {
 // Reads FILE (.bvh or .csv). On failure prints the reason and stores the exit status (66 when
 // the file is missing, 65 when it is malformed, 64 for an unknown extension).
 std::optional<ExerciseInput> LoadExercise(const std::string& path, int* exit_status);
+
+// LoadExercise and AnalyzeOrFail in one: the exercise ready for playback and compliance.
+std::optional<motion::Exercise> LoadAnalysedExercise(const std::string& path, int* exit_status);
 
 // Analyses `clip` of `input`; on failure prints the reason (naming the file) and stores 65.
 std::optional<motion::ExerciseAnalysis> AnalyzeOrFail(const ExerciseInput& input,

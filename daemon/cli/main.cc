@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   vt::cli::AddParameterizeCommand(app, &exit_status);
   vt::cli::AddCorrectCommand(app, &exit_status);
   vt::cli::AddConvertCommand(app, &exit_status);
+  vt::cli::AddScoreCommand(app, &exit_status);
+  vt::cli::AddSimulateCommand(app, &exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,5 @@
 # Tests of the real `vtherapist` binary: exit statuses, messages and output files.
-add_executable(cli_tests cli_test.cc analysis_cli_test.cc)
+add_executable(cli_tests cli_test.cc analysis_cli_test.cc compliance_cli_test.cc)
 target_link_libraries(cli_tests PRIVATE motion vt_test_support nlohmann_json::nlohmann_json
                                         GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE VT_CLI_BINARY="$<TARGET_FILE:vtherapist>")

@@ -1,0 +1,331 @@
+#include "config/daemon_config.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "config/error_log.h"
+#include "config/patient_profile_file.h"
+#include "config/prescription_reader.h"
+#include "config/toml_reader.h"
+
+namespace vt::config {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int64_t kMaxSeed = std::numeric_limits<int64_t>::max();
+// Highest GPIO line offset accepted: above any chip this appliance is built on, low enough to
+// catch a pin number typed with an extra digit.
+constexpr int64_t kMaxGpioOffset = 4095;
+
+bool EndsWithOni(const std::string& text) {
+  if (text.size() < 4) return false;
+  std::string ext = text.substr(text.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".oni";
+}
+
+void ReadLoop(TableReader& t, LoopConfig* out) {
+  t.Number("rate_hz", Range::Closed(1, 240), &out->rate_hz);
+}
+
+void ReadSession(TableReader& t, SessionConfig* out) {
+  t.Number("countdown_s", Range::Closed(0, 60), &out->countdown_s);
+  t.Number("rest_s", Range::Closed(0, 600), &out->rest_s);
+  t.Number("done_s", Range::Closed(0, 600), &out->done_s);
+  t.String("patient_id", &out->patient_id, false, 64);
+  t.Bool("auto_start", &out->auto_start);
+}
+
+void ReadSimulated(TableReader& t, BodySourceConfig* out) {
+  if (t.Path("patient", PathKind::kExistingFile, &out->patient_path)) {
+    std::vector<motion::Error> errors;
+    motion::Result<motion::PatientProfile> profile = LoadPatientProfile(out->patient_path, &errors);
+    if (profile) {
+      out->patient = std::move(profile).value();
+    } else {
+      t.log()->AddAll(errors, t.OrderLine("patient"));
+    }
+  }
+  out->seed = out->patient.seed;
+  if (t.Integer("seed", 0, kMaxSeed, &out->seed)) out->patient.seed = out->seed;
+}
+
+void ReadBodySource(TableReader& t, BodySourceConfig* out) {
+  if (t.Has("kind") && !t.Choice("kind",
+                                 {{"simulated", BodySourceKind::kSimulated},
+                                  {"replay", BodySourceKind::kReplay},
+                                  {"openni", BodySourceKind::kOpenNi}},
+                                 &out->kind)) {
+    t.SkipAll();  // without a kind, what the other keys mean is unknown
+    return;
+  }
+  t.RejectKeysOfOtherKinds(
+      "kind", BodySourceKindName(out->kind),
+      {{"simulated", {"patient", "seed"}}, {"replay", {"file", "loop"}}, {"openni", {"uri"}}});
+  switch (out->kind) {
+    case BodySourceKind::kSimulated:
+      ReadSimulated(t, out);
+      break;
+    case BodySourceKind::kReplay:
+      if (t.Require("file")) t.Path("file", PathKind::kExistingFile, &out->file);
+      t.Bool("loop", &out->loop);
+      break;
+    case BodySourceKind::kOpenNi:
+      // A recording is a file beside the configuration like any other path; a device URI is
+      // passed on as written.
+      if (t.String("uri", &out->uri, true) && EndsWithOni(out->uri)) {
+        t.Path("uri", PathKind::kExistingFile, &out->uri);
+      }
+      break;
+  }
+}
+
+void ReadGpioLine(TableReader& t, std::string_view key, GpioLine* out) {
+  if (!t.Require(key)) return;
+  const toml::node* node = t.Node(key);
+  if (node->is_string()) {
+    out->offset = -1;
+    t.String(key, &out->name, false, 128);
+  } else if (node->is_integer()) {
+    out->name.clear();
+    t.Integer(key, 0, kMaxGpioOffset, &out->offset);
+  } else {
+    t.FailWrongType(key, *node, "a line name (a string) or offset (an integer)");
+  }
+}
+
+void ReadButtons(TableReader& t, ButtonsConfig* out) {
+  if (t.Has("kind") && !t.Choice("kind",
+                                 {{"none", ButtonsKind::kNone},
+                                  {"scripted", ButtonsKind::kScripted},
+                                  {"gpiod", ButtonsKind::kGpiod}},
+                                 &out->kind)) {
+    t.SkipAll();
+    return;
+  }
+  t.RejectKeysOfOtherKinds("kind", ButtonsKindName(out->kind),
+                           {{"none", {}},
+                            {"scripted", {"script"}},
+                            {"gpiod",
+                             {"chip", "start_line", "stop_line", "active_low", "bias",
+                              "debounce_ms", "long_press_ms"}}});
+  switch (out->kind) {
+    case ButtonsKind::kNone:
+      break;
+    case ButtonsKind::kScripted:
+      if (t.Require("script")) t.Path("script", PathKind::kAny, &out->script);
+      break;
+    case ButtonsKind::kGpiod:
+      t.String("chip", &out->chip, false, 256);
+      ReadGpioLine(t, "start_line", &out->start_line);
+      ReadGpioLine(t, "stop_line", &out->stop_line);
+      if (t.Has("start_line") && t.Has("stop_line") && out->start_line == out->stop_line) {
+        t.Fail("stop_line", "is the same line as start_line");
+      }
+      t.Bool("active_low", &out->active_low);
+      t.Choice("bias",
+               {{"as-is", GpioBias::kAsIs},
+                {"disable", GpioBias::kDisable},
+                {"pull-up", GpioBias::kPullUp},
+                {"pull-down", GpioBias::kPullDown}},
+               &out->bias);
+      t.Integer("debounce_ms", 1, 500, &out->debounce_ms);
+      t.Integer("long_press_ms", 100, 60000, &out->long_press_ms);
+      if (out->long_press_ms <= out->debounce_ms) {
+        t.Fail(t.Has("long_press_ms") ? "long_press_ms" : "debounce_ms",
+               "long_press_ms " + std::to_string(out->long_press_ms) +
+                   " must be more than debounce_ms " + std::to_string(out->debounce_ms));
+      }
+      break;
+  }
+}
+
+void ReadRender(TableReader& t, RenderConfig* out) {
+  if (t.Has("sink") && !t.Choice("sink",
+                                 {{"none", RenderSinkKind::kNone},
+                                  {"png", RenderSinkKind::kPng},
+                                  {"kms", RenderSinkKind::kKms}},
+                                 &out->sink)) {
+    t.SkipAll();
+    return;
+  }
+  t.RejectKeysOfOtherKinds("sink", RenderSinkKindName(out->sink),
+                           {{"none", {}}, {"png", {"png_dir"}}, {"kms", {}}});
+  t.Integer("width", 16, 7680, &out->width);
+  t.Integer("height", 16, 4320, &out->height);
+  t.Integer("every_n_ticks", 1, 1000, &out->every_n_ticks);
+  if (out->sink == RenderSinkKind::kPng) {
+    out->png_dir = (t.document().dir / "png").lexically_normal().string();
+    t.Path("png_dir", PathKind::kAny, &out->png_dir);
+  }
+}
+
+void ReadStore(TableReader& t, StoreConfig* out) {
+  t.Path("database", PathKind::kAny, &out->database);
+}
+
+// Loads the library entry the program exercise `t` names into `out`; `library` is empty when
+// the library directory itself is bad (already reported).
+void ReadExerciseEntry(TableReader& t, const std::string& library, ExerciseEntry* out) {
+  std::string name;
+  if (!t.Require("exercise") || !t.String("exercise", &name)) return;
+  std::string reason;
+  if (!IsValidExerciseName(name, &reason)) {
+    t.Fail("exercise", reason);
+    return;
+  }
+  if (library.empty()) return;
+  const fs::path folder = fs::path(library) / name;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    t.Fail("exercise", "no exercise " + TableReader::Quote(name) + " in the library " +
+                           TableReader::Quote(library) + " (no such folder)");
+    return;
+  }
+  if (!fs::exists(folder / kExerciseFileName, ec)) {
+    t.Fail("exercise", "the library folder " + TableReader::Quote(folder.string()) + " has no " +
+                           kExerciseFileName);
+    return;
+  }
+  std::vector<motion::Error> errors;
+  motion::Result<ExerciseEntry> entry = LoadExerciseEntry(library, name, &errors);
+  if (entry) {
+    *out = std::move(entry).value();
+  } else {
+    t.log()->AddAll(errors, t.OrderLine("exercise"));
+  }
+}
+
+void ReadProgramExercise(TableReader& t, const std::string& library, ProgramExercise* out) {
+  ReadExerciseEntry(t, library, &out->entry);
+  t.Integer("sets", 1, 20, &out->sets);
+  ReadPrescription(t, &out->prescription);
+  if (std::optional<TableReader> compliance = t.Table("compliance")) {
+    ReadCompliance(*compliance, &out->compliance);
+    compliance->Finish();
+  }
+  if (std::optional<TableReader> adaptation = t.Table("adaptation")) {
+    ReadAdaptation(*adaptation, &out->adaptation);
+    adaptation->Finish();
+  }
+}
+
+void ReadProgram(TableReader& t, ProgramConfig* out) {
+  t.String("name", &out->name, false, 200);
+  out->library = (t.document().dir / "exercises").lexically_normal().string();
+  bool library_ok = !t.Has("library") || t.Path("library", PathKind::kAny, &out->library);
+  std::error_code ec;
+  if (library_ok && !fs::is_directory(out->library, ec)) {
+    t.Fail("library", TableReader::Quote(out->library) + " is not a directory");
+    library_ok = false;
+  }
+
+  bool present = false;
+  std::vector<TableReader> exercises = t.TableArray("exercise", &present);
+  const toml::node* node = t.Node("exercise");
+  if (!present || (node->is_array() && node->as_array()->empty())) {
+    t.Fail("exercise", "the program has no exercises (add a [[program.exercise]] table)");
+  }
+  for (TableReader& exercise : exercises) {
+    ProgramExercise entry;
+    ReadProgramExercise(exercise, library_ok ? out->library : std::string(), &entry);
+    exercise.Finish();
+    out->exercises.push_back(std::move(entry));
+  }
+}
+
+// Reads the optional section `key` of the root with `read`.
+template <typename Section>
+void ReadSection(TableReader& root, std::string_view key, void (*read)(TableReader&, Section*),
+                 Section* out) {
+  std::optional<TableReader> table = root.Table(key);
+  if (!table) return;
+  read(*table, out);
+  table->Finish();
+}
+
+}  // namespace
+
+motion::Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
+                                              std::vector<motion::Error>* all_errors) {
+  ErrorLog log;
+  DaemonConfig config;
+  config.file = path;
+  motion::Result<TomlDocument> document = ParseTomlFile(path);
+  if (!document) {
+    log.Add(document.error(), document.error().line);
+    return log.Conclude(std::move(config), all_errors);
+  }
+  TableReader root(document->root, "", *document, &log);
+  ReadSection(root, "loop", &ReadLoop, &config.loop);
+  ReadSection(root, "session", &ReadSession, &config.session);
+  ReadSection(root, "body_source", &ReadBodySource, &config.body_source);
+  ReadSection(root, "buttons", &ReadButtons, &config.buttons);
+  ReadSection(root, "render", &ReadRender, &config.render);
+  ReadSection(root, "store", &ReadStore, &config.store);
+  if (root.Has("program")) {
+    ReadSection(root, "program", &ReadProgram, &config.program);
+  } else {
+    root.Fail("program", "required table missing (a program needs at least one exercise)");
+  }
+  root.Finish();
+  return log.Conclude(std::move(config), all_errors);
+}
+
+std::string_view BodySourceKindName(BodySourceKind kind) {
+  switch (kind) {
+    case BodySourceKind::kSimulated:
+      return "simulated";
+    case BodySourceKind::kReplay:
+      return "replay";
+    case BodySourceKind::kOpenNi:
+      return "openni";
+  }
+  return "unknown";
+}
+
+std::string_view ButtonsKindName(ButtonsKind kind) {
+  switch (kind) {
+    case ButtonsKind::kNone:
+      return "none";
+    case ButtonsKind::kScripted:
+      return "scripted";
+    case ButtonsKind::kGpiod:
+      return "gpiod";
+  }
+  return "unknown";
+}
+
+std::string_view GpioBiasName(GpioBias bias) {
+  switch (bias) {
+    case GpioBias::kAsIs:
+      return "as-is";
+    case GpioBias::kDisable:
+      return "disable";
+    case GpioBias::kPullUp:
+      return "pull-up";
+    case GpioBias::kPullDown:
+      return "pull-down";
+  }
+  return "unknown";
+}
+
+std::string_view RenderSinkKindName(RenderSinkKind kind) {
+  switch (kind) {
+    case RenderSinkKind::kNone:
+      return "none";
+    case RenderSinkKind::kPng:
+      return "png";
+    case RenderSinkKind::kKms:
+      return "kms";
+  }
+  return "unknown";
+}
+
+}  // namespace vt::config

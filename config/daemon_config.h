@@ -1,0 +1,224 @@
+// The daemon's configuration: one TOML file (the embedded default is config/vtherapist.toml;
+// the service reads /etc/vtherapist/vtherapist.toml, `--config` overrides). A schema checks
+// every key and range; unknown keys are errors, so a typo never falls back to a default
+// silently. Relative paths are resolved against the configuration file's directory.
+//
+// Sections, keys, ranges and defaults (every key is optional unless it says "required"):
+//   [loop]         rate_hz [1, 240] Hz = 30
+//   [session]      countdown_s [0, 60] = 3, rest_s [0, 600] = 10 (between exercises),
+//                  done_s [0, 600] = 15 (score screen before idle), patient_id (1..64 bytes)
+//                  = "demo", auto_start = false
+//   [body_source]  kind = "simulated" (default) | "replay" | "openni"; keys of another kind are
+//                  errors.
+//                  simulated: patient = path of a profile TOML (default: a healthy profile,
+//                  motion::PatientProfile's defaults), seed [0, 2^63 - 1] (default: the
+//                  profile's seed; when set it replaces the profile's)
+//                  replay: file = skeleton-stream CSV (required, must exist), loop = false
+//                  openni: uri = "" (a device URI, or a .oni recording whose relative path is
+//                  resolved and which must exist; empty: the first device found)
+//   [buttons]      kind = "none" (default) | "scripted" | "gpiod"; keys of another kind are
+//                  errors.
+//                  scripted: script = path (required; read by the backend)
+//                  gpiod: chip = "gpiochip0", start_line and stop_line (required; a line name
+//                  or an offset in [0, 4095]; different), active_low = true, bias = "as-is" |
+//                  "disable" | "pull-up" | "pull-down" (default "as-is"), debounce_ms [1, 500]
+//                  = 30, long_press_ms [100, 60000] = 1500 (more than debounce_ms)
+//   [render]       sink = "none" (default) | "png" | "kms", width [16, 7680] = 1280, height
+//                  [16, 4320] = 720, every_n_ticks [1, 1000] = 1; png only: png_dir = "png"
+//   [store]        database = "/var/lib/vtherapist/sessions.db" (the daemon's --db overrides)
+//   [program]      required; name (1..200 bytes) = "program", library = "exercises" (folder of
+//                  the exercise library)
+//   [[program.exercise]]  at least one; in order:
+//                  exercise = a folder name under the library (required), sets [1, 20] = 1,
+//                  amplitude (0, 1] = 1, hold_s [0, 60] = 0, wait_s [0, 300] = 0,
+//                  speed [0.1, 3] = 1, repetitions [1, 100] = 1 (motion::Prescription)
+//     [program.exercise.compliance]  motion::ComplianceSettings, defaults from the struct
+//                  (motion/compliance_settings.h): reaction_time_s [0, 5], hold_tolerance_m
+//                  (0, 1], constraint_tolerance_m (0, 1], constraint_min_duration_s [0, 10],
+//                  score_distance_m (0, 2], mirror
+//     [program.exercise.adaptation.amplitude|hold|speed|wait]  motion::AdaptationSettings,
+//                  defaults from the structs (motion/adaptation_settings.h):
+//                  amplitude: enabled, compliance_m (0, 1], min_fraction (0, 1],
+//                  max_step_down [0, 1], step_up [0, 1]
+//                  hold: enabled, threshold_m (0, 1], shorten_factor (0, 1], min_fraction
+//                  [0, 1], step_up [0, 1]
+//                  speed: enabled, threshold_m (0, 1], step_down [0, 1], min_fraction (0, 1],
+//                  step_up [0, 1]
+//                  wait: enabled, good_performance [0, 1], poor_performance [0, 1] (not above
+//                  good_performance), step_s [0, 60], min_s [0, 600], max_s [0, 600] (not
+//                  below min_s)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "config/exercise_library.h"
+#include "motion/adaptation_settings.h"
+#include "motion/compliance_settings.h"
+#include "motion/parameterized_player.h"
+#include "motion/patient_profile.h"
+#include "motion/result.h"
+
+namespace vt::config {
+
+// The fixed-rate loop.
+struct LoopConfig {
+  // Ticks per second, [1, 240]; 30 matches the sensor's frame rate.
+  double rate_hz = 30.0;
+};
+
+// The session state machine's timing and identity.
+struct SessionConfig {
+  // Countdown shown after start before the first repetition, seconds, [0, 60].
+  double countdown_s = 3.0;
+  // Rest between exercises of the program, seconds, [0, 600].
+  double rest_s = 10.0;
+  // How long the score screen stays before the unit returns to idle, seconds, [0, 600].
+  double done_s = 15.0;
+  // Whose results the store records, 1..64 bytes.
+  std::string patient_id = "demo";
+  // Start the program at once without a button press (unattended demos, tests).
+  bool auto_start = false;
+};
+
+// Where the patient's skeleton frames come from ([body_source] kind).
+enum class BodySourceKind {
+  kSimulated,  // a simulated patient following the therapist (no hardware)
+  kReplay,     // a recorded skeleton stream
+  kOpenNi,     // an OpenNI2 depth device or .oni recording, with the project's tracker
+};
+
+// [body_source]: the backend and its settings; only the chosen kind's fields are set.
+struct BodySourceConfig {
+  BodySourceKind kind = BodySourceKind::kSimulated;
+  // simulated: the profile file (absolute; empty when `patient` was not set) and the profile
+  // read from it (the defaults when not set), its seed replaced by `seed` when that was set.
+  std::string patient_path;
+  motion::PatientProfile patient;
+  // simulated: the seed of the simulation's noise (the profile's when not set).
+  uint64_t seed = 1;
+  // replay: the skeleton-stream CSV (absolute), and whether it starts over at its end.
+  std::string file;
+  bool loop = false;
+  // openni: the device URI, or an absolute .oni path; empty opens the first device.
+  std::string uri;
+};
+
+// Where start and stop presses come from ([buttons] kind).
+enum class ButtonsKind {
+  kNone,      // no buttons: sessions start only with auto_start
+  kScripted,  // presses read from a script (development, tests)
+  kGpiod,     // two GPIO lines through libgpiod
+};
+
+// The GPIO lines' bias: leave as configured, none, pull-up, pull-down ("as-is", "disable",
+// "pull-up", "pull-down").
+enum class GpioBias { kAsIs, kDisable, kPullUp, kPullDown };
+
+// One GPIO line, by name (as the device tree or gpioinfo calls it) or by offset on the chip.
+struct GpioLine {
+  // The line's name; empty when given by offset.
+  std::string name;
+  // The line's offset on the chip, [0, 4095]; -1 when given by name.
+  int offset = -1;
+
+  bool operator==(const GpioLine&) const = default;
+};
+
+// [buttons]: the backend and its settings; only the chosen kind's fields are read.
+struct ButtonsConfig {
+  ButtonsKind kind = ButtonsKind::kNone;
+  // scripted: the script of presses (absolute; not checked here, the backend reads it).
+  std::string script;
+  // gpiod: the chip (name such as "gpiochip0", or a /dev path), and the two buttons' lines.
+  std::string chip = "gpiochip0";
+  GpioLine start_line;
+  GpioLine stop_line;
+  // gpiod: pressed reads as low (a button to ground with a pull-up).
+  bool active_low = true;
+  GpioBias bias = GpioBias::kAsIs;
+  // gpiod: debounce time, ms in [1, 500], and the hold that makes a long press, ms in
+  // [100, 60000] and above debounce_ms.
+  int debounce_ms = 30;
+  int long_press_ms = 1500;
+};
+
+// Where rendered frames go ([render] sink).
+enum class RenderSinkKind {
+  kNone,  // render nothing (headless tests, no display)
+  kPng,   // numbered PNG files in png_dir
+  kKms,   // the kiosk display through DRM/KMS
+};
+
+// [render]: the frame sink and the frames' size and rate.
+struct RenderConfig {
+  RenderSinkKind sink = RenderSinkKind::kNone;
+  // Frame size, pixels: width [16, 7680], height [16, 4320].
+  int width = 1280;
+  int height = 720;
+  // png: where frames are written (absolute; default <config dir>/png; created by the sink).
+  // Empty for the other sinks.
+  std::string png_dir;
+  // Render one tick in this many, [1, 1000] (1: every tick).
+  int every_n_ticks = 1;
+};
+
+// [store]: where session results are kept.
+struct StoreConfig {
+  // The session database (absolute); the daemon's --db overrides it.
+  std::string database = "/var/lib/vtherapist/sessions.db";
+};
+
+// One exercise of a program, with its prescription and thresholds.
+struct ProgramExercise {
+  // The library entry it names (its folder name is entry.name).
+  ExerciseEntry entry;
+  // How many times the prescribed repetitions are done, [1, 20].
+  int sets = 1;
+  motion::Prescription prescription;
+  motion::ComplianceSettings compliance;
+  motion::AdaptationSettings adaptation;
+};
+
+// What a patient does in a session: exercises in order.
+struct ProgramConfig {
+  // Shown to the patient and recorded with the session, 1..200 bytes.
+  std::string name = "program";
+  // The exercise library's directory (absolute).
+  std::string library;
+  // At least one.
+  std::vector<ProgramExercise> exercises;
+};
+
+// A whole, validated configuration: every section, defaults where the file is silent.
+struct DaemonConfig {
+  // The file it was read from, as given.
+  std::string file;
+  LoopConfig loop;
+  SessionConfig session;
+  BodySourceConfig body_source;
+  ButtonsConfig buttons;
+  RenderConfig render;
+  StoreConfig store;
+  ProgramConfig program;
+};
+
+// Reads and validates the configuration at `path`, with the patient profile and the exercise
+// entries it names. Errors carry the file, the key's line and a reason starting with the dotted
+// key ("program.exercise[0].amplitude: 1.5 is outside (0, 1]"); an error in a named file (a
+// profile, an exercise.toml) carries that file and line. Every error is collected: the one
+// returned is the earliest in `path` (errors of a named file count at the key that names it);
+// `all_errors` (may be null) receives all of them in that order. Pure apart from reading files,
+// so a caller can load a new file and keep the old configuration when it fails (SIGHUP).
+motion::Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
+                                              std::vector<motion::Error>* all_errors = nullptr);
+
+// "simulated", "replay", "openni" and the like: the spellings the file uses.
+std::string_view BodySourceKindName(BodySourceKind kind);
+std::string_view ButtonsKindName(ButtonsKind kind);
+std::string_view GpioBiasName(GpioBias bias);
+std::string_view RenderSinkKindName(RenderSinkKind kind);
+
+}  // namespace vt::config

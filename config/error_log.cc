@@ -1,0 +1,26 @@
+#include "config/error_log.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace vt::config {
+
+void ErrorLog::Add(motion::Error error, int order_line) {
+  errors_.push_back({order_line, std::move(error)});
+}
+
+void ErrorLog::AddAll(const std::vector<motion::Error>& errors, int order_line) {
+  for (const motion::Error& error : errors) Add(error, order_line);
+}
+
+std::vector<motion::Error> ErrorLog::Sorted() const {
+  std::vector<Entry> entries = errors_;
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.order_line < b.order_line; });
+  std::vector<motion::Error> out;
+  out.reserve(entries.size());
+  for (Entry& entry : entries) out.push_back(std::move(entry.error));
+  return out;
+}
+
+}  // namespace vt::config

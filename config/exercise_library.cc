@@ -1,0 +1,68 @@
+#include "config/exercise_library.h"
+
+#include <filesystem>
+
+#include "config/error_log.h"
+#include "config/toml_reader.h"
+#include "motion/motion_file.h"
+
+namespace vt::config {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Longest title: one line on the kiosk screen, with room to spare.
+constexpr size_t kMaxTitleBytes = 200;
+
+}  // namespace
+
+bool IsValidExerciseName(const std::string& name, std::string* reason) {
+  const auto fail = [&](const char* why) {
+    if (reason != nullptr) *reason = why;
+    return false;
+  };
+  if (name.empty()) return fail("an exercise name must not be empty");
+  if (name == "." || name == "..") return fail("an exercise name must not be \".\" or \"..\"");
+  for (const char c : name) {
+    if (c == '/' || c == '\\') return fail("an exercise name is one folder name, without '/'");
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) return fail("an exercise name has no control characters");
+  }
+  return true;
+}
+
+motion::Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir,
+                                                const std::string& name,
+                                                std::vector<motion::Error>* all_errors) {
+  const fs::path folder = fs::path(library_dir) / name;
+  const std::string file = (folder / kExerciseFileName).string();
+  ErrorLog log;
+  ExerciseEntry entry;
+  std::string reason;
+  if (!IsValidExerciseName(name, &reason)) {
+    log.Add(motion::Error{file, 0, reason}, 0);
+    return log.Conclude(std::move(entry), all_errors);
+  }
+  motion::Result<TomlDocument> document = ParseTomlFile(file);
+  if (!document) {
+    log.Add(document.error(), document.error().line);
+    return log.Conclude(std::move(entry), all_errors);
+  }
+  entry.name = name;
+  entry.folder = document->dir.string();
+
+  TableReader root(document->root, "", *document, &log);
+  root.Require("title");
+  root.String("title", &entry.title, false, kMaxTitleBytes);
+  if (root.Require("demonstration") &&
+      root.Path("demonstration", PathKind::kExistingFile, &entry.demonstration)) {
+    motion::Result<motion::MotionFormat> format = motion::MotionFormatOf(entry.demonstration);
+    if (!format) root.Fail("demonstration", "expected a .bvh or .csv file");
+  }
+  root.Number("correction_percent", Range::Closed(0, 100), &entry.correction_percent);
+  root.String("note", &entry.note, true);
+  root.Finish();
+  return log.Conclude(std::move(entry), all_errors);
+}
+
+}  // namespace vt::config

@@ -1,0 +1,22 @@
+// Repetition metrics and parameters as the JSON of `vtherapist score` and `simulate` (DESIGN.md).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "motion/adaptation.h"
+#include "motion/compliance.h"
+#include "motion/parameterized_player.h"
+
+namespace vt::cli {
+
+// trajectory_m, apex_m, hold_m, hold_completion, reached_amplitude, violations (a list of the
+// checked constraints), rom, score and score_text, tracked_fraction, valid.
+nlohmann::json MetricsJson(const motion::RepetitionMetrics& metrics);
+
+// amplitude, hold_s, wait_s, speed.
+nlohmann::json ParametersJson(const motion::Prescription& p);
+
+// The changes one adaptation made: [{parameter, from, to, reason}].
+nlohmann::json ChangesJson(const motion::AdaptationStep& step);
+
+}  // namespace vt::cli

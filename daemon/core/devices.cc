@@ -1,0 +1,86 @@
+#include "daemon/core/devices.h"
+
+#include "hal/gpiod_buttons.h"
+#include "hal/replay_body_source.h"
+#include "hal/scripted_buttons.h"
+#include "hal/simulated_body_source.h"
+
+namespace vt::daemon {
+
+namespace {
+
+hal::GpioBias ToHal(config::GpioBias bias) {
+  switch (bias) {
+    case config::GpioBias::kAsIs:
+      return hal::GpioBias::kAsIs;
+    case config::GpioBias::kDisable:
+      return hal::GpioBias::kDisable;
+    case config::GpioBias::kPullUp:
+      return hal::GpioBias::kPullUp;
+    case config::GpioBias::kPullDown:
+      return hal::GpioBias::kPullDown;
+  }
+  return hal::GpioBias::kAsIs;
+}
+
+std::string LineText(const config::GpioLine& line) {
+  return line.offset >= 0 ? std::to_string(line.offset) : line.name;
+}
+
+}  // namespace
+
+motion::Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
+    const config::BodySourceConfig& config, const motion::Exercise* exercise) {
+  switch (config.kind) {
+    case config::BodySourceKind::kSimulated: {
+      if (exercise == nullptr) return motion::Error{"", 0, "no exercise for the simulated patient"};
+      motion::PatientProfile profile = config.patient;
+      profile.seed = config.seed;
+      auto source = hal::SimulatedBodySource::Create(*exercise, profile);
+      if (!source) return source.error();
+      return std::unique_ptr<hal::BodySource>(std::move(*source));
+    }
+    case config::BodySourceKind::kReplay: {
+      hal::ReplayOptions options;
+      options.loop = config.loop;
+      auto source = hal::ReplayBodySource::Open(config.file, options);
+      if (!source) return source.error();
+      return std::unique_ptr<hal::BodySource>(std::move(*source));
+    }
+    case config::BodySourceKind::kOpenNi:
+      return motion::Error{"", 0,
+                           "body source \"openni\" (" + config.uri +
+                               "): the depth-sensor backend is not in this build yet"};
+  }
+  return motion::Error{"", 0, "unknown body source"};
+}
+
+motion::Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsConfig& config) {
+  hal::DebounceOptions debounce;
+  debounce.debounce_s = config.debounce_ms / 1000.0;
+  debounce.long_press_s = config.long_press_ms / 1000.0;
+  switch (config.kind) {
+    case config::ButtonsKind::kNone:
+      return std::unique_ptr<hal::Buttons>();
+    case config::ButtonsKind::kScripted: {
+      auto buttons = hal::ScriptedButtons::Open(config.script, debounce);
+      if (!buttons) return buttons.error();
+      return std::unique_ptr<hal::Buttons>(std::move(*buttons));
+    }
+    case config::ButtonsKind::kGpiod: {
+      hal::GpiodButtonsOptions options;
+      options.chip = config.chip;
+      options.start_line = LineText(config.start_line);
+      options.stop_line = LineText(config.stop_line);
+      options.active_low = config.active_low;
+      options.bias = ToHal(config.bias);
+      options.debounce = debounce;
+      auto buttons = hal::GpiodButtons::OpenOrRetry(options);
+      if (!buttons) return buttons.error();
+      return std::unique_ptr<hal::Buttons>(std::move(*buttons));
+    }
+  }
+  return motion::Error{"", 0, "unknown buttons kind"};
+}
+
+}  // namespace vt::daemon

@@ -1,0 +1,126 @@
+#include "daemon/core/exercise_runner.h"
+
+#include <utility>
+
+namespace vt::daemon {
+
+namespace {
+
+motion::Prescription Once(motion::Prescription p) {
+  p.repetitions = 1;
+  return p;
+}
+
+}  // namespace
+
+motion::Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(
+    const config::ProgramExercise& program) {
+  const std::string& path = program.entry.demonstration;
+  auto loaded = motion::LoadExercise(path);
+  if (!loaded) return loaded.error();
+  auto exercise = std::make_unique<motion::Exercise>(std::move(*loaded));
+  if (program.entry.correction_percent > 0 && exercise->analysis.parameterizable) {
+    // §3.2: the clinician's correction of the demonstration, then its analysis again.
+    exercise->clip = motion::AlignConstraints(
+        exercise->clip, motion::WholeMotionConstraints(exercise->analysis),
+        program.entry.correction_percent);
+    auto analysis = motion::AnalyzeExercise(exercise->skeleton(), exercise->clip);
+    if (!analysis) return motion::Error{path, 0, analysis.error().reason};
+    exercise->analysis = std::move(*analysis);
+  }
+  auto target =
+      motion::ExerciseTarget::Build(exercise->skeleton(), exercise->clip, exercise->analysis);
+  if (!target) return motion::Error{path, 0, target.error().reason};
+  auto player = motion::ParameterizedPlayer::Prepare(exercise->skeleton(), exercise->clip,
+                                                     exercise->analysis,
+                                                     Once(program.prescription));
+  if (!player) return motion::Error{path, 0, player.error().reason};
+  return std::unique_ptr<ExerciseRunner>(new ExerciseRunner(
+      program, std::move(exercise), std::move(*target), std::move(*player)));
+}
+
+ExerciseRunner::ExerciseRunner(config::ProgramExercise program,
+                               std::unique_ptr<motion::Exercise> exercise,
+                               motion::ExerciseTarget target, motion::ParameterizedPlayer player)
+    : program_(std::move(program)),
+      exercise_(std::move(exercise)),
+      target_(std::make_unique<motion::ExerciseTarget>(std::move(target))),
+      tracker_(*target_, program_.compliance),
+      sampler_(exercise_->skeleton(), *target_),
+      adapter_(program_.prescription, program_.adaptation),
+      player_(std::move(player)),
+      total_(program_.sets * program_.prescription.repetitions) {
+  therapist_arm_ = sampler_.Sample(player_, 0.0);
+}
+
+void ExerciseRunner::StartRepetition(double now_s) {
+  if (phase_ != Phase::kReady) return;
+  const motion::Prescription parameters = Once(adapter_.current());
+  // The adapted parameters were validated by the policies' bounds; a failure here would be a
+  // bug, and the previous repetition's player is kept rather than stopping the session.
+  if (auto player = motion::ParameterizedPlayer::Prepare(
+          exercise_->skeleton(), exercise_->clip, exercise_->analysis, parameters)) {
+    player_ = std::move(*player);
+  }
+  const auto apex = sampler_.Sample(player_, player_.init_duration());
+  tracker_.BeginRepetition(completed_, apex ? *apex : target_->frames().front(),
+                           parameters.amplitude, parameters.hold_s);
+  start_s_ = now_s;
+  phase_ = Phase::kPlaying;
+  therapist_arm_ = sampler_.Sample(player_, 0.0);
+  playback_phase_ = motion::PlaybackPhase::kInit;
+  if (on_repetition_start) on_repetition_start(completed_, now_s, parameters);
+}
+
+void ExerciseRunner::Interrupt() {
+  if (phase_ == Phase::kPlaying || phase_ == Phase::kWaiting) phase_ = Phase::kReady;
+  feedback_ = motion::TickFeedback{};
+}
+
+void ExerciseRunner::Measure(double now_s, const motion::BodyPoints* patient) {
+  if (phase_ != Phase::kPlaying || !therapist_arm_) {
+    feedback_ = motion::TickFeedback{};
+    return;
+  }
+  std::optional<motion::ArmPose> seen;
+  if (patient != nullptr) seen = tracker_.ObservePatient(now_s, *patient);
+  feedback_ = tracker_.Observe(now_s, playback_phase_, *therapist_arm_, seen);
+}
+
+std::optional<RepetitionOutcome> ExerciseRunner::Adapt(double now_s) {
+  if (phase_ == Phase::kWaiting && now_s >= wait_until_s_) {
+    phase_ = Phase::kReady;
+    StartRepetition(now_s);
+    return std::nullopt;
+  }
+  if (phase_ != Phase::kPlaying || now_s - start_s_ < player_.duration()) return std::nullopt;
+  RepetitionOutcome outcome;
+  outcome.index = completed_;
+  outcome.start_s = start_s_;
+  outcome.end_s = now_s;
+  outcome.parameters = Once(adapter_.current());
+  outcome.metrics = tracker_.FinishRepetition();
+  outcome.adaptation = adapter_.Adapt(outcome.metrics);
+  ++completed_;
+  if (completed_ >= total_) {
+    phase_ = Phase::kFinished;
+  } else {
+    phase_ = Phase::kWaiting;
+    wait_until_s_ = now_s + adapter_.current().wait_s;
+  }
+  return outcome;
+}
+
+void ExerciseRunner::Playback(double now_s) {
+  if (phase_ == Phase::kPlaying) {
+    const double t = now_s - start_s_;
+    playback_phase_ = player_.StateAt(t).phase;
+    therapist_arm_ = sampler_.Sample(player_, t);
+  } else {
+    // At rest: the end of the last repetition (its start posture).
+    playback_phase_ = motion::PlaybackPhase::kWait;
+    therapist_arm_ = sampler_.Sample(player_, player_.duration());
+  }
+}
+
+}  // namespace vt::daemon

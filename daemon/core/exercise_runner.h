@@ -1,0 +1,102 @@
+// One exercise of a program played live (paper §4-5): repetitions at the current parameters, the
+// patient measured tick by tick, the parameters adapted at each repetition's end, the adapted wait
+// before the next. Driven by the loop's clock; split into the loop's stages (metrics, adaptation,
+// playback) so each can be timed. Never throws once loaded.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "config/daemon_config.h"
+#include "motion/adaptation.h"
+#include "motion/body_points.h"
+#include "motion/compliance.h"
+#include "motion/exercise.h"
+#include "motion/exercise_target.h"
+#include "motion/parameterized_player.h"
+#include "motion/result.h"
+#include "motion/therapist_arm.h"
+
+namespace vt::daemon {
+
+// A finished repetition: what it was played with, what was measured, what changed.
+struct RepetitionOutcome {
+  int index = 0;  // 0-based within the exercise (sets run on)
+  double start_s = 0;
+  double end_s = 0;
+  motion::Prescription parameters;
+  motion::RepetitionMetrics metrics;
+  motion::AdaptationStep adaptation;
+};
+
+class ExerciseRunner {
+ public:
+  enum class Phase {
+    kReady,     // before a repetition, or after one was interrupted: StartRepetition next
+    kPlaying,   // a repetition is being played and measured
+    kWaiting,   // the adapted wait before the next repetition
+    kFinished,  // every repetition of every set is done
+  };
+
+  // Loads the exercise's demonstration, applies its constraint correction (§3.2) and prepares
+  // the first repetition. Errors name the demonstration file.
+  static motion::Result<std::unique_ptr<ExerciseRunner>> Load(const config::ProgramExercise& exercise);
+
+  // Called when a repetition starts: index, start time, parameters (what the screen shows; the
+  // simulated patient watches it).
+  std::function<void(int, double, const motion::Prescription&)> on_repetition_start;
+
+  Phase phase() const { return phase_; }
+  int completed() const { return completed_; }
+  int total() const { return total_; }
+  const config::ProgramExercise& program_exercise() const { return program_; }
+  const motion::Exercise& exercise() const { return *exercise_; }
+  // The parameters the next (or current) repetition is played with.
+  const motion::Prescription& parameters() const { return adapter_.current(); }
+
+  // Starts the next repetition at `now_s` (from kReady; ignored in other phases).
+  void StartRepetition(double now_s);
+  // Abandons the repetition in progress (the patient left, the sensor failed, STOP): it is not
+  // counted and StartRepetition plays it again. A wait in progress is cut short too.
+  void Interrupt();
+
+  // Stage "metrics": the patient's points at `now_s` (null when none were seen this tick)
+  // against the therapist's arm of the last Playback (what the screen showed).
+  void Measure(double now_s, const motion::BodyPoints* patient);
+  // Stage "adaptation": when the repetition's playback has ended by `now_s`, its metrics, the
+  // next parameters and the outcome; when the wait has ended, starts the next repetition.
+  std::optional<RepetitionOutcome> Adapt(double now_s);
+  // Stage "playback": the therapist's pose at `now_s` (at rest outside a repetition).
+  void Playback(double now_s);
+
+  // The therapist's pose of the last Playback.
+  const motion::LocalPose& therapist_pose() const { return sampler_.local_pose(); }
+  const motion::ModelPose& therapist_model_pose() const { return sampler_.model_pose(); }
+  // What the screen shows for the patient at the last Measure.
+  const motion::TickFeedback& feedback() const { return feedback_; }
+  motion::PlaybackPhase playback_phase() const { return playback_phase_; }
+  const motion::ComplianceTracker& tracker() const { return tracker_; }
+
+ private:
+  ExerciseRunner(config::ProgramExercise program, std::unique_ptr<motion::Exercise> exercise,
+                 motion::ExerciseTarget target, motion::ParameterizedPlayer player);
+
+  config::ProgramExercise program_;
+  std::unique_ptr<motion::Exercise> exercise_;
+  std::unique_ptr<motion::ExerciseTarget> target_;
+  motion::ComplianceTracker tracker_;
+  motion::TherapistArmSampler sampler_;
+  motion::Adapter adapter_;
+  motion::ParameterizedPlayer player_;
+  Phase phase_ = Phase::kReady;
+  int completed_ = 0;
+  int total_ = 0;
+  double start_s_ = 0;
+  double wait_until_s_ = 0;
+  std::optional<motion::ArmPose> therapist_arm_;
+  motion::PlaybackPhase playback_phase_ = motion::PlaybackPhase::kWait;
+  motion::TickFeedback feedback_;
+};
+
+}  // namespace vt::daemon

@@ -1,0 +1,299 @@
+#include "daemon/core/service.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <nlohmann/json.hpp>
+
+#include "daemon/core/devices.h"
+#include "hal/simulated_body_source.h"
+
+namespace vt::daemon {
+
+namespace {
+
+double SteadyNow() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// How often an overrun is logged at most, seconds (the count is in every STATUS= line).
+constexpr double kOverrunLogIntervalS = 10.0;
+
+motion::Exercise LoadOrThrow(const std::string& path) {
+  auto exercise = motion::LoadExercise(path);
+  if (!exercise) throw StartupError(kExitConfig, exercise.error().Message());
+  return std::move(*exercise);
+}
+
+std::string WallClockIso() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S+00:00", &tm);
+  return text;
+}
+
+}  // namespace
+
+Service::Service(const ServiceOptions& options, SignalWatch* signals)
+    : options_(options), signals_(signals) {
+  std::vector<motion::Error> errors;
+  auto config = config::LoadDaemonConfig(options.config_path, &errors);
+  if (!config) {
+    std::string message = config.error().Message();
+    for (size_t i = 1; i < errors.size(); ++i) message += "\n" + errors[i].Message();
+    throw StartupError(kExitConfig, message);
+  }
+  config_ = std::move(*config);
+  if (options_.clock == ClockKind::kVirtual) {
+    clock_ = std::make_unique<VirtualClock>(0.0);
+  } else {
+    clock_ = std::make_unique<MonotonicClock>();
+  }
+  const std::string db = options_.db_path.empty() ? config_.store.database : options_.db_path;
+  auto store = SessionStore::Open(db);
+  if (!store) throw StartupError(kExitCantCreate, store.error().Message());
+  store_.emplace(std::move(*store));
+  if (auto interrupted = store_->EndOpenSessionsAsInterrupted(WallClockIso());
+      interrupted && *interrupted > 0) {
+    std::fprintf(stderr, "vtherapistd: %d session(s) left open by an earlier run marked interrupted\n",
+                 *interrupted);
+  }
+  recorder_ = std::make_unique<StoreRecorder>(&*store_);
+  OpenDevices(config_);
+  session_ = std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_);
+  session_->on_repetition_start = [this](int index, double start_s,
+                                         const motion::Prescription& p) {
+    OnRepetitionStart(index, start_s, p);
+  };
+}
+
+Service::~Service() = default;
+
+void Service::OpenDevices(const config::DaemonConfig& config) {
+  // Everything is opened before anything is replaced, so a failure keeps the running devices.
+  std::unique_ptr<motion::Exercise> patient_exercise;
+  std::string patient_exercise_path;
+  if (config.body_source.kind == config::BodySourceKind::kSimulated) {
+    patient_exercise_path = config.program.exercises.front().entry.demonstration;
+    patient_exercise = std::make_unique<motion::Exercise>(LoadOrThrow(patient_exercise_path));
+  }
+  auto body = OpenBodySource(config.body_source, patient_exercise.get());
+  if (!body) {
+    throw StartupError(config.body_source.kind == config::BodySourceKind::kOpenNi
+                           ? kExitUnavailable
+                           : kExitConfig,
+                       body.error().Message());
+  }
+  auto buttons = OpenButtons(config.buttons);
+  if (!buttons) throw StartupError(kExitConfig, buttons.error().Message());
+  body_ = std::move(*body);
+  buttons_ = std::move(*buttons);
+  patient_exercise_ = std::move(patient_exercise);
+  patient_exercise_path_ = patient_exercise_path;
+  body_points_ = std::make_unique<motion::StreamBodyPoints>(body_->joint_names());
+  std::fprintf(stderr, "vtherapistd: body source: %s; buttons: %s\n", body_->Describe().c_str(),
+               buttons_ ? buttons_->Describe().c_str() : "none");
+}
+
+void Service::ReplaceBodySource(std::unique_ptr<hal::BodySource> source) {
+  body_ = std::move(source);
+  body_points_ = std::make_unique<motion::StreamBodyPoints>(body_->joint_names());
+}
+
+void Service::OnRepetitionStart(int index, double start_s, const motion::Prescription& p) {
+  const ExerciseRunner* runner = session_->runner();
+  if (dynamic_cast<hal::SimulatedBodySource*>(body_.get()) == nullptr || runner == nullptr) return;
+  // The patient copies the exercise on the screen: a new exercise means a new copy.
+  const std::string& shown = runner->program_exercise().entry.demonstration;
+  if (shown != patient_exercise_path_) {
+    auto loaded = motion::LoadExercise(shown);
+    if (!loaded) {
+      std::fprintf(stderr, "vtherapistd: simulated patient: %s\n",
+                   loaded.error().Message().c_str());
+      return;
+    }
+    // The source refers into the exercise: it gets its final place first.
+    auto exercise = std::make_unique<motion::Exercise>(std::move(*loaded));
+    motion::PatientProfile profile = config_.body_source.patient;
+    profile.seed = config_.body_source.seed;
+    auto source = hal::SimulatedBodySource::Create(*exercise, profile);
+    if (!source) {
+      std::fprintf(stderr, "vtherapistd: simulated patient: %s\n",
+                   source.error().Message().c_str());
+      return;
+    }
+    ReplaceBodySource(std::move(*source));
+    patient_exercise_ = std::move(exercise);
+    patient_exercise_path_ = shown;
+  }
+  auto* simulated = static_cast<hal::SimulatedBodySource*>(body_.get());
+  if (auto ok = simulated->ShowRepetition(index, start_s, p); !ok) {
+    std::fprintf(stderr, "vtherapistd: simulated patient: %s\n", ok.error().Message().c_str());
+  }
+}
+
+void Service::Capture(double now_s) {
+  button_events_.clear();
+  if (buttons_) {
+    const hal::ButtonsStatus status = buttons_->Poll(now_s, &button_events_);
+    if (status != buttons_status_) {
+      std::fprintf(stderr, "vtherapistd: buttons %s%s%s\n",
+                   std::string(hal::ButtonsStatusName(status)).c_str(),
+                   buttons_->LastError().empty() ? "" : ": ", buttons_->LastError().c_str());
+      buttons_status_ = status;
+    }
+  }
+  body_status_ = body_->Poll(now_s, &frame_);
+  if (body_status_ == hal::SourceStatus::kNewFrame) {
+    points_ = body_points_->Extract(frame_.positions, frame_.tracked);
+  }
+}
+
+void Service::Reload(double now_s) {
+  notifier_.Reloading();
+  std::vector<motion::Error> errors;
+  auto config = config::LoadDaemonConfig(options_.config_path, &errors);
+  if (!config) {
+    std::string message = config.error().Message();
+    for (size_t i = 1; i < errors.size(); ++i) message += "\n  " + errors[i].Message();
+    std::fprintf(stderr,
+                 "vtherapistd: reload rejected, keeping the running configuration: %s\n",
+                 message.c_str());
+  } else {
+    pending_config_ = std::move(*config);
+    std::fprintf(stderr, "vtherapistd: configuration reloaded%s\n",
+                 session_->in_session() ? "; it takes effect after this session" : "");
+    ApplyPendingConfig(now_s);
+  }
+  notifier_.Ready();
+}
+
+void Service::ApplyPendingConfig(double now_s) {
+  if (!pending_config_ || session_->in_session()) return;
+  try {
+    OpenDevices(*pending_config_);
+  } catch (const StartupError& e) {
+    std::fprintf(stderr, "vtherapistd: the reloaded configuration's devices failed, keeping the "
+                         "running ones: %s\n", e.what());
+    pending_config_.reset();
+    return;
+  }
+  session_->Reconfigure(*pending_config_);
+  if (pending_config_->loop.rate_hz != config_.loop.rate_hz) {
+    schedule_ = StartSchedule(now_s, pending_config_->loop.rate_hz);
+  }
+  config_ = std::move(*pending_config_);
+  pending_config_.reset();
+}
+
+void Service::ReportStatus(double now_s) {
+  if (now_s - last_status_s_ < 1.0) return;
+  last_status_s_ = now_s;
+  char text[240];
+  std::snprintf(text, sizeof text, "%s: %s; overruns %lld",
+                std::string(SessionStateName(session_->state())).c_str(),
+                session_->message().c_str(), static_cast<long long>(schedule_.overruns));
+  notifier_.Status(text);
+}
+
+void Service::Tick() {
+  const double tick_start = SteadyNow();
+  const double now = clock_->Now();
+  if (options_.clock == ClockKind::kMonotonic) {
+    timings_.Record(Stage::kStartJitter, std::max(0.0, now - schedule_.next_deadline_s));
+  }
+  if (signals_ != nullptr) {
+    const PendingSignals pending = signals_->Poll();
+    if (pending.terminate) {
+      std::fprintf(stderr, "vtherapistd: signal %d: stopping\n", pending.terminate_signal);
+      stop_ = true;
+      return;
+    }
+    if (pending.reload) Reload(now);
+  }
+  if (pending_config_) ApplyPendingConfig(now);
+
+  Capture(now);
+  const double captured = SteadyNow();
+  timings_.Record(Stage::kCapture, captured - tick_start);
+
+  SessionInputs inputs;
+  inputs.now_s = now;
+  inputs.buttons = &button_events_;
+  inputs.body_status = body_status_;
+  inputs.patient = body_status_ == hal::SourceStatus::kNewFrame ? &points_ : nullptr;
+  session_->Tick(inputs);  // metrics, adaptation and playback, timed inside
+
+  notifier_.MaybeKickWatchdog(now);
+  ReportStatus(now);
+  timings_.Record(Stage::kTick, SteadyNow() - tick_start);
+}
+
+int Service::Run() {
+  schedule_ = StartSchedule(clock_->Now(), config_.loop.rate_hz);
+  notifier_.Ready();
+  while (!stop_ && (options_.max_ticks == 0 || ticks_ < options_.max_ticks)) {
+    clock_->SleepUntil(schedule_.next_deadline_s);
+    Tick();
+    ++ticks_;
+    const int64_t skipped = AdvanceSchedule(&schedule_, clock_->Now());
+    if (skipped > 0 && clock_->Now() - last_overrun_log_s_ >= kOverrunLogIntervalS) {
+      std::fprintf(stderr, "vtherapistd: loop overran: %lld period(s) skipped in all (%lld overruns)\n",
+                   static_cast<long long>(schedule_.skipped_periods),
+                   static_cast<long long>(schedule_.overruns));
+      last_overrun_log_s_ = clock_->Now();
+    }
+  }
+  notifier_.Stopping();
+  session_->Shutdown(clock_->Now());
+  std::fprintf(stderr, "vtherapistd: %lld ticks; %s\n", static_cast<long long>(ticks_),
+               timings_.Report().c_str());
+  return 0;
+}
+
+std::string Service::SummaryJson() {
+  nlohmann::json out = nlohmann::json::array();
+  auto sessions = store_->Sessions();
+  if (!sessions) return out.dump(2);
+  for (const StoredSession& s : *sessions) {
+    nlohmann::json session = {{"id", s.id},
+                              {"patient", s.record.patient_id},
+                              {"program", s.record.program},
+                              {"started", s.record.started},
+                              {"clock", std::string(ClockKindName(s.record.clock))}};
+    if (s.end) {
+      session["status"] = std::string(SessionStatusName(s.end->status));
+      session["summary"] = s.end->summary;
+    }
+    nlohmann::json exercises = nlohmann::json::array();
+    if (auto stored = store_->Exercises(s.id)) {
+      for (const auto& e : *stored) {
+        nlohmann::json reps = nlohmann::json::array();
+        if (auto stored_reps = store_->Repetitions(e.id)) {
+          for (const auto& r : *stored_reps) {
+            const RepetitionRecord& rep = r.record;
+            reps.push_back({{"index", rep.index},
+                            {"amplitude", rep.parameters.amplitude},
+                            {"hold_s", rep.parameters.hold_s},
+                            {"wait_s", rep.parameters.wait_s},
+                            {"speed", rep.parameters.speed},
+                            {"trajectory_m", rep.metrics.trajectory_m},
+                            {"apex_m", rep.metrics.apex_m},
+                            {"hold_m", rep.metrics.hold_m},
+                            {"score", rep.metrics.score},
+                            {"score_text", rep.metrics.score_text}});
+          }
+        }
+        exercises.push_back({{"name", e.record.name}, {"repetitions", reps}});
+      }
+    }
+    session["exercises"] = exercises;
+    out.push_back(session);
+  }
+  return out.dump(2);
+}
+
+}  // namespace vt::daemon

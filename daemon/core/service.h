@@ -1,0 +1,119 @@
+// vtherapistd: the fixed-rate loop that wires the devices, the session and the store
+// (DESIGN.md). Each tick: capture (buttons, the newest body frame, non-blocking) -> compliance
+// metrics -> adaptation (at repetition boundaries) -> pose playback -> render, then a sleep to the
+// next absolute deadline. Start-up errors throw StartupError with a sysexits status; once running
+// the loop never throws: a failed device is marked, shown and retried.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "config/daemon_config.h"
+#include "daemon/core/clock.h"
+#include "daemon/core/session.h"
+#include "daemon/core/session_recorder.h"
+#include "daemon/core/session_store.h"
+#include "daemon/core/signal_watch.h"
+#include "daemon/core/stage_timing.h"
+#include "daemon/core/systemd_notifier.h"
+#include "daemon/core/tick_schedule.h"
+#include "hal/body_frame.h"
+#include "hal/body_source.h"
+#include "hal/buttons.h"
+#include "motion/body_points.h"
+
+namespace vt::daemon {
+
+// Exit statuses (sysexits.h) of the service.
+inline constexpr int kExitConfig = 78;       // EX_CONFIG: the configuration is bad
+inline constexpr int kExitUnavailable = 69;  // EX_UNAVAILABLE: a device cannot be used
+inline constexpr int kExitCantCreate = 73;   // EX_CANTCREAT: the database cannot be opened
+inline constexpr int kExitOsErr = 71;        // EX_OSERR: signals could not be set up
+
+class StartupError : public std::runtime_error {
+ public:
+  StartupError(int exit_status, const std::string& message)
+      : std::runtime_error(message), exit_status_(exit_status) {}
+  int exit_status() const { return exit_status_; }
+
+ private:
+  int exit_status_;
+};
+
+struct ServiceOptions {
+  std::string config_path;
+  // Overrides [store] database when not empty.
+  std::string db_path;
+  ClockKind clock = ClockKind::kMonotonic;
+  // Ends the loop by itself after this many ticks; 0 runs until SIGTERM or SIGINT.
+  int64_t max_ticks = 0;
+};
+
+class Service {
+ public:
+  // Reads the configuration, opens the store and the devices. `signals` (may be null: no signal
+  // handling, as in tests) must outlive the service. Throws StartupError.
+  Service(const ServiceOptions& options, SignalWatch* signals);
+  ~Service();
+
+  // Runs the loop until a stop signal or max_ticks; ends a session in progress as stopped and
+  // returns 0.
+  int Run();
+
+  // The sessions in the store with their exercises and repetitions, as JSON text (the summary
+  // the main job prints).
+  std::string SummaryJson();
+
+  const StageTimings& timings() const { return timings_; }
+  const TickSchedule& schedule() const { return schedule_; }
+  const Session& session() const { return *session_; }
+  int64_t ticks() const { return ticks_; }
+
+  // For fault injection in tests: replaces the body source (e.g. one that fails mid-session).
+  void ReplaceBodySource(std::unique_ptr<hal::BodySource> source);
+  hal::BodySource& body_source() { return *body_; }
+
+ private:
+  void Tick();
+  void Capture(double now_s);
+  void Reload(double now_s);
+  void ApplyPendingConfig(double now_s);
+  void OpenDevices(const config::DaemonConfig& config);
+  void OnRepetitionStart(int index, double start_s, const motion::Prescription& p);
+  void ReportStatus(double now_s);
+
+  ServiceOptions options_;
+  SignalWatch* signals_;
+  config::DaemonConfig config_;
+  std::optional<config::DaemonConfig> pending_config_;
+  std::unique_ptr<Clock> clock_;
+  std::optional<SessionStore> store_;
+  std::unique_ptr<StoreRecorder> recorder_;
+  SystemdNotifier notifier_;
+  StageTimings timings_;
+  TickSchedule schedule_;
+  std::unique_ptr<Session> session_;
+
+  // The exercise the simulated patient copies (when the body source is simulated).
+  std::unique_ptr<motion::Exercise> patient_exercise_;
+  std::string patient_exercise_path_;
+  std::unique_ptr<hal::BodySource> body_;
+  std::unique_ptr<hal::Buttons> buttons_;
+  std::unique_ptr<motion::StreamBodyPoints> body_points_;
+  hal::BodyFrame frame_;
+  motion::BodyPoints points_;
+  std::vector<hal::ButtonEvent> button_events_;
+  hal::SourceStatus body_status_ = hal::SourceStatus::kNoNewFrame;
+  hal::ButtonsStatus buttons_status_ = hal::ButtonsStatus::kOk;
+  bool stop_ = false;
+  int64_t ticks_ = 0;
+  double last_status_s_ = -1e9;
+  double last_overrun_log_s_ = -1e9;
+  int64_t overruns_logged_ = 0;
+};
+
+}  // namespace vt::daemon

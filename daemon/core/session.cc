@@ -1,0 +1,307 @@
+#include "daemon/core/session.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace vt::daemon {
+
+namespace {
+
+// A monotonic stopwatch for the stage timings (real time even under the virtual clock).
+double SteadyNow() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// ISO-8601 of the wall clock now, or of the virtual clock's seconds from the epoch (so a session
+// run twice on the virtual clock stores the same text).
+std::string Timestamp(ClockKind clock, double now_s) {
+  std::time_t t = clock == ClockKind::kVirtual ? static_cast<std::time_t>(std::floor(now_s))
+                                               : std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S+00:00", &tm);
+  return text;
+}
+
+bool SomebodyIn(const motion::BodyPoints* points) {
+  return points != nullptr &&
+         (points->HasArm(motion::Side::kLeft) || points->HasArm(motion::Side::kRight));
+}
+
+}  // namespace
+
+std::string_view SessionStateName(SessionState state) {
+  switch (state) {
+    case SessionState::kIdle:
+      return "idle";
+    case SessionState::kCountdown:
+      return "countdown";
+    case SessionState::kExercise:
+      return "exercise";
+    case SessionState::kRest:
+      return "rest";
+    case SessionState::kPaused:
+      return "paused";
+    case SessionState::kNoPerson:
+      return "no-person";
+    case SessionState::kSensorLost:
+      return "sensor-lost";
+    case SessionState::kDone:
+      return "done";
+  }
+  return "unknown";
+}
+
+Session::Session(const config::DaemonConfig& config, ClockKind clock, SessionRecorder* recorder,
+                 StageTimings* timings)
+    : config_(config), clock_(clock), recorder_(recorder), timings_(timings) {}
+
+const ExerciseRunner* Session::runner() const { return in_session_ ? runner_.get() : nullptr; }
+
+bool Session::Reconfigure(const config::DaemonConfig& config) {
+  if (in_session_) return false;
+  config_ = config;
+  return true;
+}
+
+void Session::Enter(SessionState state, double now_s, std::string_view why) {
+  if (state == state_) return;
+  const std::string detail = std::string(SessionStateName(state_)) + " -> " +
+                             std::string(SessionStateName(state)) +
+                             (why.empty() ? "" : ": " + std::string(why));
+  std::fprintf(stderr, "vtherapistd: %s\n", detail.c_str());
+  if (recorder_ != nullptr && in_session_) recorder_->Event(now_s, "state", detail);
+  state_ = state;
+  state_since_s_ = now_s;
+}
+
+void Session::BeginSession(double now_s) {
+  in_session_ = true;
+  exercise_index_ = 0;
+  repetitions_done_ = 0;
+  repetitions_total_ = 0;
+  score_sum_ = 0;
+  for (const config::ProgramExercise& e : config_.program.exercises) {
+    repetitions_total_ += e.sets * e.prescription.repetitions;
+  }
+  if (recorder_ != nullptr) {
+    SessionRecord record;
+    record.patient_id = config_.session.patient_id;
+    record.program = config_.program.name;
+    record.started = Timestamp(clock_, now_s);
+    record.clock = clock_;
+    record.config_path = config_.file;
+    recorder_->SessionStarted(record);
+  }
+  if (BeginExercise(now_s)) Enter(SessionState::kCountdown, now_s, "start");
+}
+
+bool Session::BeginExercise(double now_s) {
+  const config::ProgramExercise& exercise = config_.program.exercises[exercise_index_];
+  auto runner = ExerciseRunner::Load(exercise);
+  if (!runner) {
+    // The library changed under us: say so, skip nothing silently, end the session.
+    const std::string why = "cannot load " + exercise.entry.name + ": " + runner.error().Message();
+    std::fprintf(stderr, "vtherapistd: %s\n", why.c_str());
+    if (recorder_ != nullptr) recorder_->Event(now_s, "fault", why);
+    EndSession(now_s, SessionStatus::kStopped);
+    return false;
+  }
+  runner_ = std::move(*runner);
+  runner_->on_repetition_start = [this](int index, double start_s,
+                                        const motion::Prescription& p) {
+    if (on_repetition_start) on_repetition_start(index, start_s, p);
+  };
+  if (recorder_ != nullptr) recorder_->ExerciseStarted(exercise_index_, exercise);
+  return true;
+}
+
+void Session::EndSession(double now_s, SessionStatus status) {
+  if (!in_session_) return;
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "%d of %d repetitions, mean score %.0f",
+                repetitions_done_, repetitions_total_,
+                repetitions_done_ > 0 ? score_sum_ / repetitions_done_ : 0.0);
+  Enter(SessionState::kDone, now_s, SessionStatusName(status));
+  if (recorder_ != nullptr) {
+    recorder_->SessionEnded({Timestamp(clock_, now_s), status, summary});
+  }
+  in_session_ = false;
+  ++sessions_ended_;
+  message_ = std::string("Well done! ") + summary;
+}
+
+void Session::Interrupt(SessionState state, double now_s, std::string_view why) {
+  if (runner_) runner_->Interrupt();
+  Enter(state, now_s, why);
+}
+
+void Session::Shutdown(double now_s) { EndSession(now_s, SessionStatus::kStopped); }
+
+void Session::HandleButton(const hal::ButtonEvent& event, double now_s) {
+  const std::string detail = std::string(hal::ButtonName(event.button)) + " " +
+                             std::string(hal::PressKindName(event.kind));
+  if (recorder_ != nullptr && in_session_) recorder_->Event(now_s, "button", detail);
+  if (event.button == hal::Button::kStart) {
+    if (state_ == SessionState::kIdle || state_ == SessionState::kDone) {
+      BeginSession(now_s);
+    } else if (state_ == SessionState::kPaused) {
+      Enter(SessionState::kCountdown, now_s, "resume");
+    }
+    return;
+  }
+  if (!in_session_) return;
+  if (event.kind == hal::PressKind::kLong) {
+    if (runner_) runner_->Interrupt();
+    EndSession(now_s, SessionStatus::kStopped);
+  } else if (state_ != SessionState::kPaused) {
+    Interrupt(SessionState::kPaused, now_s, "stop pressed");
+  }
+}
+
+void Session::Tick(const SessionInputs& in) {
+  const double now = in.now_s;
+  if (!started_) {
+    started_ = true;
+    state_since_s_ = now;
+    last_person_s_ = now;
+    if (config_.session.auto_start) BeginSession(now);
+  }
+  if (in.buttons != nullptr) {
+    for (const hal::ButtonEvent& event : *in.buttons) HandleButton(event, now);
+  }
+
+  // The body source: lost, back, somebody there or not.
+  const bool lost = in.body_status == hal::SourceStatus::kDisconnected;
+  if (lost && sensor_ok_) {
+    sensor_ok_ = false;
+    if (recorder_ != nullptr && in_session_) recorder_->Event(now, "fault", "body source lost");
+    state_before_loss_ = state_;
+    if (in_session_ && state_ != SessionState::kPaused && state_ != SessionState::kDone) {
+      Interrupt(SessionState::kSensorLost, now, "body source lost");
+    } else if (!in_session_) {
+      Enter(SessionState::kSensorLost, now, "body source lost");
+    }
+  } else if (!lost && !sensor_ok_ && in.body_status != hal::SourceStatus::kNoNewFrame) {
+    sensor_ok_ = true;
+    if (recorder_ != nullptr && in_session_) recorder_->Event(now, "fault", "body source back");
+    if (state_ == SessionState::kSensorLost) {
+      Enter(in_session_ ? SessionState::kNoPerson : SessionState::kIdle, now, "body source back");
+      present_since_s_ = -1;
+    }
+  }
+  if (SomebodyIn(in.patient)) {
+    last_person_s_ = now;
+    if (present_since_s_ < 0) present_since_s_ = now;
+  } else if (in.body_status == hal::SourceStatus::kNoPerson ||
+             now - last_person_s_ > kAbsentAfterS) {
+    present_since_s_ = -1;
+  }
+  const bool absent = now - last_person_s_ > kAbsentAfterS;
+
+  switch (state_) {
+    case SessionState::kIdle:
+    case SessionState::kPaused:
+    case SessionState::kSensorLost:
+      break;
+    case SessionState::kDone:
+      if (now - state_since_s_ >= config_.session.done_s) Enter(SessionState::kIdle, now, "");
+      break;
+    case SessionState::kNoPerson:
+      if (present_since_s_ >= 0 && now - present_since_s_ >= kPresentForS) {
+        Enter(SessionState::kCountdown, now, "patient in view");
+      }
+      break;
+    case SessionState::kCountdown:
+      if (absent) {
+        Interrupt(SessionState::kNoPerson, now, "nobody in view");
+      } else if (now - state_since_s_ >= config_.session.countdown_s) {
+        Enter(SessionState::kExercise, now, "");
+        runner_->StartRepetition(now);
+      }
+      break;
+    case SessionState::kRest:
+      if (now - state_since_s_ >= config_.session.rest_s) {
+        if (BeginExercise(now)) Enter(SessionState::kCountdown, now, "next exercise");
+      }
+      break;
+    case SessionState::kExercise:
+      if (absent) {
+        Interrupt(SessionState::kNoPerson, now, "nobody in view");
+        break;
+      }
+      {
+        double t0 = SteadyNow();
+        runner_->Measure(now, in.patient);
+        double t1 = SteadyNow();
+        auto outcome = runner_->Adapt(now);
+        if (outcome) {
+          ++repetitions_done_;
+          score_sum_ += outcome->metrics.score;
+          last_score_ = outcome->metrics.score;
+          last_score_text_ = outcome->metrics.score_text;
+          if (recorder_ != nullptr) recorder_->RepetitionDone(*outcome);
+        }
+        double t2 = SteadyNow();
+        if (timings_ != nullptr) {
+          timings_->Record(Stage::kMetrics, t1 - t0);
+          timings_->Record(Stage::kAdaptation, t2 - t1);
+        }
+      }
+      if (runner_->phase() == ExerciseRunner::Phase::kFinished) {
+        if (++exercise_index_ < static_cast<int>(config_.program.exercises.size())) {
+          Enter(SessionState::kRest, now, "exercise done");
+        } else {
+          EndSession(now, SessionStatus::kCompleted);
+        }
+      }
+      break;
+  }
+  if (runner_ && in_session_) {
+    const double t0 = SteadyNow();
+    runner_->Playback(now);
+    if (timings_ != nullptr) timings_->Record(Stage::kPlayback, SteadyNow() - t0);
+  }
+  UpdateMessage(now);
+}
+
+void Session::UpdateMessage(double now_s) {
+  char text[200];
+  switch (state_) {
+    case SessionState::kIdle:
+      message_ = "Press START to begin: " + config_.program.name;
+      return;
+    case SessionState::kCountdown:
+      std::snprintf(text, sizeof text, "Get ready: %.0f",
+                    std::ceil(std::max(0.0, config_.session.countdown_s - (now_s - state_since_s_))));
+      message_ = text;
+      return;
+    case SessionState::kExercise:
+      std::snprintf(text, sizeof text, "%s: repetition %d of %d",
+                    runner_->program_exercise().entry.title.c_str(),
+                    std::min(runner_->completed() + 1, runner_->total()), runner_->total());
+      message_ = text;
+      return;
+    case SessionState::kRest:
+      std::snprintf(text, sizeof text, "Rest: the next exercise starts in %.0f s",
+                    std::ceil(std::max(0.0, config_.session.rest_s - (now_s - state_since_s_))));
+      message_ = text;
+      return;
+    case SessionState::kPaused:
+      message_ = "Paused: press START to continue, hold STOP to end";
+      return;
+    case SessionState::kNoPerson:
+      message_ = "Please step into view";
+      return;
+    case SessionState::kSensorLost:
+      message_ = "Sensor disconnected: reconnecting";
+      return;
+    case SessionState::kDone:
+      return;  // set by EndSession
+  }
+}
+
+}  // namespace vt::daemon

@@ -1,0 +1,114 @@
+// The session state machine (issue #5): idle ("Press START") -> countdown -> exercise
+// (repetitions and their waits) -> rest between exercises -> done (score screen, back to idle
+// after a while). STOP pauses, a long STOP ends; "step into view" while nobody is tracked;
+// "sensor disconnected" while the body source fails, resuming by itself when it returns. An
+// interrupted repetition is not counted and is played again. Driven tick by tick with the time
+// passed in; never throws.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "config/daemon_config.h"
+#include "daemon/core/exercise_runner.h"
+#include "daemon/core/session_recorder.h"
+#include "daemon/core/stage_timing.h"
+#include "hal/body_source.h"
+#include "hal/buttons.h"
+#include "motion/body_points.h"
+
+namespace vt::daemon {
+
+enum class SessionState {
+  kIdle,
+  kCountdown,
+  kExercise,
+  kRest,
+  kPaused,
+  kNoPerson,
+  kSensorLost,
+  kDone,
+};
+// "idle", "countdown", "exercise", "rest", "paused", "no-person", "sensor-lost", "done".
+std::string_view SessionStateName(SessionState state);
+
+// What one tick brings in from the devices.
+struct SessionInputs {
+  double now_s = 0;
+  // Presses since the last tick (may be null).
+  const std::vector<hal::ButtonEvent>* buttons = nullptr;
+  hal::SourceStatus body_status = hal::SourceStatus::kNoNewFrame;
+  // The patient's points when this tick brought a new frame with somebody in it, else null.
+  const motion::BodyPoints* patient = nullptr;
+};
+
+class Session {
+ public:
+  // Nobody tracked for this long during an exercise: "step into view", seconds.
+  static constexpr double kAbsentAfterS = 1.0;
+  // Tracked again for this long: the countdown to resume starts, seconds.
+  static constexpr double kPresentForS = 0.5;
+
+  // `recorder` and `timings` (may be null) must outlive the session. `config` is copied: a
+  // reloaded configuration takes effect through Reconfigure.
+  Session(const config::DaemonConfig& config, ClockKind clock, SessionRecorder* recorder,
+          StageTimings* timings);
+
+  // Called when the therapist starts a repetition: index, start time and parameters.
+  std::function<void(int, double, const motion::Prescription&)> on_repetition_start;
+
+  void Tick(const SessionInputs& inputs);
+  // Ends a session in progress as stopped (the service is stopping).
+  void Shutdown(double now_s);
+  // Takes `config` for the next session; only between sessions (returns false otherwise, and the
+  // caller keeps it pending).
+  bool Reconfigure(const config::DaemonConfig& config);
+
+  SessionState state() const { return state_; }
+  // The line the screen shows, e.g. "Shoulder abduction: repetition 2 of 5".
+  const std::string& message() const { return message_; }
+  // The exercise being played (null outside a session).
+  const ExerciseRunner* runner() const;
+  bool in_session() const { return in_session_; }
+  int sessions_ended() const { return sessions_ended_; }
+  // The last repetition's score and text (0 and empty before the first).
+  double last_score() const { return last_score_; }
+  const std::string& last_score_text() const { return last_score_text_; }
+
+ private:
+  void Enter(SessionState state, double now_s, std::string_view why);
+  void HandleButton(const hal::ButtonEvent& event, double now_s);
+  void BeginSession(double now_s);
+  bool BeginExercise(double now_s);
+  void EndSession(double now_s, SessionStatus status);
+  void UpdateMessage(double now_s);
+  void Interrupt(SessionState state, double now_s, std::string_view why);
+
+  config::DaemonConfig config_;
+  ClockKind clock_;
+  SessionRecorder* recorder_;
+  StageTimings* timings_;
+
+  SessionState state_ = SessionState::kIdle;
+  double state_since_s_ = 0;
+  bool in_session_ = false;
+  bool started_ = false;  // the first tick has been seen
+  int exercise_index_ = 0;
+  std::unique_ptr<ExerciseRunner> runner_;
+  std::string message_;
+  double last_person_s_ = 0;
+  double present_since_s_ = -1;
+  bool sensor_ok_ = true;
+  SessionState state_before_loss_ = SessionState::kIdle;
+  int repetitions_done_ = 0;
+  int repetitions_total_ = 0;
+  double score_sum_ = 0;
+  double last_score_ = 0;
+  std::string last_score_text_;
+  int sessions_ended_ = 0;
+};
+
+}  // namespace vt::daemon

@@ -1,0 +1,93 @@
+// The session store: every session, exercise, repetition (parameters and metrics) and event in
+// an SQLite database (DESIGN.md: results are kept for the clinician; the unit survives power
+// cuts and never stores camera images).
+//
+// Durability: WAL journal with synchronous=FULL, and each write is its own transaction, so once
+// a write returns its id the row survives SIGKILL and power loss, and PRAGMA integrity_check
+// stays "ok". Privacy: the database and its -wal/-shm files are mode 0600, a directory the store
+// creates is 0700.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "daemon/core/session_records.h"
+#include "daemon/core/sqlite_handle.h"
+#include "motion/result.h"
+
+namespace vt::daemon {
+
+// An open session database. Move-only; a moved-from store refuses every call with an error. Not
+// thread-safe: one thread (the service's loop) owns it.
+class SessionStore {
+ public:
+  // Milliseconds a write waits for another connection (the report tool) to release its lock.
+  static constexpr int kBusyTimeoutMs = 5000;
+
+  // Opens or creates the database at `path`: creates missing parent directories with mode 0700,
+  // the files with mode 0600 (and makes an existing database 0600), switches to WAL with
+  // synchronous=FULL and foreign keys on, and applies the missing schema migrations. Errors name
+  // `path` and say why: SQLite's message, "not a database", another program's database, or a
+  // schema newer than this program's. The umask is 077 while it runs (process-wide).
+  static motion::Result<SessionStore> Open(const std::string& path);
+
+  SessionStore(SessionStore&&) noexcept = default;
+  SessionStore& operator=(SessionStore&&) noexcept = default;
+  SessionStore(const SessionStore&) = delete;
+  SessionStore& operator=(const SessionStore&) = delete;
+  ~SessionStore() = default;
+
+  // Writes. Each is one transaction, committed (synced to disk) when it returns; the id is the
+  // new row's, > 0. A record that refers to a missing parent (session, exercise) is refused.
+  motion::Result<int64_t> BeginSession(const SessionRecord& session);
+  motion::Result<int64_t> BeginExercise(const ExerciseRecord& exercise);
+  motion::Result<int64_t> AddRepetition(const RepetitionRecord& repetition);
+  motion::Result<int64_t> AddEvent(const EventRecord& event);
+  // Records how session `session_id` ended; refused when it is missing or already ended.
+  motion::Result<bool> EndSession(int64_t session_id, const SessionEnd& end);
+  // Ends every session that never ended (the service died during it) as kInterrupted at
+  // `found_at` (ISO-8601 wall clock); returns how many. Meant for start-up.
+  motion::Result<int> EndOpenSessionsAsInterrupted(const std::string& found_at);
+
+  // Reads, in id order (the order they were written).
+  motion::Result<std::vector<StoredSession>> Sessions();
+  motion::Result<std::vector<Stored<ExerciseRecord>>> Exercises(int64_t session_id);
+  motion::Result<std::vector<Stored<RepetitionRecord>>> Repetitions(int64_t exercise_id);
+  motion::Result<std::vector<Stored<EventRecord>>> Events(int64_t session_id);
+
+  // PRAGMA integrity_check's answer, its lines joined with '\n': "ok" for a sound database.
+  motion::Result<std::string> IntegrityCheck();
+
+  // The database file, as passed to Open.
+  const std::string& path() const { return path_; }
+  // The schema version in use (LatestSchemaVersion() once open).
+  int schema_version() const { return schema_version_; }
+
+ private:
+  SessionStore(std::string path, SqliteDb db, int schema_version);
+
+  // The cached prepared statement for `sql`, which must have static storage (the cache keys on
+  // the text without copying it).
+  motion::Result<sqlite3_stmt*> Statement(std::string_view sql);
+  // Runs `body` between BEGIN IMMEDIATE and COMMIT; rolls back when either fails. `what` names
+  // the write for the error message.
+  motion::Result<int64_t> InTransaction(std::string_view what,
+                                        const std::function<motion::Result<int64_t>()>& body);
+  // Steps `statement` (an INSERT or UPDATE, already bound) to completion.
+  motion::Result<bool> StepDone(sqlite3_stmt* statement, std::string_view what);
+  // An error for this database: "`what`: <SQLite's message>".
+  motion::Error DbError(std::string_view what) const;
+  // The error every call returns on a moved-from store.
+  motion::Error ClosedError() const;
+
+  std::string path_;
+  SqliteDb db_;  // declared before statements_, so the statements are finalized first
+  std::unordered_map<std::string_view, SqliteStatement> statements_;
+  int schema_version_ = 0;
+};
+
+}  // namespace vt::daemon

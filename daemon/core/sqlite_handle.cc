@@ -1,0 +1,48 @@
+#include "daemon/core/sqlite_handle.h"
+
+#include <sqlite3.h>
+
+namespace vt::daemon {
+
+void SqliteCloser::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+
+void SqliteFinalizer::operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
+
+motion::Error SqliteError(sqlite3* db, const std::string& path, const std::string& what) {
+  const char* message = db != nullptr ? sqlite3_errmsg(db) : "out of memory";
+  return motion::Error{path, 0, what + ": " + message};
+}
+
+motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create) {
+  sqlite3* raw = nullptr;
+  int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
+  if (create) flags |= SQLITE_OPEN_CREATE;
+  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
+  // sqlite3_open_v2 hands back a handle even on failure (it carries the message); own it first.
+  SqliteDb db(raw);
+  if (rc != SQLITE_OK) return SqliteError(db.get(), path, "cannot open the database");
+  sqlite3_extended_result_codes(db.get(), 1);
+  return db;
+}
+
+motion::Result<bool> ExecSql(sqlite3* db, const std::string& path, const std::string& sql) {
+  char* message = nullptr;
+  if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+    std::string reason = message != nullptr ? message : sqlite3_errmsg(db);
+    sqlite3_free(message);
+    return motion::Error{path, 0, reason};
+  }
+  return true;
+}
+
+motion::Result<SqliteStatement> PrepareSql(sqlite3* db, const std::string& path,
+                                           const std::string& sql) {
+  sqlite3_stmt* raw = nullptr;
+  if (sqlite3_prepare_v3(db, sql.c_str(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT,
+                         &raw, nullptr) != SQLITE_OK) {
+    return SqliteError(db, path, "cannot prepare \"" + sql + "\"");
+  }
+  return SqliteStatement(raw);
+}
+
+}  // namespace vt::daemon

@@ -1,0 +1,177 @@
+// The session state machine on the shipped configuration and exercise, with a simulated patient
+// driven by the session as the service does it (no devices, no database).
+#include "daemon/core/session.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "config/daemon_config.h"
+#include "hal/simulated_body_source.h"
+#include "motion/body_points.h"
+
+namespace vt::daemon {
+namespace {
+
+struct FakeRecorder : SessionRecorder {
+  int sessions = 0, exercises = 0;
+  std::vector<RepetitionOutcome> repetitions;
+  std::vector<std::string> events;
+  std::vector<SessionEnd> ends;
+  void SessionStarted(const SessionRecord&) override { ++sessions; }
+  void ExerciseStarted(int, const config::ProgramExercise&) override { ++exercises; }
+  void RepetitionDone(const RepetitionOutcome& o) override { repetitions.push_back(o); }
+  void Event(double, std::string_view kind, std::string_view detail) override {
+    events.push_back(std::string(kind) + ": " + std::string(detail));
+  }
+  void SessionEnded(const SessionEnd& end) override { ends.push_back(end); }
+};
+
+class SessionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto config = config::LoadDaemonConfig(std::string(VT_CONFIG_DIR) + "/vtherapist.toml");
+    ASSERT_TRUE(config.ok()) << config.error().Message();
+    config_ = *config;
+    auto exercise = motion::LoadExercise(config_.program.exercises[0].entry.demonstration);
+    ASSERT_TRUE(exercise.ok());
+    exercise_ = std::make_unique<motion::Exercise>(std::move(*exercise));
+    auto source = hal::SimulatedBodySource::Create(*exercise_, config_.body_source.patient);
+    ASSERT_TRUE(source.ok());
+    source_ = std::move(*source);
+    points_ = std::make_unique<motion::StreamBodyPoints>(source_->joint_names());
+    session_ = std::make_unique<Session>(config_, ClockKind::kVirtual, &recorder_, &timings_);
+    session_->on_repetition_start = [this](int i, double t, const motion::Prescription& p) {
+      ASSERT_TRUE(source_->ShowRepetition(i, t, p).ok());
+    };
+  }
+
+  // One tick at the current time; `status` overrides what the source says (fault injection).
+  void Tick(std::vector<hal::ButtonEvent> buttons = {},
+            std::optional<hal::SourceStatus> status = std::nullopt) {
+    SessionInputs in;
+    in.now_s = now_;
+    in.buttons = &buttons;
+    hal::SourceStatus polled = source_->Poll(now_, &frame_);
+    in.body_status = status.value_or(polled);
+    motion::BodyPoints points;
+    if (in.body_status == hal::SourceStatus::kNewFrame) {
+      points = points_->Extract(frame_.positions, frame_.tracked);
+      in.patient = &points;
+    }
+    session_->Tick(in);
+    now_ += 1.0 / 30;
+  }
+  void Run(double seconds, std::optional<hal::SourceStatus> status = std::nullopt) {
+    for (double end = now_ + seconds; now_ < end;) Tick({}, status);
+  }
+  void RunUntil(SessionState state, double limit_s = 200) {
+    for (double end = now_ + limit_s; now_ < end && session_->state() != state;) Tick();
+  }
+  hal::ButtonEvent Press(hal::Button b, hal::PressKind k = hal::PressKind::kShort) {
+    return {b, k, now_};
+  }
+
+  config::DaemonConfig config_;
+  FakeRecorder recorder_;
+  StageTimings timings_;
+  std::unique_ptr<motion::Exercise> exercise_;
+  std::unique_ptr<hal::SimulatedBodySource> source_;
+  std::unique_ptr<motion::StreamBodyPoints> points_;
+  std::unique_ptr<Session> session_;
+  hal::BodyFrame frame_;
+  double now_ = 100.0;
+};
+
+TEST_F(SessionTest, AWholeProgramFromStartToTheScoreScreenAndBackToIdle) {
+  Run(1.0);
+  EXPECT_EQ(session_->state(), SessionState::kIdle);
+  EXPECT_EQ(session_->message(), "Press START to begin: Shoulder abduction");
+  Tick({Press(hal::Button::kStart)});
+  EXPECT_EQ(session_->state(), SessionState::kCountdown);
+  EXPECT_EQ(session_->message(), "Get ready: 3");
+  RunUntil(SessionState::kExercise);
+  EXPECT_NE(session_->message().find("repetition 1 of 5"), std::string::npos) << session_->message();
+  RunUntil(SessionState::kDone);
+  ASSERT_EQ(session_->state(), SessionState::kDone);
+  EXPECT_EQ(recorder_.sessions, 1);
+  EXPECT_EQ(recorder_.exercises, 1);
+  ASSERT_EQ(recorder_.repetitions.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(recorder_.repetitions[i].index, i);
+    EXPECT_GE(recorder_.repetitions[i].metrics.score, 85);
+  }
+  ASSERT_EQ(recorder_.ends.size(), 1u);
+  EXPECT_EQ(recorder_.ends[0].status, SessionStatus::kCompleted);
+  EXPECT_NE(recorder_.ends[0].summary.find("5 of 5 repetitions"), std::string::npos);
+  EXPECT_GT(timings_.Summary(Stage::kMetrics).samples, 100);
+  Run(config_.session.done_s + 0.1);
+  EXPECT_EQ(session_->state(), SessionState::kIdle);
+}
+
+TEST_F(SessionTest, StopPausesAndDropsTheRepetitionInProgressAndALongStopEnds) {
+  Tick({Press(hal::Button::kStart)});
+  RunUntil(SessionState::kExercise);
+  Run(1.0);  // a second into repetition 1
+  Tick({Press(hal::Button::kStop)});
+  EXPECT_EQ(session_->state(), SessionState::kPaused);
+  Run(5.0);
+  EXPECT_EQ(session_->state(), SessionState::kPaused);
+  EXPECT_TRUE(recorder_.repetitions.empty());
+  Tick({Press(hal::Button::kStart)});
+  EXPECT_EQ(session_->state(), SessionState::kCountdown);
+  RunUntil(SessionState::kExercise);
+  for (double end = now_ + 60; now_ < end && recorder_.repetitions.empty();) Tick();
+  ASSERT_EQ(recorder_.repetitions.size(), 1u);
+  EXPECT_EQ(recorder_.repetitions[0].index, 0);  // played again, from its start
+  Tick({Press(hal::Button::kStop, hal::PressKind::kLong)});
+  EXPECT_EQ(session_->state(), SessionState::kDone);
+  ASSERT_EQ(recorder_.ends.size(), 1u);
+  EXPECT_EQ(recorder_.ends[0].status, SessionStatus::kStopped);
+}
+
+TEST_F(SessionTest, NobodyInViewInterruptsAndThePatientComingBackResumes) {
+  Tick({Press(hal::Button::kStart)});
+  RunUntil(SessionState::kExercise);
+  Run(2.0, hal::SourceStatus::kNoPerson);
+  EXPECT_EQ(session_->state(), SessionState::kNoPerson);
+  EXPECT_EQ(session_->message(), "Please step into view");
+  RunUntil(SessionState::kExercise);
+  EXPECT_EQ(session_->state(), SessionState::kExercise);
+  RunUntil(SessionState::kDone);
+  EXPECT_EQ(recorder_.repetitions.size(), 5u);
+  EXPECT_EQ(recorder_.ends.at(0).status, SessionStatus::kCompleted);
+}
+
+TEST_F(SessionTest, ASensorThatFailsMidSessionPausesItAndItResumesWhenTheSensorReturns) {
+  Tick({Press(hal::Button::kStart)});
+  RunUntil(SessionState::kExercise);
+  for (double end = now_ + 60; now_ < end && recorder_.repetitions.size() < 2;) Tick();
+  ASSERT_EQ(recorder_.repetitions.size(), 2u);
+  Run(1.0);
+  Run(3.0, hal::SourceStatus::kDisconnected);
+  EXPECT_EQ(session_->state(), SessionState::kSensorLost);
+  EXPECT_EQ(session_->message(), "Sensor disconnected: reconnecting");
+  EXPECT_EQ(recorder_.repetitions.size(), 2u);
+  RunUntil(SessionState::kExercise);
+  RunUntil(SessionState::kDone);
+  ASSERT_EQ(recorder_.repetitions.size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(recorder_.repetitions[i].index, i);
+  int faults = 0;
+  for (const std::string& e : recorder_.events) faults += e.rfind("fault: ", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(faults, 2);  // lost, back
+}
+
+TEST_F(SessionTest, AutoStartBeginsWithoutAButton) {
+  config_.session.auto_start = true;
+  session_ = std::make_unique<Session>(config_, ClockKind::kVirtual, &recorder_, nullptr);
+  session_->on_repetition_start = [this](int i, double t, const motion::Prescription& p) {
+    ASSERT_TRUE(source_->ShowRepetition(i, t, p).ok());
+  };
+  Tick();
+  EXPECT_EQ(session_->state(), SessionState::kCountdown);
+  EXPECT_FALSE(session_->Reconfigure(config_));  // not during a session
+}
+
+}  // namespace
+}  // namespace vt::daemon
