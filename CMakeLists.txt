@@ -51,3 +51,14 @@ if(VT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cmake --install`: the two programs, the shipped configuration (the service reads
+# /etc/vtherapist/vtherapist.toml; relative paths in it resolve against that folder), the unit and
+# the udev rule that gives the service's group the GPIO chips.
+if(TARGET vtherapistd)
+  install(TARGETS vtherapistd vtherapist RUNTIME DESTINATION bin)
+  install(DIRECTORY config/ DESTINATION /etc/vtherapist
+          PATTERN "*.cc" EXCLUDE PATTERN "*.h" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
+  install(FILES systemd/vtherapistd.service DESTINATION lib/systemd/system)
+  install(FILES systemd/60-vtherapist-gpio.rules DESTINATION lib/udev/rules.d)
+endif()

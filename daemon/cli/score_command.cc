@@ -4,7 +4,7 @@
 
 #include "daemon/cli/command.h"
 #include "daemon/cli/exercise_input.h"
-#include "daemon/cli/metrics_json.h"
+#include "daemon/core/metrics_json.h"
 #include "motion/performance_score.h"
 
 namespace vt::cli {
@@ -33,7 +33,7 @@ int RunScore(const ScoreArgs& args) {
   if (!scored) return Fail(kExitDataErr, args.performance + ": " + scored.error().reason);
   const motion::RepetitionMetrics& m = scored->metrics;
   if (args.json) {
-    nlohmann::json out = MetricsJson(m);
+    nlohmann::json out = daemon::MetricsJson(m);
     out["alignment"] =
         scored->alignment == motion::PerformanceAlignment::kPhases ? "phases" : "uniform";
     std::cout << out.dump(2) << "\n";

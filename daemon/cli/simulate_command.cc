@@ -7,7 +7,7 @@
 #include "config/patient_profile_file.h"
 #include "daemon/cli/command.h"
 #include "daemon/cli/exercise_input.h"
-#include "daemon/cli/metrics_json.h"
+#include "daemon/core/metrics_json.h"
 #include "motion/simulated_session.h"
 
 namespace vt::cli {
@@ -59,13 +59,13 @@ int RunSimulate(const SimulateArgs& args) {
     for (const motion::SimulatedRepetition& r : *reps) {
       list.push_back({{"repetition", r.metrics.repetition + 1},
                       {"start_s", r.start_s},
-                      {"parameters", ParametersJson(r.parameters)},
-                      {"metrics", MetricsJson(r.metrics)},
-                      {"changes", ChangesJson(r.adaptation)}});
+                      {"parameters", daemon::ParametersJson(r.parameters)},
+                      {"metrics", daemon::MetricsJson(r.metrics)},
+                      {"changes", daemon::ChangesJson(r.adaptation)}});
     }
     nlohmann::json out = {{"exercise", args.exercise},
                           {"patient", profile->name},
-                          {"prescription", ParametersJson(args.prescription)},
+                          {"prescription", daemon::ParametersJson(args.prescription)},
                           {"repetitions", list}};
     std::cout << out.dump(2) << "\n";
     return kExitOk;

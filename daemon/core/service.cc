@@ -232,20 +232,28 @@ void Service::Tick() {
   timings_.Record(Stage::kTick, SteadyNow() - tick_start);
 }
 
+bool Service::Step() {
+  if (!running_) {
+    running_ = true;
+    schedule_ = StartSchedule(clock_->Now(), config_.loop.rate_hz);
+    notifier_.Ready();
+  }
+  if (stop_ || (options_.max_ticks > 0 && ticks_ >= options_.max_ticks)) return false;
+  clock_->SleepUntil(schedule_.next_deadline_s);
+  Tick();
+  ++ticks_;
+  const int64_t skipped = AdvanceSchedule(&schedule_, clock_->Now());
+  if (skipped > 0 && clock_->Now() - last_overrun_log_s_ >= kOverrunLogIntervalS) {
+    std::fprintf(stderr, "vtherapistd: loop overran: %lld period(s) skipped in all (%lld overruns)\n",
+                 static_cast<long long>(schedule_.skipped_periods),
+                 static_cast<long long>(schedule_.overruns));
+    last_overrun_log_s_ = clock_->Now();
+  }
+  return !stop_;
+}
+
 int Service::Run() {
-  schedule_ = StartSchedule(clock_->Now(), config_.loop.rate_hz);
-  notifier_.Ready();
-  while (!stop_ && (options_.max_ticks == 0 || ticks_ < options_.max_ticks)) {
-    clock_->SleepUntil(schedule_.next_deadline_s);
-    Tick();
-    ++ticks_;
-    const int64_t skipped = AdvanceSchedule(&schedule_, clock_->Now());
-    if (skipped > 0 && clock_->Now() - last_overrun_log_s_ >= kOverrunLogIntervalS) {
-      std::fprintf(stderr, "vtherapistd: loop overran: %lld period(s) skipped in all (%lld overruns)\n",
-                   static_cast<long long>(schedule_.skipped_periods),
-                   static_cast<long long>(schedule_.overruns));
-      last_overrun_log_s_ = clock_->Now();
-    }
+  while (Step()) {
   }
   notifier_.Stopping();
   session_->Shutdown(clock_->Now());

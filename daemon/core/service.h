@@ -63,6 +63,10 @@ class Service {
   // Runs the loop until a stop signal or max_ticks; ends a session in progress as stopped and
   // returns 0.
   int Run();
+  // One pass of the loop: sleep to the next deadline, one tick, the next deadline. Returns false
+  // once a stop signal arrived or max_ticks were run. Run() is Step() until false, then the
+  // shutdown; benchmarks and tests drive it directly.
+  bool Step();
 
   // The sessions in the store with their exercises and repetitions, as JSON text (the summary
   // the main job prints).
@@ -73,9 +77,10 @@ class Service {
   const Session& session() const { return *session_; }
   int64_t ticks() const { return ticks_; }
 
-  // For fault injection in tests: replaces the body source (e.g. one that fails mid-session).
+  // For fault injection in tests: hands the body source over, to be wrapped (e.g. in one that
+  // fails mid-session) and put back with ReplaceBodySource before Run.
+  std::unique_ptr<hal::BodySource> TakeBodySource() { return std::move(body_); }
   void ReplaceBodySource(std::unique_ptr<hal::BodySource> source);
-  hal::BodySource& body_source() { return *body_; }
 
  private:
   void Tick();
@@ -110,10 +115,10 @@ class Service {
   hal::SourceStatus body_status_ = hal::SourceStatus::kNoNewFrame;
   hal::ButtonsStatus buttons_status_ = hal::ButtonsStatus::kOk;
   bool stop_ = false;
+  bool running_ = false;
   int64_t ticks_ = 0;
   double last_status_s_ = -1e9;
   double last_overrun_log_s_ = -1e9;
-  int64_t overruns_logged_ = 0;
 };
 
 }  // namespace vt::daemon

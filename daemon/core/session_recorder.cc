@@ -1,7 +1,8 @@
 #include "daemon/core/session_recorder.h"
 
 #include <cstdio>
-#include <nlohmann/json.hpp>
+
+#include "daemon/core/metrics_json.h"
 
 namespace vt::daemon {
 
@@ -23,16 +24,7 @@ RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id)
   r.metrics.rom_plane = std::string(motion::ElevationPlaneName(m.rom.plane_deg));
   r.metrics.score = m.score;
   r.metrics.score_text = m.score_text;
-  nlohmann::json violations = nlohmann::json::array();
-  for (const motion::ConstraintResult& c : m.constraints) {
-    violations.push_back({{"joint", c.joint},
-                          {"type", c.type == motion::ConstraintType::kPoint ? "point" : "plane"},
-                          {"reference", c.reference},
-                          {"max_deviation_m", c.max_deviation_m},
-                          {"violated_s", c.violated_s},
-                          {"violated", c.violated}});
-  }
-  r.metrics.violations_json = violations.dump();
+  r.metrics.violations_json = ViolationsJson(m).dump();
   std::string log;
   for (const std::string& line : outcome.adaptation.log) log += (log.empty() ? "" : "\n") + line;
   r.adaptation_log = log;

@@ -1,9 +1,27 @@
 # Benchmarks (Google Benchmark). They measure the real code paths on the real recordings; run
 # them with scripts/bench, which records the machine and date for BENCHMARKS.md.
+# - motion_bench: motion/ (every *_bench.cc except daemon_*).
+# - daemon_bench: the service's loop (daemon_*_bench.cc).
+# - loop_timing: a program of its own for what Google Benchmark cannot measure: tick-start
+#   jitter on the real clock with the other core busy, and memory over a long session.
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+file(GLOB daemon_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/daemon_*_bench.cc)
+list(REMOVE_ITEM bench_sources ${daemon_bench_sources})
 add_executable(motion_bench ${bench_sources})
 target_link_libraries(motion_bench PRIVATE motion vt_test_support benchmark::benchmark_main)
 vt_warnings(motion_bench)
 # The benchmarks also run as a smoke test (a handful of iterations), so they cannot rot.
 add_test(NAME motion_bench_smoke COMMAND motion_bench --benchmark_min_time=0.001)
+
+if(TARGET daemon_core)
+  add_executable(daemon_bench ${daemon_bench_sources})
+  target_link_libraries(daemon_bench PRIVATE daemon_core vt_test_support benchmark::benchmark_main)
+  vt_warnings(daemon_bench)
+  add_test(NAME daemon_bench_smoke COMMAND daemon_bench --benchmark_min_time=0.001)
+
+  add_executable(loop_timing loop_timing.cc)
+  target_link_libraries(loop_timing PRIVATE daemon_core vt_test_support)
+  vt_warnings(loop_timing)
+  add_test(NAME loop_timing_smoke COMMAND loop_timing --seconds 1 --rss-minutes 0.1)
+endif()

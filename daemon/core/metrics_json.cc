@@ -1,10 +1,10 @@
-#include "daemon/cli/metrics_json.h"
+#include "daemon/core/metrics_json.h"
 
 #include <string>
 
-namespace vt::cli {
+namespace vt::daemon {
 
-nlohmann::json MetricsJson(const motion::RepetitionMetrics& m) {
+nlohmann::json ViolationsJson(const motion::RepetitionMetrics& m) {
   nlohmann::json violations = nlohmann::json::array();
   for (const motion::ConstraintResult& c : m.constraints) {
     violations.push_back({{"joint", c.joint},
@@ -15,6 +15,10 @@ nlohmann::json MetricsJson(const motion::RepetitionMetrics& m) {
                           {"violated", c.violated},
                           {"reminder", c.reminder}});
   }
+  return violations;
+}
+
+nlohmann::json MetricsJson(const motion::RepetitionMetrics& m) {
   auto rom = [](const motion::ShoulderAngles& a) {
     return nlohmann::json{{"elevation_deg", a.elevation_deg},
                           {"plane_deg", a.plane_deg},
@@ -28,7 +32,7 @@ nlohmann::json MetricsJson(const motion::RepetitionMetrics& m) {
           {"hold_completion", m.hold_completion},
           {"reached_amplitude", m.reached_amplitude},
           {"target_amplitude", m.target_amplitude},
-          {"violations", violations},
+          {"violations", ViolationsJson(m)},
           {"violation_count", m.violations},
           {"rom", rom(m.rom)},
           {"target_rom", rom(m.target_rom)},
@@ -52,4 +56,4 @@ nlohmann::json ChangesJson(const motion::AdaptationStep& step) {
   return changes;
 }
 
-}  // namespace vt::cli
+}  // namespace vt::daemon

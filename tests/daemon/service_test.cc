@@ -1,0 +1,82 @@
+// The service in-process on the virtual clock, with fault injection between the loop and the
+// body source: a sensor that vanishes mid-session and comes back.
+#include "daemon/core/service.h"
+
+#include <gtest/gtest.h>
+
+#include "daemon/core/session_store.h"
+#include "daemon_process.h"
+#include "test_support.h"
+
+namespace vt::daemon {
+namespace {
+
+// Passes another source through, except between `from_s` and `to_s` of the caller's clock,
+// when the device is "unplugged".
+class UnpluggedSource : public hal::BodySource {
+ public:
+  UnpluggedSource(std::unique_ptr<hal::BodySource> inner, double from_s, double to_s)
+      : inner_(std::move(inner)), from_s_(from_s), to_s_(to_s) {}
+  const std::vector<std::string>& joint_names() const override { return inner_->joint_names(); }
+  hal::SourceStatus Poll(double now_s, hal::BodyFrame* frame) override {
+    if (now_s >= from_s_ && now_s < to_s_) return hal::SourceStatus::kDisconnected;
+    return inner_->Poll(now_s, frame);
+  }
+  std::string Describe() const override { return "unplugged " + inner_->Describe(); }
+
+ private:
+  std::unique_ptr<hal::BodySource> inner_;
+  double from_s_, to_s_;
+};
+
+TEST(Service, ABodySourceThatFailsMidSessionPausesItAndNothingIsLost) {
+  const auto dir = test::TempDir("service_unplugged_" + std::to_string(getpid()));
+  const std::string config = (dir / "replay.toml").string();
+  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  // The patient is a replayed real recording of the exercise, looping.
+  test::WriteText(config,
+                  "[session]\ncountdown_s = 1\nauto_start = true\n"
+                  "[body_source]\nkind = \"replay\"\nloop = true\nfile = \"" + library +
+                      "/shoulder-abduction-right/demonstration.csv\"\n"
+                      "[program]\nname = \"replay\"\nlibrary = \"" + library + "\"\n"
+                      "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n"
+                      "hold_s = 1\nwait_s = 1\nrepetitions = 6\n");
+  ServiceOptions options;
+  options.config_path = config;
+  options.db_path = (dir / "s.db").string();
+  options.clock = ClockKind::kVirtual;
+  options.max_ticks = 30 * 90;
+  Service service(options, nullptr);
+  // Unplugged from 12 s to 17 s of the session, in the middle of a repetition.
+  service.ReplaceBodySource(std::make_unique<UnpluggedSource>(service.TakeBodySource(), 12, 17));
+  ASSERT_EQ(service.Run(), 0);
+  EXPECT_EQ(service.session().sessions_ended(), 1);
+
+  auto store = SessionStore::Open(options.db_path);
+  ASSERT_TRUE(store.ok());
+  auto sessions = store->Sessions();
+  ASSERT_TRUE(sessions.ok());
+  ASSERT_EQ(sessions->size(), 1u);
+  ASSERT_TRUE(sessions->front().end.has_value());
+  EXPECT_EQ(sessions->front().end->status, SessionStatus::kCompleted);
+  auto exercises = store->Exercises(sessions->front().id);
+  ASSERT_TRUE(exercises.ok());
+  auto reps = store->Repetitions(exercises->front().id);
+  ASSERT_TRUE(reps.ok());
+  ASSERT_EQ(reps->size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ((*reps)[i].record.index, i);
+  auto events = store->Events(sessions->front().id);
+  ASSERT_TRUE(events.ok());
+  std::vector<std::string> faults, states;
+  for (const auto& e : *events) {
+    if (e.record.kind == "fault") faults.push_back(e.record.detail);
+    if (e.record.kind == "state") states.push_back(e.record.detail);
+  }
+  EXPECT_EQ(faults, (std::vector<std::string>{"body source lost", "body source back"}));
+  bool lost = false;
+  for (const std::string& s : states) lost = lost || s.find("-> sensor-lost") != std::string::npos;
+  EXPECT_TRUE(lost);
+}
+
+}  // namespace
+}  // namespace vt::daemon
