@@ -86,6 +86,11 @@ struct TextDrawable {
   double height = 0.05;
   Rgba colour = kTextDark;
   Align align = Align::kCentre;
+  // DejaVu Sans Bold rather than Regular (headings, the score).
+  bool bold = false;
+  // A rectangle drawn behind the line, a little larger than it, so the text stays readable over
+  // the figures; alpha 0 (the default) draws none.
+  Rgba panel{1.0f, 1.0f, 1.0f, 0.0f};
 };
 
 // Everything one frame shows.

@@ -2,6 +2,8 @@
 #include <iostream>
 
 #include "daemon/cli/command.h"
+#include "daemon/cli/depth_commands.h"
+#include "daemon/cli/render_command.h"
 
 namespace vt::cli {
 
@@ -13,7 +15,7 @@ int Fail(int status, const std::string& message) {
 }  // namespace vt::cli
 
 int main(int argc, char** argv) {
-  CLI::App app{"vtherapist: analyse, correct, parameterize and convert therapy exercises"};
+  CLI::App app{"vtherapist: analyse, correct, parameterize, score, simulate, render and convert therapy exercises; synthesise and track depth"};
   app.set_version_flag("--version", std::string("vtherapist ") + VT_VERSION);
   app.require_subcommand(1);
   int exit_status = vt::cli::kExitOk;
@@ -23,6 +25,9 @@ int main(int argc, char** argv) {
   vt::cli::AddConvertCommand(app, &exit_status);
   vt::cli::AddScoreCommand(app, &exit_status);
   vt::cli::AddSimulateCommand(app, &exit_status);
+  vt::cli::AddRenderCommand(app, &exit_status);
+  vt::cli::AddSynthDepthCommand(app, &exit_status);
+  vt::cli::AddTrackCommand(app, &exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

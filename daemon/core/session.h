@@ -37,7 +37,9 @@ std::string_view SessionStateName(SessionState state);
 
 // What one tick brings in from the devices.
 struct SessionInputs {
+  // The tick's time and the loop's period, seconds (ros2_control's (now, period)).
   double now_s = 0;
+  double period_s = 1.0 / 30;
   // Presses since the last tick (may be null).
   const std::vector<hal::ButtonEvent>* buttons = nullptr;
   hal::SourceStatus body_status = hal::SourceStatus::kNoNewFrame;

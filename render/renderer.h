@@ -1,0 +1,68 @@
+// The GL renderer: draws a Scene (render/scene.h) into a caller-owned RGBA image through an
+// offscreen framebuffer of its own GL context.
+//
+// One Renderer owns the context, the shaders, the unit meshes, the glyph atlases and the
+// framebuffers. Draw is allocation-free after the first frame of a given scene shape (the
+// instance and glyph buffers keep their capacity; a new text size builds its atlas once).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "motion/result.h"
+#include "render/gl_context.h"
+#include "render/glyph_atlas.h"
+#include "render/image.h"
+#include "render/scene.h"
+
+namespace vt::render {
+
+// The kiosk's resolution (issue #6: 1280x720, read from 2 m).
+inline constexpr int kKioskWidth = 1280;
+inline constexpr int kKioskHeight = 720;
+
+struct RendererOptions {
+  int width = kKioskWidth;    // pixels, in [16, 8192]
+  int height = kKioskHeight;  // pixels, in [16, 8192]
+  GlContextOptions context;
+  // Multisample anti-aliasing samples, 0 or 1 for none; clamped to what the context offers.
+  int samples = 4;
+  // TrueType fonts for TextDrawable (regular and bold).
+  std::string font_path = kDejaVuSans;
+  std::string bold_font_path = kDejaVuSansBold;
+};
+
+class Renderer {
+ public:
+  // Makes the context and every GL resource. The error names the EGL/OSMesa/GL step that
+  // failed (a shader's compile log, an incomplete framebuffer, a missing font).
+  static motion::Result<Renderer> TryCreate(const RendererOptions& options = {});
+  // As TryCreate, throwing std::runtime_error with the same message (for start-up).
+  static Renderer Create(const RendererOptions& options = {});
+
+  Renderer(Renderer&& other) noexcept;
+  Renderer& operator=(Renderer&& other) noexcept;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+  ~Renderer();
+
+  // Draws `scene` and reads it back into `image` (resized to width() x height(), rows top
+  // first). The context must be current on this thread (it is after creation; see
+  // context().MakeCurrent()). Fails on a GL error or a font that cannot be rasterised.
+  motion::Result<bool> Draw(const Scene& scene, Image* image);
+
+  int width() const;
+  int height() const;
+  // The MSAA samples in use (0: none).
+  int samples() const;
+  const GlContext& context() const;
+
+  // The renderer's GL objects and buffers; defined in renderer.cc.
+  struct State;
+
+ private:
+  explicit Renderer(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace vt::render

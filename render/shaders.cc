@@ -1,0 +1,150 @@
+#include "render/shaders.h"
+
+namespace vt::render {
+
+std::string ShaderSource(std::string_view body, bool gles) {
+  std::string source = gles ? "#version 300 es\nprecision highp float;\n" : "#version 330 core\n";
+  source += body;
+  return source;
+}
+
+const std::string_view kSphereVertexShader = R"(
+layout(location = 0) in vec4 a_position;
+layout(location = 1) in vec4 a_centre_radius;
+layout(location = 2) in vec4 a_colour;
+uniform mat4 u_view_projection;
+out vec3 v_normal;
+out vec3 v_world;
+out vec4 v_colour;
+void main() {
+  v_normal = a_position.xyz;
+  v_world = a_centre_radius.xyz + a_position.xyz * a_centre_radius.w;
+  v_colour = a_colour;
+  gl_Position = u_view_projection * vec4(v_world, 1.0);
+}
+)";
+
+const std::string_view kTaperedCylinderVertexShader = R"(
+layout(location = 0) in vec4 a_ring;  // cos, sin, t, cap
+layout(location = 1) in vec4 a_start;  // centre, radius
+layout(location = 2) in vec4 a_end;
+layout(location = 3) in vec4 a_colour;
+uniform mat4 u_view_projection;
+out vec3 v_normal;
+out vec3 v_world;
+out vec4 v_colour;
+void main() {
+  vec3 axis = a_end.xyz - a_start.xyz;
+  float len = max(length(axis), 1e-6);
+  vec3 w = axis / len;
+  vec3 helper = abs(w.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+  vec3 u = normalize(cross(helper, w));
+  vec3 v = cross(w, u);
+  vec3 radial = a_ring.x * u + a_ring.y * v;
+  float r = mix(a_start.w, a_end.w, a_ring.z);
+  v_world = mix(a_start.xyz, a_end.xyz, a_ring.z) + r * radial;
+  // The side's normal leans toward the thin end by the taper's slope.
+  v_normal = a_ring.w == 0.0 ? normalize(radial * len + w * (a_start.w - a_end.w))
+                             : w * a_ring.w;
+  v_colour = a_colour;
+  gl_Position = u_view_projection * vec4(v_world, 1.0);
+}
+)";
+
+const std::string_view kLitFragmentShader = R"(
+in vec3 v_normal;
+in vec3 v_world;
+in vec4 v_colour;
+uniform vec3 u_eye;
+uniform float u_emissive;
+layout(location = 0) out vec4 frag_colour;
+void main() {
+  vec3 n = normalize(v_normal);
+  // Key light from above, in front of the figures (toward the camera) and a little to the left.
+  vec3 l = normalize(vec3(0.35, 0.8, -0.55));
+  vec3 view = normalize(u_eye - v_world);
+  float diffuse = max(dot(n, l), 0.0);
+  vec3 ambient = mix(vec3(0.28), vec3(0.52), 0.5 + 0.5 * n.y);
+  vec3 h = normalize(l + view);
+  float specular = diffuse > 0.0 ? 0.30 * pow(max(dot(n, h), 0.0), 40.0) : 0.0;
+  float rim = 0.12 * pow(1.0 - max(dot(n, view), 0.0), 3.0);
+  vec3 c = v_colour.rgb * (ambient + 0.62 * diffuse) + vec3(specular + rim);
+  c = mix(c, v_colour.rgb, u_emissive);
+  frag_colour = vec4(min(c, vec3(1.0)), v_colour.a);
+}
+)";
+
+const std::string_view kFloorVertexShader = R"(
+layout(location = 0) in vec2 a_corner;  // a grid over [-1, 1]^2
+uniform mat4 u_view_projection;
+uniform vec3 u_centre;  // floor point under the figures
+uniform float u_half_size;
+uniform vec4 u_floor_colour;
+uniform vec4 u_background;
+uniform float u_fade_start;
+uniform float u_fade_end;
+out vec3 v_colour;
+void main() {
+  vec3 world = u_centre + vec3(a_corner.x, 0.0, a_corner.y) * u_half_size;
+  // The fade is smooth over metres, so the grid's vertices carry it and the fragments only
+  // interpolate: the floor covers half the screen and software rasterisers pay per fragment.
+  float far = smoothstep(u_fade_start, u_fade_end, length(world.xz - u_centre.xz));
+  v_colour = mix(u_floor_colour.rgb, u_background.rgb, far);
+  gl_Position = u_view_projection * vec4(world, 1.0);
+}
+)";
+
+const std::string_view kFloorFragmentShader = R"(
+in vec3 v_colour;
+layout(location = 0) out vec4 frag_colour;
+void main() { frag_colour = vec4(v_colour, 1.0); }
+)";
+
+const std::string_view kShadowVertexShader = R"(
+layout(location = 0) in vec2 a_corner;  // [-1, 1]^2
+uniform mat4 u_view_projection;
+uniform vec4 u_shadow;  // centre x, z, radius x, radius z
+uniform float u_floor_y;
+out vec2 v_corner;
+void main() {
+  v_corner = a_corner;
+  vec3 world = vec3(u_shadow.x + a_corner.x * u_shadow.z, u_floor_y,
+                    u_shadow.y + a_corner.y * u_shadow.w);
+  gl_Position = u_view_projection * vec4(world, 1.0);
+}
+)";
+
+const std::string_view kShadowFragmentShader = R"(
+in vec2 v_corner;
+layout(location = 0) out vec4 frag_colour;
+void main() {
+  frag_colour = vec4(0.0, 0.0, 0.0, 0.22 * (1.0 - smoothstep(0.2, 1.0, length(v_corner))));
+}
+)";
+
+const std::string_view kTextVertexShader = R"(
+layout(location = 0) in vec4 a_position_uv;  // pixels (y down), atlas uv
+uniform vec2 u_viewport;
+out vec2 v_uv;
+void main() {
+  v_uv = a_position_uv.zw;
+  // The framebuffer is drawn upside down (row 0 at the top, see Renderer), so y is not flipped.
+  vec2 ndc = vec2(a_position_uv.x / u_viewport.x * 2.0 - 1.0,
+                  a_position_uv.y / u_viewport.y * 2.0 - 1.0);
+  gl_Position = vec4(ndc, 0.0, 1.0);
+}
+)";
+
+const std::string_view kTextFragmentShader = R"(
+in vec2 v_uv;
+uniform sampler2D u_atlas;
+uniform vec4 u_colour;
+uniform int u_solid;  // 1: a flat panel, no atlas
+layout(location = 0) out vec4 frag_colour;
+void main() {
+  float coverage = u_solid == 1 ? 1.0 : texture(u_atlas, v_uv).r;
+  frag_colour = vec4(u_colour.rgb, u_colour.a * coverage);
+}
+)";
+
+}  // namespace vt::render

@@ -1,0 +1,29 @@
+// The renderer's GLSL, written once for both OpenGL 3.3 core and OpenGL ES 3.0: the bodies are
+// shared and only the version line (and ES's precision line) differ, see ShaderSource.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace vt::render {
+
+// `body` with the version header of the context's flavour prepended.
+std::string ShaderSource(std::string_view body, bool gles);
+
+// Joint spheres (instanced unit sphere: centre and radius, colour per instance).
+extern const std::string_view kSphereVertexShader;
+// Bones and arrows (instanced tapered cylinder: two ends with radii, colour per instance).
+extern const std::string_view kTaperedCylinderVertexShader;
+// Lit surface of both: soft key light, sky/ground ambient, highlight, rim.
+extern const std::string_view kLitFragmentShader;
+// The floor: a large grid, fading into the background far away (colour per vertex).
+extern const std::string_view kFloorVertexShader;
+extern const std::string_view kFloorFragmentShader;
+// A soft round shadow under a figure: a blended quad just above the floor.
+extern const std::string_view kShadowVertexShader;
+extern const std::string_view kShadowFragmentShader;
+// Screen-space textured quads of text (coverage atlas) and flat panels.
+extern const std::string_view kTextVertexShader;
+extern const std::string_view kTextFragmentShader;
+
+}  // namespace vt::render

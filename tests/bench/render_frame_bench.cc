@@ -1,0 +1,148 @@
+// The renderer's cost on each GL back end: ms per 1280x720 frame with both characters, a
+// correction arrow, a highlight and four lines of text (issue #6 goal: <= 6 ms), the start-up
+// time to the first frame, and the process's resident memory after drawing.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "motion/forward_kinematics.h"
+#include "motion/motion_file.h"
+#include "render/exercise_scene.h"
+#include "render/renderer.h"
+#include "test_support.h"
+
+namespace vt::render {
+namespace {
+
+// Resident set size of this process, MiB (from /proc/self/statm).
+double ResidentMiB() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) /
+         (1024.0 * 1024.0);
+}
+
+// The apex frame of a real shoulder abduction: therapist from the fitted skeleton, patient
+// from the tracked joints 14 frames earlier (arm lower), an arrow and a highlight.
+struct BenchTick {
+  motion::MotionFile file;
+  motion::ModelPose pose;
+  std::vector<std::string> names;
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<uint8_t> tracked;
+  std::vector<std::string> violated{"ElbowLeft", "ElbowRight"};
+  Scene scene;
+};
+
+const BenchTick& Tick() {
+  static BenchTick* tick = [] {
+    auto file = motion::ReadMotionFile(test::SharedData("uiprmd_m07_s01_e01_correct.csv"));
+    if (!file.ok()) {
+      std::fprintf(stderr, "%s\n", file.error().Message().c_str());
+      std::abort();
+    }
+    auto* t = new BenchTick;
+    t->file = std::move(file.value());
+    motion::LocalPose local;
+    t->file.document.clip.FramePose(34, &local);
+    motion::LocalToModel(t->file.document.skeleton, local, &t->pose);
+    const motion::SkeletonStream& stream = *t->file.stream;
+    t->names = stream.joint_names;
+    for (int j = 0; j < stream.joint_count(); ++j) {
+      t->positions.push_back(stream.position(20, j));
+      t->tracked.push_back(stream.is_tracked(20, j) ? 1 : 0);
+    }
+    ExerciseFrame frame;
+    frame.therapist_skeleton = &t->file.document.skeleton;
+    frame.therapist_pose = &t->pose;
+    frame.patient_joint_names = t->names;
+    frame.patient_positions = t->positions;
+    frame.patient_tracked = t->tracked;
+    frame.violated_joints = t->violated;
+    frame.arrow = CorrectionArrow{"WristLeft", Eigen::Vector3d::UnitY(), 0.25};
+    frame.instruction = "Raise your arm higher";
+    frame.repetition = "Repetition 3 of 10";
+    frame.score = "Score 72";
+    frame.score_detail = "Wrist 25 cm below the target";
+    t->scene = BuildExerciseScene(frame);
+    return t;
+  }();
+  return *tick;
+}
+
+RendererOptions Options(GlBackend backend, int samples) {
+  RendererOptions options;
+  options.context.backend = backend;
+  options.samples = samples;
+  return options;
+}
+
+void DrawFrame(benchmark::State& state, GlBackend backend) {
+  const BenchTick& tick = Tick();
+  auto renderer = Renderer::TryCreate(Options(backend, static_cast<int>(state.range(0))));
+  if (!renderer.ok()) {
+    state.SkipWithError(renderer.error().reason.c_str());
+    return;
+  }
+  Image image;
+  if (!renderer->Draw(tick.scene, &image).ok()) {  // the first frame builds the glyph atlases
+    state.SkipWithError("first frame failed");
+    return;
+  }
+  for (auto _ : state) {
+    auto drawn = renderer->Draw(tick.scene, &image);
+    benchmark::DoNotOptimize(image.rgba.data());
+    if (!drawn.ok()) state.SkipWithError(drawn.error().reason.c_str());
+  }
+  state.counters["rss_mib"] = ResidentMiB();
+  state.SetLabel(renderer->context().description());
+}
+
+void StartupToFirstFrame(benchmark::State& state, GlBackend backend) {
+  const BenchTick& tick = Tick();
+  for (auto _ : state) {
+    auto renderer = Renderer::TryCreate(Options(backend, 0));
+    if (!renderer.ok()) {
+      state.SkipWithError(renderer.error().reason.c_str());
+      return;
+    }
+    Image image;
+    auto drawn = renderer->Draw(tick.scene, &image);
+    if (!drawn.ok()) state.SkipWithError(drawn.error().reason.c_str());
+    benchmark::DoNotOptimize(image.rgba.data());
+  }
+  state.counters["rss_mib"] = ResidentMiB();
+}
+
+// Arg: MSAA samples (0: none, the daemon's default on llvmpipe; 4: the docs' pictures).
+BENCHMARK_CAPTURE(DrawFrame, egl_surfaceless, GlBackend::kEglSurfaceless)
+    ->Arg(0)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(DrawFrame, egl_device, GlBackend::kEglDevice)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(DrawFrame, osmesa, GlBackend::kOsMesa)
+    ->Arg(0)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(StartupToFirstFrame, egl_surfaceless, GlBackend::kEglSurfaceless)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+BENCHMARK_CAPTURE(StartupToFirstFrame, osmesa, GlBackend::kOsMesa)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+
+}  // namespace
+}  // namespace vt::render

@@ -1,0 +1,249 @@
+// The renderer's GL-free parts: meshes, glyph atlases and text layout, PNG files and sinks, the
+// KMS sink's failure without a device, back-end names, and the exercise and status scenes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "render/exercise_scene.h"
+#include "render/frame_sink.h"
+#include "render/gl_context.h"
+#include "render/glyph_atlas.h"
+#include "render/kms_sink.h"
+#include "render/mesh_geometry.h"
+#include "render/png_io.h"
+#include "render/png_sink.h"
+#include "render/status_scene.h"
+#include "render_fixtures.h"
+
+namespace vt::render {
+namespace {
+
+TEST(UnitMeshes, SphereVerticesLieOnTheUnitSphereAndIndicesAreInRange) {
+  const UnitMesh sphere = UnitSphere(8, 12);
+  ASSERT_EQ(sphere.vertices.size(), 9u * 13u * 4u);
+  for (size_t v = 0; v < sphere.vertices.size(); v += 4) {
+    const Eigen::Vector3f p(sphere.vertices[v], sphere.vertices[v + 1], sphere.vertices[v + 2]);
+    EXPECT_NEAR(p.norm(), 1.0f, 1e-5f);
+  }
+  EXPECT_EQ(sphere.indices.size(), 8u * 12u * 6u);
+  for (uint16_t i : sphere.indices) EXPECT_LT(i, sphere.vertices.size() / 4);
+}
+
+TEST(UnitMeshes, SphereTrianglesWindCounterClockwiseFromOutside) {
+  const UnitMesh sphere = UnitSphere(8, 12);
+  auto vertex = [&](uint16_t i) {
+    return Eigen::Vector3f(sphere.vertices[4 * i], sphere.vertices[4 * i + 1],
+                           sphere.vertices[4 * i + 2]);
+  };
+  for (size_t t = 0; t < sphere.indices.size(); t += 3) {
+    const Eigen::Vector3f a = vertex(sphere.indices[t]);
+    const Eigen::Vector3f b = vertex(sphere.indices[t + 1]);
+    const Eigen::Vector3f c = vertex(sphere.indices[t + 2]);
+    const Eigen::Vector3f normal = (b - a).cross(c - a);
+    if (normal.norm() < 1e-6f) continue;  // degenerate at the poles
+    EXPECT_GT(normal.dot(a + b + c), 0.0f) << "triangle " << t / 3;
+  }
+}
+
+TEST(UnitMeshes, TaperedCylinderHasSideAndTwoCaps) {
+  const UnitMesh cylinder = UnitTaperedCylinder(10);
+  // Two side rings of 11 and two caps of 1 + 11 vertices; 2 * 10 side and 2 * 10 cap triangles.
+  EXPECT_EQ(cylinder.vertices.size() / 4, 2u * 11u + 2u * 12u);
+  EXPECT_EQ(cylinder.indices.size() / 3, 40u);
+}
+
+TEST(GlyphAtlas, RasterisesDejaVuAtTheAskedLineHeight) {
+  auto atlas = BuildGlyphAtlas(kDejaVuSans, 40);
+  ASSERT_TRUE(atlas.ok()) << atlas.error().Message();
+  EXPECT_EQ(atlas->line_height, 40);
+  EXPECT_GT(atlas->ascender, 20);
+  EXPECT_LT(atlas->ascender, 40);
+  const Glyph& a = atlas->Find('A');
+  EXPECT_TRUE(a.present);
+  EXPECT_GT(a.width, 10);
+  EXPECT_GT(a.advance, a.width / 2);
+  // Unknown code points fall back to '?'; the em dash is in the extra set.
+  EXPECT_EQ(&atlas->Find(0x4E2D), &atlas->Find('?'));
+  EXPECT_NE(&atlas->Find(0x2014), &atlas->Find('?'));
+  EXPECT_EQ(atlas->coverage.size(), static_cast<size_t>(atlas->width) * atlas->height);
+}
+
+TEST(GlyphAtlas, LayoutAlignsAndAdvances) {
+  auto atlas = BuildGlyphAtlas(kDejaVuSansBold, 30);
+  ASSERT_TRUE(atlas.ok());
+  const int width = TextWidth(*atlas, "Well done!");
+  EXPECT_GT(width, TextWidth(*atlas, "Well"));
+  std::vector<GlyphQuad> left, centre;
+  LayoutText(*atlas, "Well done!", 100, 10, TextDrawable::Align::kLeft, &left);
+  LayoutText(*atlas, "Well done!", 100, 10, TextDrawable::Align::kCentre, &centre);
+  ASSERT_EQ(left.size(), 9u);  // the space has no bitmap
+  EXPECT_NEAR(left[0].x0 - centre[0].x0, width / 2.0, 1.0);
+  for (const GlyphQuad& q : left) {
+    EXPECT_GE(q.y0, 10.0f);
+    EXPECT_LE(q.y1, 10.0f + 30.0f + 1.0f);
+  }
+  // UTF-8: "é" is one glyph.
+  std::vector<GlyphQuad> accented;
+  LayoutText(*atlas, "\xc3\xa9", 0, 0, TextDrawable::Align::kLeft, &accented);
+  EXPECT_EQ(accented.size(), 1u);
+}
+
+TEST(GlyphAtlas, MissingFontNamesTheFileAndTheFreeTypeCall) {
+  auto atlas = BuildGlyphAtlas("/nonexistent/font.ttf", 30);
+  ASSERT_FALSE(atlas.ok());
+  EXPECT_NE(atlas.error().Message().find("/nonexistent/font.ttf"), std::string::npos);
+  EXPECT_NE(atlas.error().Message().find("FT_New_Face"), std::string::npos);
+}
+
+Image Checker(int w, int h) {
+  Image image;
+  image.Resize(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      uint8_t* p = image.Pixel(x, y);
+      p[0] = static_cast<uint8_t>(x * 7);
+      p[1] = static_cast<uint8_t>(y * 11);
+      p[2] = static_cast<uint8_t>((x + y) % 2 ? 255 : 0);
+      p[3] = 255;
+    }
+  }
+  return image;
+}
+
+TEST(PngFiles, RoundTripIsExact) {
+  const auto dir = test::TempDir("render_png_round_trip");
+  const Image image = Checker(17, 9);
+  const std::string path = (dir / "checker.png").string();
+  ASSERT_TRUE(WritePng(image, path).ok());
+  auto read = ReadPng(path);
+  ASSERT_TRUE(read.ok()) << read.error().Message();
+  EXPECT_EQ(read->width, 17);
+  EXPECT_EQ(read->height, 9);
+  EXPECT_EQ(read->rgba, image.rgba);
+}
+
+TEST(PngFiles, ErrorsNameTheFile) {
+  auto missing = ReadPng("/nonexistent/frame.png");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().file, "/nonexistent/frame.png");
+  const auto dir = test::TempDir("render_png_errors");
+  const std::string not_png = (dir / "text.png").string();
+  {
+    std::FILE* f = std::fopen(not_png.c_str(), "w");
+    std::fputs("hello", f);
+    std::fclose(f);
+  }
+  auto bad = ReadPng(not_png);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().reason.find("not a readable PNG"), std::string::npos);
+  EXPECT_FALSE(WritePng(Checker(4, 4), "/nonexistent/dir/out.png").ok());
+  EXPECT_FALSE(WritePng(Image{}, (dir / "empty.png").string()).ok());
+}
+
+TEST(FrameSinks, PngSequenceNumbersItsFilesAndSnapshotOverwrites) {
+  const auto dir = test::TempDir("render_png_sink");
+  PngSink sequence = PngSink::Sequence(dir.string());
+  EXPECT_EQ(sequence.name(), "png");
+  EXPECT_EQ(sequence.PathFor(3), dir.string() + "/frame_00003.png");
+  const Image image = Checker(8, 8);
+  ASSERT_TRUE(sequence.Show(image, 0).ok());
+  ASSERT_TRUE(sequence.Show(image, 1).ok());
+  EXPECT_TRUE(std::filesystem::exists(dir / "frame_00000.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "frame_00001.png"));
+  PngSink snapshot = PngSink::Snapshot((dir / "last.png").string());
+  ASSERT_TRUE(snapshot.Show(image, 0).ok());
+  ASSERT_TRUE(snapshot.Show(Checker(5, 3), 1).ok());
+  EXPECT_EQ(ReadPng((dir / "last.png").string())->width, 5);
+  NullSink none;
+  ASSERT_TRUE(none.Show(image, 0).ok());
+  EXPECT_EQ(none.frames(), 1);
+  EXPECT_EQ(none.name(), "none");
+}
+
+TEST(FrameSinks, KmsWithoutADeviceFailsClearly) {
+  KmsOptions options;
+  options.device = "/nonexistent/dri/card0";
+  auto sink = KmsSink::TryOpen(options);
+  ASSERT_FALSE(sink.ok());
+  EXPECT_NE(sink.error().Message().find("/nonexistent/dri/card0"), std::string::npos);
+  EXPECT_NE(sink.error().Message().find("cannot open the DRM device"), std::string::npos);
+  EXPECT_THROW(KmsSink::Open(options), std::runtime_error);
+  if (!std::filesystem::exists("/dev/dri")) {
+    auto scanned = KmsSink::TryOpen();
+    ASSERT_FALSE(scanned.ok());
+    EXPECT_NE(scanned.error().Message().find("no usable DRM device"), std::string::npos)
+        << scanned.error().Message();
+  }
+}
+
+TEST(GlBackends, NamesRoundTripAndUnknownNamesAreRejected) {
+  for (GlBackend backend :
+       {GlBackend::kAuto, GlBackend::kEglDevice, GlBackend::kEglSurfaceless, GlBackend::kOsMesa}) {
+    auto parsed = ParseGlBackend(GlBackendName(backend));
+    ASSERT_TRUE(parsed.ok());
+    EXPECT_EQ(*parsed, backend);
+  }
+  auto bad = ParseGlBackend("vulkan");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().reason.find("'vulkan'"), std::string::npos);
+}
+
+TEST(ExerciseScene, ShowsBothFiguresArrowHighlightAndText) {
+  using namespace test_fixtures;
+  const ExerciseTick tick = MakeTick(kApexFrame, 20, true);
+  const Scene scene = BuildExerciseScene(FrameOf(tick, true, FigureLayout::kSideBySide));
+  ASSERT_EQ(scene.figures.size(), 2u);
+  EXPECT_FLOAT_EQ(scene.figures[0].colour.b, kTherapistBlue.b);
+  EXPECT_FLOAT_EQ(scene.figures[1].colour.r, kPatientRed.r);
+  ASSERT_EQ(scene.arrows.size(), 1u);
+  EXPECT_NEAR(scene.arrows[0].length_m, 0.25, 1e-12);
+  EXPECT_TRUE(test::Near(scene.arrows[0].direction, Eigen::Vector3d::UnitY(), 1e-12));
+  ASSERT_EQ(scene.highlights.size(), 1u);
+  ASSERT_EQ(scene.texts.size(), 4u);
+  EXPECT_EQ(scene.texts[0].text, "Raise your arm higher");
+  EXPECT_EQ(scene.texts[1].text, "Repetition 3 of 10");
+  // The floor is under the lowest joint sphere of both figures.
+  EXPECT_NEAR(scene.floor_height_m, FiguresBounds(scene.figures).min().y(), 1e-12);
+  // Both figures are on screen.
+  for (const FigureDrawable& figure : scene.figures) {
+    for (const Eigen::Vector3d& joint : figure.joints) {
+      const Eigen::Vector2d s = scene.camera.ProjectToScreen(joint);
+      EXPECT_GT(s.x(), 0.0);
+      EXPECT_LT(s.x(), 1.0);
+      EXPECT_GT(s.y(), 0.0);
+      EXPECT_LT(s.y(), 1.0);
+    }
+  }
+}
+
+TEST(ExerciseScene, ArrowLengthIsClampedAndUntrackedPatientIsLeftOut) {
+  using namespace test_fixtures;
+  ExerciseTick tick = MakeTick(kApexFrame, 20, true);
+  ExerciseFrame frame = FrameOf(tick, true, FigureLayout::kSideBySide);
+  frame.arrow->magnitude_m = 5.0;
+  EXPECT_DOUBLE_EQ(BuildExerciseScene(frame).arrows[0].length_m, kMaxArrowLengthM);
+  frame.arrow->magnitude_m = 0.0;
+  EXPECT_DOUBLE_EQ(BuildExerciseScene(frame).arrows[0].length_m, kMinArrowLengthM);
+  std::fill(tick.tracked.begin(), tick.tracked.end(), 0);
+  const Scene alone = BuildExerciseScene(frame);
+  EXPECT_EQ(alone.figures.size(), 1u);
+  EXPECT_TRUE(alone.arrows.empty());       // the arrow belongs to the patient's joint
+  EXPECT_EQ(alone.highlights.size(), 1u);  // shown on the therapist instead
+}
+
+TEST(StatusScene, EachScreenHasItsTitleAndWellDoneShowsTheScore) {
+  EXPECT_EQ(StatusTitle(StatusScreen::kPressStart), "Press START");
+  EXPECT_EQ(StatusTitle(StatusScreen::kStepIntoView), "Step into view");
+  EXPECT_EQ(StatusTitle(StatusScreen::kSensorDisconnected), "Sensor disconnected");
+  EXPECT_EQ(StatusTitle(StatusScreen::kWellDone), "Well done!");
+  const Scene done = BuildStatusScene(StatusScreen::kWellDone, "Score 87");
+  ASSERT_EQ(done.texts.size(), 3u);
+  EXPECT_EQ(done.texts[1].text, "Score 87");
+  EXPECT_GE(done.texts[0].height, 0.1);  // large type for 2 m
+  EXPECT_EQ(BuildStatusScene(StatusScreen::kPressStart, "ignored").texts.size(), 2u);
+  EXPECT_TRUE(done.figures.empty());
+}
+
+}  // namespace
+}  // namespace vt::render
