@@ -95,11 +95,15 @@ TEST(Vtherapistd, EveryCompletedRepetitionSurvivesASigkill) {
   const std::string db = (dir / "sessions.db").string();
   DaemonProcess daemon(dir, {"--config", config, "--db", db});
   // Real clock: wait until the store holds two repetitions, then kill without warning.
+  // The database is polled while the service creates it: an open that fails then (a reader can
+  // catch the file between its tables and its schema version, see the session note) is retried.
   size_t seen = 0;
   ASSERT_TRUE(test::WaitFor(
       [&] {
         std::error_code ec;
         if (!std::filesystem::exists(db, ec)) return false;
+        auto probe = SessionStore::Open(db);
+        if (!probe.ok()) return false;
         seen = AllRepetitions(db).size();
         return seen >= 2;
       },
