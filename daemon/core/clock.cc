@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <ctime>
+#include <string>
 
 namespace vt::daemon {
 
@@ -21,6 +22,16 @@ void MonotonicClock::SleepUntil(double deadline_s) {
   // sleeping to the same absolute deadline.
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
   }
+}
+
+std::string Timestamp(ClockKind clock, double now_s) {
+  const std::time_t t = clock == ClockKind::kVirtual ? static_cast<std::time_t>(std::floor(now_s))
+                                                     : std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S+00:00", &tm);
+  return text;
 }
 
 void VirtualClock::SleepUntil(double deadline_s) {

@@ -3,6 +3,8 @@
 // from its inputs (same inputs, same stored results).
 #pragma once
 
+#include <string>
+
 #include "daemon/core/session_records.h"
 
 namespace vt::daemon {
@@ -36,5 +38,9 @@ class VirtualClock : public Clock {
  private:
   double now_s_;
 };
+
+// ISO-8601 (UTC) of the wall clock now for the monotonic clock; for the virtual clock, of its
+// seconds from the epoch, so a session run twice on it stores the same text.
+std::string Timestamp(ClockKind clock, double now_s);
 
 }  // namespace vt::daemon

@@ -1,8 +1,6 @@
 #include "daemon/core/service.h"
 
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <nlohmann/json.hpp>
 
 #include "daemon/core/devices.h"
@@ -12,11 +10,6 @@ namespace vt::daemon {
 
 namespace {
 
-double SteadyNow() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
 // How often an overrun is logged at most, seconds (the count is in every STATUS= line).
 constexpr double kOverrunLogIntervalS = 10.0;
 
@@ -24,15 +17,6 @@ motion::Exercise LoadOrThrow(const std::string& path) {
   auto exercise = motion::LoadExercise(path);
   if (!exercise) throw StartupError(kExitConfig, exercise.error().Message());
   return std::move(*exercise);
-}
-
-std::string WallClockIso() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S+00:00", &tm);
-  return text;
 }
 
 }  // namespace
@@ -56,7 +40,7 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   auto store = SessionStore::Open(db);
   if (!store) throw StartupError(kExitCantCreate, store.error().Message());
   store_.emplace(std::move(*store));
-  if (auto interrupted = store_->EndOpenSessionsAsInterrupted(WallClockIso());
+  if (auto interrupted = store_->EndOpenSessionsAsInterrupted(Timestamp(ClockKind::kMonotonic, 0));
       interrupted && *interrupted > 0) {
     std::fprintf(stderr, "vtherapistd: %d session(s) left open by an earlier run marked interrupted\n",
                  *interrupted);
@@ -200,7 +184,7 @@ void Service::ReportStatus(double now_s) {
 }
 
 void Service::Tick() {
-  const double tick_start = SteadyNow();
+  const double tick_start = StopwatchNow();
   const double now = clock_->Now();
   if (options_.clock == ClockKind::kMonotonic) {
     timings_.Record(Stage::kStartJitter, std::max(0.0, now - schedule_.next_deadline_s));
@@ -217,7 +201,7 @@ void Service::Tick() {
   if (pending_config_) ApplyPendingConfig(now);
 
   Capture(now);
-  const double captured = SteadyNow();
+  const double captured = StopwatchNow();
   timings_.Record(Stage::kCapture, captured - tick_start);
 
   SessionInputs inputs;
@@ -230,7 +214,7 @@ void Service::Tick() {
 
   notifier_.MaybeKickWatchdog(now);
   ReportStatus(now);
-  timings_.Record(Stage::kTick, SteadyNow() - tick_start);
+  timings_.Record(Stage::kTick, StopwatchNow() - tick_start);
 }
 
 bool Service::Step() {

@@ -1,30 +1,13 @@
 #include "daemon/core/session.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+
+#include "daemon/core/clock.h"
 
 namespace vt::daemon {
 
 namespace {
-
-// A monotonic stopwatch for the stage timings (real time even under the virtual clock).
-double SteadyNow() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-// ISO-8601 of the wall clock now, or of the virtual clock's seconds from the epoch (so a session
-// run twice on the virtual clock stores the same text).
-std::string Timestamp(ClockKind clock, double now_s) {
-  std::time_t t = clock == ClockKind::kVirtual ? static_cast<std::time_t>(std::floor(now_s))
-                                               : std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S+00:00", &tm);
-  return text;
-}
 
 bool SomebodyIn(const motion::BodyPoints* points) {
   return points != nullptr &&
@@ -234,9 +217,9 @@ void Session::Tick(const SessionInputs& in) {
         break;
       }
       {
-        double t0 = SteadyNow();
+        double t0 = StopwatchNow();
         runner_->Measure(now, in.patient);
-        double t1 = SteadyNow();
+        double t1 = StopwatchNow();
         auto outcome = runner_->Adapt(now);
         if (outcome) {
           ++repetitions_done_;
@@ -245,7 +228,7 @@ void Session::Tick(const SessionInputs& in) {
           last_score_text_ = outcome->metrics.score_text;
           if (recorder_ != nullptr) recorder_->RepetitionDone(*outcome);
         }
-        double t2 = SteadyNow();
+        double t2 = StopwatchNow();
         if (timings_ != nullptr) {
           timings_->Record(Stage::kMetrics, t1 - t0);
           timings_->Record(Stage::kAdaptation, t2 - t1);
@@ -261,9 +244,9 @@ void Session::Tick(const SessionInputs& in) {
       break;
   }
   if (runner_ && in_session_) {
-    const double t0 = SteadyNow();
+    const double t0 = StopwatchNow();
     runner_->Playback(now);
-    if (timings_ != nullptr) timings_->Record(Stage::kPlayback, SteadyNow() - t0);
+    if (timings_ != nullptr) timings_->Record(Stage::kPlayback, StopwatchNow() - t0);
   }
   UpdateMessage(now);
 }

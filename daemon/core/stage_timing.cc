@@ -1,10 +1,16 @@
 #include "daemon/core/stage_timing.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 namespace vt::daemon {
+
+double StopwatchNow() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
 
 std::string_view StageName(Stage stage) {
   switch (stage) {

@@ -16,6 +16,10 @@ inline constexpr int kStageCount = 7;
 // "start-jitter" (how late a tick started after its deadline).
 std::string_view StageName(Stage stage);
 
+// Seconds on the steady clock, for timing stages: real time even when the loop runs on the
+// virtual clock.
+double StopwatchNow();
+
 struct TimingSummary {
   long long samples = 0;  // recorded in all (the percentiles cover the last kWindow)
   double p50_s = 0;
