@@ -13,9 +13,21 @@ option(VT_WERROR "Treat warnings in the project's own code as errors" ON)
 option(VT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VT_BUILD_TESTS "Build the tests" ON)
 option(VT_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+option(VT_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; ASan and UBSan)" OFF)
 
 if(VT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every library gets libFuzzer's coverage counters and both sanitizers; only the harnesses link
+# libFuzzer itself (tests/fuzz/CMakeLists.txt).
+if(VT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VT_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -10,6 +10,7 @@
 #include "config/error_log.h"
 #include "config/patient_profile_file.h"
 #include "config/prescription_reader.h"
+#include "config/program_reader.h"
 #include "config/toml_reader.h"
 
 namespace vt::config {
@@ -156,88 +157,54 @@ void ReadRender(TableReader& t, RenderConfig* out) {
     return;
   }
   t.RejectKeysOfOtherKinds("sink", RenderSinkKindName(out->sink),
-                           {{"none", {}}, {"png", {"png_dir"}}, {"kms", {}}});
+                           {{"none", {}}, {"png", {"png_dir"}}, {"kms", {"kms_device"}}});
+  t.Choice("backend",
+           {{RenderBackendName(RenderBackend::kAuto), RenderBackend::kAuto},
+            {RenderBackendName(RenderBackend::kEglDevice), RenderBackend::kEglDevice},
+            {RenderBackendName(RenderBackend::kEglSurfaceless), RenderBackend::kEglSurfaceless},
+            {RenderBackendName(RenderBackend::kOsMesa), RenderBackend::kOsMesa}},
+           &out->backend);
+  t.Choice("layout",
+           {{"side-by-side", RenderLayout::kSideBySide},
+            {"superimposed", RenderLayout::kSuperimposed}},
+           &out->layout);
   t.Integer("width", 16, 7680, &out->width);
   t.Integer("height", 16, 4320, &out->height);
+  t.Integer("samples", 0, 16, &out->samples);
   t.Integer("every_n_ticks", 1, 1000, &out->every_n_ticks);
   if (out->sink == RenderSinkKind::kPng) {
     out->png_dir = (t.document().dir / "png").lexically_normal().string();
     t.Path("png_dir", PathKind::kAny, &out->png_dir);
   }
+  if (out->sink == RenderSinkKind::kKms) t.Path("kms_device", PathKind::kAny, &out->kms_device);
 }
 
 void ReadStore(TableReader& t, StoreConfig* out) {
   t.Path("database", PathKind::kAny, &out->database);
 }
 
-// Loads the library entry the program exercise `t` names into `out`; `library` is empty when
-// the library directory itself is bad (already reported).
-void ReadExerciseEntry(TableReader& t, const std::string& library, ExerciseEntry* out) {
-  std::string name;
-  if (!t.Require("exercise") || !t.String("exercise", &name)) return;
-  std::string reason;
-  if (!IsValidExerciseName(name, &reason)) {
-    t.Fail("exercise", reason);
+// [program]: a program file, or the program inline. The file's errors are ordered at the line of
+// its `file` key.
+void ReadProgram(TableReader& t, ProgramConfig* out, std::string* patient_id) {
+  if (!t.Has("file")) {
+    ReadProgramTable(t, out);
     return;
   }
-  if (library.empty()) return;
-  const fs::path folder = fs::path(library) / name;
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) {
-    t.Fail("exercise", "no exercise " + TableReader::Quote(name) + " in the library " +
-                           TableReader::Quote(library) + " (no such folder)");
-    return;
+  for (std::string_view key : {"name", "library", "exercise"}) {
+    if (!t.Has(key)) continue;
+    t.Fail(key, "not with program.file (the program file holds the program)");
+    t.Node(key);
   }
-  if (!fs::exists(folder / kExerciseFileName, ec)) {
-    t.Fail("exercise", "the library folder " + TableReader::Quote(folder.string()) + " has no " +
-                           kExerciseFileName);
-    return;
-  }
+  std::string path;
+  if (!t.Path("file", PathKind::kExistingFile, &path)) return;
   std::vector<motion::Error> errors;
-  motion::Result<ExerciseEntry> entry = LoadExerciseEntry(library, name, &errors);
-  if (entry) {
-    *out = std::move(entry).value();
-  } else {
-    t.log()->AddAll(errors, t.OrderLine("exercise"));
+  motion::Result<ProgramFile> file = LoadProgramFile(path, &errors);
+  if (!file) {
+    t.log()->AddAll(errors, t.OrderLine("file"));
+    return;
   }
-}
-
-void ReadProgramExercise(TableReader& t, const std::string& library, ProgramExercise* out) {
-  ReadExerciseEntry(t, library, &out->entry);
-  t.Integer("sets", 1, 20, &out->sets);
-  ReadPrescription(t, &out->prescription);
-  if (std::optional<TableReader> compliance = t.Table("compliance")) {
-    ReadCompliance(*compliance, &out->compliance);
-    compliance->Finish();
-  }
-  if (std::optional<TableReader> adaptation = t.Table("adaptation")) {
-    ReadAdaptation(*adaptation, &out->adaptation);
-    adaptation->Finish();
-  }
-}
-
-void ReadProgram(TableReader& t, ProgramConfig* out) {
-  t.String("name", &out->name, false, 200);
-  out->library = (t.document().dir / "exercises").lexically_normal().string();
-  bool library_ok = !t.Has("library") || t.Path("library", PathKind::kAny, &out->library);
-  std::error_code ec;
-  if (library_ok && !fs::is_directory(out->library, ec)) {
-    t.Fail("library", TableReader::Quote(out->library) + " is not a directory");
-    library_ok = false;
-  }
-
-  bool present = false;
-  std::vector<TableReader> exercises = t.TableArray("exercise", &present);
-  const toml::node* node = t.Node("exercise");
-  if (!present || (node->is_array() && node->as_array()->empty())) {
-    t.Fail("exercise", "the program has no exercises (add a [[program.exercise]] table)");
-  }
-  for (TableReader& exercise : exercises) {
-    ProgramExercise entry;
-    ReadProgramExercise(exercise, library_ok ? out->library : std::string(), &entry);
-    exercise.Finish();
-    out->exercises.push_back(std::move(entry));
-  }
+  *out = std::move(file->program);
+  if (!file->patient_id.empty()) *patient_id = file->patient_id;
 }
 
 // Reads the optional section `key` of the root with `read`.
@@ -270,7 +237,11 @@ motion::Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
   ReadSection(root, "render", &ReadRender, &config.render);
   ReadSection(root, "store", &ReadStore, &config.store);
   if (root.Has("program")) {
-    ReadSection(root, "program", &ReadProgram, &config.program);
+    std::optional<TableReader> program = root.Table("program");
+    if (program) {
+      ReadProgram(*program, &config.program, &config.session.patient_id);
+      program->Finish();
+    }
   } else {
     root.Fail("program", "required table missing (a program needs at least one exercise)");
   }
@@ -324,6 +295,20 @@ std::string_view RenderSinkKindName(RenderSinkKind kind) {
       return "png";
     case RenderSinkKind::kKms:
       return "kms";
+  }
+  return "unknown";
+}
+
+std::string_view RenderBackendName(RenderBackend backend) {
+  switch (backend) {
+    case RenderBackend::kAuto:
+      return "auto";
+    case RenderBackend::kEglDevice:
+      return "egl-device";
+    case RenderBackend::kEglSurfaceless:
+      return "egl-surfaceless";
+    case RenderBackend::kOsMesa:
+      return "osmesa";
   }
   return "unknown";
 }

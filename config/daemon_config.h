@@ -23,15 +23,22 @@
 //                  or an offset in [0, 4095]; different), active_low = true, bias = "as-is" |
 //                  "disable" | "pull-up" | "pull-down" (default "as-is"), debounce_ms [1, 500]
 //                  = 30, long_press_ms [100, 60000] = 1500 (more than debounce_ms)
-//   [render]       sink = "none" (default) | "png" | "kms", width [16, 7680] = 1280, height
-//                  [16, 4320] = 720, every_n_ticks [1, 1000] = 1; png only: png_dir = "png"
+//   [render]       sink = "none" (default) | "png" | "kms", backend = "auto" | "egl-device" |
+//                  "egl-surfaceless" | "osmesa", layout = "side-by-side" | "superimposed",
+//                  width [16, 7680] = 1280, height [16, 4320] = 720, samples [0, 16] = 4,
+//                  every_n_ticks [1, 1000] = 1; png only: png_dir = "png"; kms only:
+//                  kms_device = "" (the first card with a display)
 //   [store]        database = "/var/lib/vtherapist/sessions.db" (the daemon's --db overrides)
-//   [program]      required; name (1..200 bytes) = "program", library = "exercises" (folder of
+//   [program]      required; either file = a program file (config/program_file.h: the
+//                  patient's program, with its own name, library and exercises; its patient_id,
+//                  when given, replaces [session] patient_id) and no other key, or the program
+//                  inline: name (1..200 bytes) = "program", library = "exercises" (folder of
 //                  the exercise library)
 //   [[program.exercise]]  at least one; in order:
 //                  exercise = a folder name under the library (required), sets [1, 20] = 1,
 //                  amplitude (0, 1] = 1, hold_s [0, 60] = 0, wait_s [0, 300] = 0,
-//                  speed [0.1, 3] = 1, repetitions [1, 100] = 1 (motion::Prescription)
+//                  speed [0.1, 3] = 1, repetitions [1, 100] = 1 (motion::Prescription; a key
+//                  left out takes the library entry's [prescription] first)
 //     [program.exercise.compliance]  motion::ComplianceSettings, defaults from the struct
 //                  (motion/compliance_settings.h): reaction_time_s [0, 5], hold_tolerance_m
 //                  (0, 1], constraint_tolerance_m (0, 1], constraint_min_duration_s [0, 10],
@@ -55,6 +62,7 @@
 #include <vector>
 
 #include "config/exercise_library.h"
+#include "config/program_file.h"
 #include "motion/adaptation_settings.h"
 #include "motion/compliance_settings.h"
 #include "motion/parameterized_player.h"
@@ -152,44 +160,46 @@ enum class RenderSinkKind {
   kKms,   // the kiosk display through DRM/KMS
 };
 
-// [render]: the frame sink and the frames' size and rate.
+// Which library makes the GL context ([render] backend); render/gl_context.h's GlBackend, named
+// here because config/ does not depend on render/.
+enum class RenderBackend {
+  kAuto,            // the EGL device platform, then EGL surfaceless, then OSMesa
+  kEglDevice,       // "egl-device"
+  kEglSurfaceless,  // "egl-surfaceless"
+  kOsMesa,          // "osmesa"
+};
+
+// Where the patient's figure stands ([render] layout).
+enum class RenderLayout {
+  kSideBySide,    // "side-by-side": beside the therapist
+  kSuperimposed,  // "superimposed": over the therapist, translucent
+};
+
+// [render]: the frame sink, the GL back end, and the frames' size, look and rate.
 struct RenderConfig {
   RenderSinkKind sink = RenderSinkKind::kNone;
+  RenderBackend backend = RenderBackend::kAuto;
+  RenderLayout layout = RenderLayout::kSideBySide;
   // Frame size, pixels: width [16, 7680], height [16, 4320].
   int width = 1280;
   int height = 720;
-  // png: where frames are written (absolute; default <config dir>/png; created by the sink).
+  // Multisample anti-aliasing samples, [0, 16] (0: none).
+  int samples = 4;
+  // png: where frames are written (absolute; default <config dir>/png; created at start).
   // Empty for the other sinks.
   std::string png_dir;
+  // kms: the DRM card ("/dev/dri/card0"); empty: the first card with a connected display.
+  std::string kms_device;
   // Render one tick in this many, [1, 1000] (1: every tick).
   int every_n_ticks = 1;
+
+  bool operator==(const RenderConfig&) const = default;
 };
 
 // [store]: where session results are kept.
 struct StoreConfig {
   // The session database (absolute); the daemon's --db overrides it.
   std::string database = "/var/lib/vtherapist/sessions.db";
-};
-
-// One exercise of a program, with its prescription and thresholds.
-struct ProgramExercise {
-  // The library entry it names (its folder name is entry.name).
-  ExerciseEntry entry;
-  // How many times the prescribed repetitions are done, [1, 20].
-  int sets = 1;
-  motion::Prescription prescription;
-  motion::ComplianceSettings compliance;
-  motion::AdaptationSettings adaptation;
-};
-
-// What a patient does in a session: exercises in order.
-struct ProgramConfig {
-  // Shown to the patient and recorded with the session, 1..200 bytes.
-  std::string name = "program";
-  // The exercise library's directory (absolute).
-  std::string library;
-  // At least one.
-  std::vector<ProgramExercise> exercises;
 };
 
 // A whole, validated configuration: every section, defaults where the file is silent.
@@ -220,5 +230,7 @@ std::string_view BodySourceKindName(BodySourceKind kind);
 std::string_view ButtonsKindName(ButtonsKind kind);
 std::string_view GpioBiasName(GpioBias bias);
 std::string_view RenderSinkKindName(RenderSinkKind kind);
+// "auto", "egl-device", "egl-surfaceless", "osmesa".
+std::string_view RenderBackendName(RenderBackend backend);
 
 }  // namespace vt::config

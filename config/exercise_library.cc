@@ -1,8 +1,10 @@
 #include "config/exercise_library.h"
 
 #include <filesystem>
+#include <optional>
 
 #include "config/error_log.h"
+#include "config/prescription_reader.h"
 #include "config/toml_reader.h"
 #include "motion/motion_file.h"
 
@@ -61,6 +63,32 @@ motion::Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir,
   }
   root.Number("correction_percent", Range::Closed(0, 100), &entry.correction_percent);
   root.String("note", &entry.note, true);
+  root.String("source", &entry.source, true);
+  root.Choice("arm",
+              {{"left", std::string("left")}, {"right", std::string("right")},
+               {"both", std::string("both")}, {"none", std::string("none")}},
+              &entry.arm);
+  root.Path("analysis", PathKind::kExistingFile, &entry.analysis);
+  if (std::optional<TableReader> prescription = root.Table("prescription")) {
+    ReadPrescription(*prescription, &entry.prescription);
+    prescription->Finish();
+  }
+  if (std::optional<TableReader> compliance = root.Table("compliance")) {
+    ReadCompliance(*compliance, &entry.compliance);
+    compliance->Finish();
+  }
+  for (TableReader& c : root.TableArray("constraint")) {
+    ExerciseEntry::Constraint constraint;
+    c.Require("joint");
+    c.String("joint", &constraint.joint, false, 64);
+    c.Require("type");
+    c.Choice("type", {{"point", std::string("point")}, {"plane", std::string("plane")}},
+             &constraint.type);
+    c.String("reference", &constraint.reference, true, 64);
+    c.Number("deviation_m", Range::AtLeast(0), &constraint.deviation_m);
+    c.Finish();
+    entry.constraints.push_back(std::move(constraint));
+  }
   root.Finish();
   return log.Conclude(std::move(entry), all_errors);
 }

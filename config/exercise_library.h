@@ -9,11 +9,26 @@
 //   correction_percent  optional, 0..100, default 0: how much the detected constraints are
 //                       enforced on the demonstration (DESIGN.md, `vtherapist correct`)
 //   note                optional side note for the clinician (not shown to the patient)
+//   source              optional provenance: where the demonstration came from (a recording,
+//                       a dataset file, "recorded on the unit 2026-12-14T09:30:00+01:00")
+//   arm                 optional, "left" | "right" | "both" | "none": the moving arm found by
+//                       the analysis when the entry was made (the analysis runs again on load)
+//   analysis            optional, file name of the saved analysis (`vtherapist analyze --json`
+//                       of the demonstration) relative to the folder; must exist
+//   [prescription]      optional default prescription (paper §4): amplitude (0, 1], hold_s
+//                       [0, 60], wait_s [0, 300], speed [0.1, 3], repetitions [1, 100]; a
+//                       program takes it for the keys it leaves out
+//   [compliance]        optional default thresholds, the keys of [program.exercise.compliance]
+//   [[constraint]]      optional, the constraints detected when the entry was made (paper
+//                       §3.1), for the clinician: joint, type ("point" | "plane"), reference,
+//                       deviation_m (>= 0, the measured spread or distance)
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "motion/compliance_settings.h"
+#include "motion/parameterized_player.h"
 #include "motion/result.h"
 
 namespace vt::config {
@@ -35,6 +50,23 @@ struct ExerciseEntry {
   double correction_percent = 0.0;
   // A side note for the clinician; may be empty.
   std::string note;
+  // Provenance; may be empty.
+  std::string source;
+  // The moving arm recorded with the entry ("left", "right", "both", "none"); may be empty.
+  std::string arm;
+  // The saved analysis file, absolute; empty when the entry has none.
+  std::string analysis;
+  // The entry's default prescription and thresholds.
+  motion::Prescription prescription;
+  motion::ComplianceSettings compliance;
+  // The constraints recorded with the entry.
+  struct Constraint {
+    std::string joint;
+    std::string type;  // "point" or "plane"
+    std::string reference;
+    double deviation_m = 0;
+  };
+  std::vector<Constraint> constraints;
 };
 
 // Whether `name` can name a library folder: not empty, not "." or "..", no '/' or '\\', no

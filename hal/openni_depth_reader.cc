@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "hal/oni_file_check.h"
+
 namespace vt::hal {
 namespace {
 
@@ -70,10 +72,10 @@ motion::Result<std::unique_ptr<OpenNiDepthReader>> OpenNiDepthReader::Open(
   impl->uri = uri_or_path;
   const std::string name = uri_or_path.empty() ? std::string("first OpenNI2 sensor") : uri_or_path;
   if (impl->recording) {
-    // A file too short for the file header and one record is refused before the driver sees it.
-    if (std::filesystem::file_size(uri_or_path, ec) < 64) {
-      return motion::Error{uri_or_path, 0, "not an OpenNI2 recording (too short)"};
-    }
+    // The driver trusts the file's sizes and offsets: a bad recording is refused by our own
+    // check before OpenNI2 sees it.
+    auto checked = CheckOniFile(uri_or_path);
+    if (!checked.ok()) return checked.error();
   } else if (!uri_or_path.empty() && std::filesystem::path(uri_or_path).has_extension() &&
              std::filesystem::path(uri_or_path).extension() == ".oni") {
     return motion::Error{uri_or_path, 0, "recording not found"};

@@ -118,6 +118,7 @@ class ComplianceTracker {
 
   int check_count() const { return static_cast<int>(checks_.size()); }
   const std::string& reminder(int check) const { return reminders_[check]; }
+  const ConstraintCheck& check(int index) const { return checks_[index]; }
   const ComplianceSettings& settings() const { return settings_; }
 
  private:

@@ -92,8 +92,11 @@ class LineScanner {
 };
 
 // A `# key: value` comment: key = the text between '#' and the first ": ", value = the rest, both
-// trimmed; a comment ending in ':' has an empty value. False for other comments and empty keys.
+// trimmed; a comment ending in ':' has an empty value. False for other comments and empty keys,
+// and for a comment holding a CR (not a CRLF line end): the writer puts each entry on one line,
+// so it could not write that key and value back as they were read.
 bool ParseMetadata(std::string_view comment, std::pair<std::string, std::string>& out) {
+  if (comment.find('\r') != std::string_view::npos) return false;
   comment.remove_prefix(1);  // '#'
   std::string_view key;
   std::string_view value;

@@ -16,11 +16,14 @@ target_link_libraries(motion_tests PRIVATE motion vt_test_support GTest::gtest_m
 vt_warnings(motion_tests)
 gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60)
 
-# tests/<folder> tests the library target of the same name (daemon/core is `daemon_core`).
-foreach(folder config hal render daemon)
+# tests/<folder> tests the library target of the same name (daemon/core is `daemon_core`,
+# daemon/report is `daemon_report`).
+foreach(folder config hal render daemon report)
   set(library ${folder})
   if(folder STREQUAL "daemon")
     set(library daemon_core)
+  elseif(folder STREQUAL "report")
+    set(library daemon_report)
   endif()
   file(GLOB module_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(module_test_sources AND TARGET ${library})
@@ -45,6 +48,7 @@ if(TARGET daemon_tests AND TARGET vtherapistd)
 endif()
 
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 if(VT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

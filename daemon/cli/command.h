@@ -25,6 +25,7 @@ void AddAnalyzeCommand(CLI::App& app, int* exit_status);
 void AddConvertCommand(CLI::App& app, int* exit_status);
 void AddCorrectCommand(CLI::App& app, int* exit_status);
 void AddParameterizeCommand(CLI::App& app, int* exit_status);
+void AddReportCommand(CLI::App& app, int* exit_status);
 void AddScoreCommand(CLI::App& app, int* exit_status);
 void AddSimulateCommand(CLI::App& app, int* exit_status);
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "daemon/core/analysis_json.h"
 #include "motion/exercise.h"
 #include "motion/exercise_analysis.h"
 #include "motion/motion_file.h"
@@ -30,9 +31,7 @@ std::optional<motion::ExerciseAnalysis> AnalyzeOrFail(const ExerciseInput& input
                                                       const motion::Clip& clip,
                                                       const std::string& path, int* exit_status);
 
-// The analysis as the JSON object of `vtherapist analyze` (DESIGN.md).
-nlohmann::json AnalysisJson(const motion::Skeleton& skeleton,
-                            const motion::ExerciseAnalysis& analysis);
+using daemon::AnalysisJson;
 
 // Writes `clip` of `input`'s skeleton to `path` (format by extension); on failure prints the
 // reason and stores 73.

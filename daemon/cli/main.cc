@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "daemon/cli/command.h"
+#include "daemon/cli/demonstration_commands.h"
 #include "daemon/cli/depth_commands.h"
 #include "daemon/cli/render_command.h"
 
@@ -15,7 +16,7 @@ int Fail(int status, const std::string& message) {
 }  // namespace vt::cli
 
 int main(int argc, char** argv) {
-  CLI::App app{"vtherapist: analyse, correct, parameterize, score, simulate, render and convert therapy exercises; synthesise and track depth"};
+  CLI::App app{"vtherapist: analyse, correct, parameterize, score, simulate, render and convert therapy exercises; synthesise and track depth; report stored sessions"};
   app.set_version_flag("--version", std::string("vtherapist ") + VT_VERSION);
   app.require_subcommand(1);
   int exit_status = vt::cli::kExitOk;
@@ -25,9 +26,12 @@ int main(int argc, char** argv) {
   vt::cli::AddConvertCommand(app, &exit_status);
   vt::cli::AddScoreCommand(app, &exit_status);
   vt::cli::AddSimulateCommand(app, &exit_status);
+  vt::cli::AddReportCommand(app, &exit_status);
   vt::cli::AddRenderCommand(app, &exit_status);
   vt::cli::AddSynthDepthCommand(app, &exit_status);
   vt::cli::AddTrackCommand(app, &exit_status);
+  vt::cli::AddImportCommand(app, &exit_status);
+  vt::cli::AddRecordCommand(app, &exit_status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

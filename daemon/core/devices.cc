@@ -1,6 +1,7 @@
 #include "daemon/core/devices.h"
 
 #include "hal/gpiod_buttons.h"
+#include "hal/openni_body_source.h"
 #include "hal/replay_body_source.h"
 #include "hal/scripted_buttons.h"
 #include "hal/simulated_body_source.h"
@@ -48,9 +49,9 @@ motion::Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
       return std::unique_ptr<hal::BodySource>(std::move(*source));
     }
     case config::BodySourceKind::kOpenNi:
-      return motion::Error{"", 0,
-                           "body source \"openni\" (" + config.uri +
-                               "): the depth-sensor backend is not in this build yet"};
+      // Opened at the first Poll and reopened after a failure: a sensor missing at start is
+      // "Sensor disconnected" on the screen, not a service that will not start.
+      return std::unique_ptr<hal::BodySource>(std::make_unique<hal::OpenNiBodySource>(config.uri));
   }
   return motion::Error{"", 0, "unknown body source"};
 }

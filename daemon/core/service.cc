@@ -4,13 +4,15 @@
 #include <nlohmann/json.hpp>
 
 #include "daemon/core/devices.h"
+#include "daemon/core/screen_scene.h"
 #include "hal/simulated_body_source.h"
 
 namespace vt::daemon {
 
 namespace {
 
-// How often an overrun is logged at most, seconds (the count is in every STATUS= line).
+// How often an overrun or a failed frame is logged at most, seconds (the counts are in every
+// STATUS= line).
 constexpr double kOverrunLogIntervalS = 10.0;
 
 motion::Exercise LoadOrThrow(const std::string& path) {
@@ -47,6 +49,10 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   }
   recorder_ = std::make_unique<StoreRecorder>(&*store_);
   OpenDevices(config_);
+  auto display = KioskDisplay::Open(config_.render);
+  if (!display) throw StartupError(kExitUnavailable, "render: " + display.error().Message());
+  display_ = std::move(*display);
+  if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
   session_ = std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_);
   session_->on_repetition_start = [this](int index, double start_s,
                                          const motion::Prescription& p) {
@@ -166,6 +172,7 @@ void Service::ApplyPendingConfig(double now_s) {
     return;
   }
   session_->Reconfigure(*pending_config_);
+  if (!(pending_config_->render == config_.render)) ReopenDisplay(pending_config_->render);
   if (pending_config_->loop.rate_hz != config_.loop.rate_hz) {
     schedule_ = StartSchedule(now_s, pending_config_->loop.rate_hz);
   }
@@ -173,13 +180,53 @@ void Service::ApplyPendingConfig(double now_s) {
   pending_config_.reset();
 }
 
+void Service::ReopenDisplay(const config::RenderConfig& config) {
+  // The old display goes first: a KMS card has one master, and one GL context is current.
+  display_.reset();
+  auto display = KioskDisplay::Open(config);
+  if (!display) {
+    std::fprintf(stderr, "vtherapistd: the reloaded [render] failed, reopening the running one: %s\n",
+                 display.error().Message().c_str());
+    display = KioskDisplay::Open(config_.render);
+    if (!display) {
+      std::fprintf(stderr, "vtherapistd: no display: %s\n", display.error().Message().c_str());
+      return;
+    }
+  }
+  display_ = std::move(*display);
+  if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
+}
+
+void Service::Render() {
+  const double start = StopwatchNow();
+  PatientView patient;
+  if (!frame_.positions.empty()) {
+    patient.joint_names = body_->joint_names();
+    patient.positions = frame_.positions;
+    patient.tracked = frame_.tracked;
+  }
+  const render::Scene scene =
+      BuildScreenScene(*session_, patient, display_->layout(), display_->aspect());
+  if (auto shown = display_->Show(scene); !shown) {
+    ++render_failures_;
+    const double now = clock_->Now();
+    if (now - last_render_log_s_ >= kOverrunLogIntervalS) {
+      std::fprintf(stderr, "vtherapistd: frame not shown (%lld in all): %s\n",
+                   static_cast<long long>(render_failures_), shown.error().Message().c_str());
+      last_render_log_s_ = now;
+    }
+  }
+  timings_.Record(Stage::kRender, StopwatchNow() - start);
+}
+
 void Service::ReportStatus(double now_s) {
   if (now_s - last_status_s_ < 1.0) return;
   last_status_s_ = now_s;
   char text[240];
-  std::snprintf(text, sizeof text, "%s: %s; overruns %lld",
+  std::snprintf(text, sizeof text, "%s: %s; overruns %lld; frames failed %lld",
                 std::string(SessionStateName(session_->state())).c_str(),
-                session_->message().c_str(), static_cast<long long>(schedule_.overruns));
+                session_->message().c_str(), static_cast<long long>(schedule_.overruns),
+                static_cast<long long>(render_failures_));
   notifier_.Status(text);
 }
 
@@ -211,6 +258,7 @@ void Service::Tick() {
   inputs.body_status = body_status_;
   inputs.patient = body_status_ == hal::SourceStatus::kNewFrame ? &points_ : nullptr;
   session_->Tick(inputs);  // metrics, adaptation and playback, timed inside
+  if (display_ && ticks_ % config_.render.every_n_ticks == 0) Render();
 
   notifier_.MaybeKickWatchdog(now);
   ReportStatus(now);

@@ -14,6 +14,7 @@
 
 #include "config/daemon_config.h"
 #include "daemon/core/clock.h"
+#include "daemon/core/kiosk_display.h"
 #include "daemon/core/session.h"
 #include "daemon/core/session_recorder.h"
 #include "daemon/core/session_store.h"
@@ -76,6 +77,10 @@ class Service {
   const TickSchedule& schedule() const { return schedule_; }
   const Session& session() const { return *session_; }
   int64_t ticks() const { return ticks_; }
+  // The kiosk's screen; null for [render] sink = "none".
+  const KioskDisplay* display() const { return display_.get(); }
+  // Frames that could not be drawn or shown.
+  int64_t render_failures() const { return render_failures_; }
 
   // For fault injection in tests: hands the body source over, to be wrapped (e.g. in one that
   // fails mid-session) and put back with ReplaceBodySource before Run.
@@ -88,6 +93,8 @@ class Service {
   void Reload(double now_s);
   void ApplyPendingConfig(double now_s);
   void OpenDevices(const config::DaemonConfig& config);
+  void ReopenDisplay(const config::RenderConfig& config);
+  void Render();
   void OnRepetitionStart(int index, double start_s, const motion::Prescription& p);
   void ReportStatus(double now_s);
 
@@ -108,6 +115,7 @@ class Service {
   std::string patient_exercise_path_;
   std::unique_ptr<hal::BodySource> body_;
   std::unique_ptr<hal::Buttons> buttons_;
+  std::unique_ptr<KioskDisplay> display_;
   std::unique_ptr<motion::StreamBodyPoints> body_points_;
   hal::BodyFrame frame_;
   motion::BodyPoints points_;
@@ -119,6 +127,8 @@ class Service {
   int64_t ticks_ = 0;
   double last_status_s_ = -1e9;
   double last_overrun_log_s_ = -1e9;
+  int64_t render_failures_ = 0;
+  double last_render_log_s_ = -1e9;
 };
 
 }  // namespace vt::daemon

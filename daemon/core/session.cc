@@ -106,8 +106,7 @@ void Session::EndSession(double now_s, SessionStatus status) {
   if (!in_session_) return;
   char summary[160];
   std::snprintf(summary, sizeof summary, "%d of %d repetitions, mean score %.0f",
-                repetitions_done_, repetitions_total_,
-                repetitions_done_ > 0 ? score_sum_ / repetitions_done_ : 0.0);
+                repetitions_done_, repetitions_total_, mean_score());
   Enter(SessionState::kDone, now_s, SessionStatusName(status));
   if (recorder_ != nullptr) {
     recorder_->SessionEnded({Timestamp(clock_, now_s), status, summary});

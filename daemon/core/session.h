@@ -76,6 +76,13 @@ class Session {
   const ExerciseRunner* runner() const;
   bool in_session() const { return in_session_; }
   int sessions_ended() const { return sessions_ended_; }
+  // Repetitions done and prescribed in the session in progress or the last one.
+  int repetitions_done() const { return repetitions_done_; }
+  int repetitions_total() const { return repetitions_total_; }
+  // The mean score of those done (0 before the first).
+  double mean_score() const {
+    return repetitions_done_ > 0 ? score_sum_ / repetitions_done_ : 0.0;
+  }
   // The last repetition's score and text (0 and empty before the first).
   double last_score() const { return last_score_; }
   const std::string& last_score_text() const { return last_score_text_; }

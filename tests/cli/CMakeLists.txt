@@ -1,10 +1,20 @@
 # Tests of the real `vtherapist` binary: exit statuses, messages and output files.
-add_executable(cli_tests cli_test.cc analysis_cli_test.cc compliance_cli_test.cc depth_cli_test.cc
-                         render_cli_test.cc)
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+add_executable(cli_tests ${cli_test_sources})
 target_link_libraries(cli_tests PRIVATE motion render vt_test_support nlohmann_json::nlohmann_json
                                         GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE VT_CLI_BINARY="$<TARGET_FILE:vtherapist>")
 add_dependencies(cli_tests vtherapist)
+# The report's tests report on the session the daemon's main job stores.
+target_compile_definitions(cli_tests PRIVATE VT_DAEMON_BINARY="$<TARGET_FILE:vtherapistd>")
+add_dependencies(cli_tests vtherapistd)
+# The report's browser test needs headless Chromium (scripts/install-deps installs it).
+find_program(VT_CHROMIUM NAMES chromium chromium-browser)
+if(VT_CHROMIUM)
+  target_compile_definitions(cli_tests PRIVATE VT_CHROMIUM="${VT_CHROMIUM}")
+else()
+  message(STATUS "chromium not found: the report's browser test (CliReport.Chromium*) is not built")
+endif()
 vt_warnings(cli_tests)
 if(VT_SANITIZE)
   # The render and depth commands load Mesa and OpenNI2, whose drivers leak by design (never shut

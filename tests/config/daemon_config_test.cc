@@ -167,7 +167,8 @@ TEST(DaemonConfig, ReadsEverySectionAndTheExercisesInOrder) {
                                 "start_line = \"START\"\nstop_line = 17\nactive_low = false\n"
                                 "bias = \"pull-up\"\ndebounce_ms = 10\nlong_press_ms = 800\n"
                                 "[render]\nsink = \"png\"\nwidth = 640\nheight = 480\n"
-                                "every_n_ticks = 3\n"
+                                "every_n_ticks = 3\nbackend = \"osmesa\"\n"
+                                "layout = \"superimposed\"\nsamples = 0\n"
                                 "[store]\ndatabase = \"/tmp/x.db\"\n"
                                 "[program]\nname = \"Morning\"\n"
                                 "[[program.exercise]]\nexercise = \"raise\"\nsets = 3\n"
@@ -201,7 +202,11 @@ TEST(DaemonConfig, ReadsEverySectionAndTheExercisesInOrder) {
   EXPECT_EQ(config->render.width, 640);
   EXPECT_EQ(config->render.height, 480);
   EXPECT_EQ(config->render.every_n_ticks, 3);
+  EXPECT_EQ(config->render.backend, RenderBackend::kOsMesa);
+  EXPECT_EQ(config->render.layout, RenderLayout::kSuperimposed);
+  EXPECT_EQ(config->render.samples, 0);
   EXPECT_EQ(config->render.png_dir, Normal(dir / "png"));
+  EXPECT_EQ(config->render.kms_device, "");
   EXPECT_EQ(config->store.database, "/tmp/x.db");
   EXPECT_EQ(config->program.name, "Morning");
   ASSERT_EQ(config->program.exercises.size(), 2u);
@@ -374,6 +379,7 @@ TEST(DaemonConfig, ValuesOutsideTheirRangesAreErrors) {
        "good_performance 0.4"},
       {With("[render]\nwidth = 8\n"), 2, "render.width: 8 is outside [16, 7680]"},
       {With("[render]\nevery_n_ticks = 0\n"), 2, "render.every_n_ticks: 0 is outside [1, 1000]"},
+      {With("[render]\nsamples = 17\n"), 2, "render.samples: 17 is outside [0, 16]"},
       {With("[buttons]\nkind = \"gpiod\"\nstart_line = 1\nstop_line = 2\ndebounce_ms = 600\n"), 5,
        "buttons.debounce_ms: 600 is outside [1, 500]"},
       {With("[buttons]\nkind = \"gpiod\"\nstart_line = 1\nstop_line = 2\n"
@@ -398,6 +404,11 @@ TEST(DaemonConfig, UnknownEnumValuesAreErrors) {
        "buttons.bias: \"up\" is not one of \"as-is\", \"disable\", \"pull-up\", \"pull-down\""},
       {With("[render]\nsink = \"x11\"\n"), 2,
        "render.sink: \"x11\" is not one of \"none\", \"png\", \"kms\""},
+      {With("[render]\nbackend = \"vulkan\"\n"), 2,
+       "render.backend: \"vulkan\" is not one of \"auto\", \"egl-device\", \"egl-surfaceless\", "
+       "\"osmesa\""},
+      {With("[render]\nlayout = \"stacked\"\n"), 2,
+       "render.layout: \"stacked\" is not one of \"side-by-side\", \"superimposed\""},
   });
 }
 
@@ -425,6 +436,8 @@ TEST(DaemonConfig, KeysOfAnotherKindAreErrors) {
        "buttons.chip: only for kind = \"gpiod\" (kind is \"scripted\")"},
       {With("[render]\npng_dir = \"frames\"\n"), 2,
        "render.png_dir: only for sink = \"png\" (sink is \"none\")"},
+      {With("[render]\nsink = \"png\"\nkms_device = \"/dev/dri/card0\"\n"), 3,
+       "render.kms_device: only for sink = \"kms\" (sink is \"png\")"},
   });
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "daemon/core/session_store.h"
+#include "render/png_io.h"
 #include "daemon_process.h"
 #include "test_support.h"
 
@@ -76,6 +77,78 @@ TEST(Service, ABodySourceThatFailsMidSessionPausesItAndNothingIsLost) {
   bool lost = false;
   for (const std::string& s : states) lost = lost || s.find("-> sensor-lost") != std::string::npos;
   EXPECT_TRUE(lost);
+}
+
+
+// Counts the pixels of `image` for which `is` holds.
+template <typename Predicate>
+int CountPixels(const render::Image& image, Predicate is) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) n += is(image.Pixel(x, y)) ? 1 : 0;
+  }
+  return n;
+}
+bool IsTherapistBlue(const uint8_t* p) { return p[2] > p[0] + 40 && p[2] > p[1] + 15; }
+bool IsPatientRed(const uint8_t* p) { return p[0] > p[1] + 50 && p[0] > p[2] + 50; }
+
+TEST(Service, DrawsTheKioskScreenIntoPngFilesEveryNthTick) {
+  const auto dir = test::TempDir("service_png_" + std::to_string(getpid()));
+  const std::string config = (dir / "png.toml").string();
+  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  test::WriteText(config,
+                  "[session]\ncountdown_s = 1\nauto_start = true\ndone_s = 60\n"
+                  "[render]\nsink = \"png\"\npng_dir = \"frames\"\nwidth = 320\nheight = 180\n"
+                  "samples = 0\nevery_n_ticks = 15\n"
+                  "[program]\nname = \"png\"\nlibrary = \"" + library + "\"\n"
+                  "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n"
+                  "hold_s = 1\nwait_s = 1\nrepetitions = 2\n");
+  ServiceOptions options;
+  options.config_path = config;
+  options.db_path = (dir / "s.db").string();
+  options.clock = ClockKind::kVirtual;
+  options.max_ticks = 30 * 40;
+  Service service(options, nullptr);
+  ASSERT_NE(service.display(), nullptr);
+  ASSERT_EQ(service.Run(), 0);
+  EXPECT_EQ(service.render_failures(), 0);
+  EXPECT_EQ(service.display()->frames_shown(), options.max_ticks / 15);
+  EXPECT_EQ(service.timings().Summary(Stage::kRender).samples, options.max_ticks / 15);
+
+  // Two seconds into the first repetition: the blue therapist and the red patient.
+  auto exercising = render::ReadPng((dir / "frames/frame_00006.png").string());
+  ASSERT_TRUE(exercising.ok()) << exercising.error().Message();
+  EXPECT_EQ(exercising->width, 320);
+  EXPECT_GT(CountPixels(*exercising, IsTherapistBlue), 300);
+  EXPECT_GT(CountPixels(*exercising, IsPatientRed), 300);
+  // The last frame is the score screen: nobody on it.
+  auto done = render::ReadPng((dir / "frames/frame_00079.png").string());
+  ASSERT_TRUE(done.ok()) << done.error().Message();
+  EXPECT_EQ(service.session().state(), SessionState::kDone);
+  EXPECT_EQ(CountPixels(*done, IsPatientRed), 0);
+}
+
+TEST(Service, ABadPngFolderStopsTheStartWithItsName) {
+  const auto dir = test::TempDir("service_png_bad_" + std::to_string(getpid()));
+  test::WriteText((dir / "file").string(), "not a folder");
+  const std::string config = (dir / "bad.toml").string();
+  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  test::WriteText(config,
+                  "[render]\nsink = \"png\"\npng_dir = \"file/frames\"\n"
+                  "[program]\nlibrary = \"" + library + "\"\n"
+                  "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n");
+  ServiceOptions options;
+  options.config_path = config;
+  options.db_path = (dir / "s.db").string();
+  options.clock = ClockKind::kVirtual;
+  try {
+    Service service(options, nullptr);
+    FAIL() << "the service started without its PNG folder";
+  } catch (const StartupError& e) {
+    EXPECT_EQ(e.exit_status(), kExitUnavailable);
+    EXPECT_NE(std::string(e.what()).find((dir / "file/frames").string()), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,102 @@
+#include "daemon/core/kiosk_display.h"
+
+#include <filesystem>
+#include <system_error>
+#include <utility>
+
+#include "render/gl_context.h"
+#include "render/kms_sink.h"
+#include "render/png_sink.h"
+
+namespace vt::daemon {
+namespace {
+
+render::GlBackend ToGlBackend(config::RenderBackend backend) {
+  switch (backend) {
+    case config::RenderBackend::kAuto:
+      return render::GlBackend::kAuto;
+    case config::RenderBackend::kEglDevice:
+      return render::GlBackend::kEglDevice;
+    case config::RenderBackend::kEglSurfaceless:
+      return render::GlBackend::kEglSurfaceless;
+    case config::RenderBackend::kOsMesa:
+      return render::GlBackend::kOsMesa;
+  }
+  return render::GlBackend::kAuto;
+}
+
+render::FigureLayout ToFigureLayout(config::RenderLayout layout) {
+  return layout == config::RenderLayout::kSuperimposed ? render::FigureLayout::kSuperimposed
+                                                       : render::FigureLayout::kSideBySide;
+}
+
+motion::Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& config,
+                                                            std::string* description) {
+  if (config.sink == config::RenderSinkKind::kPng) {
+    std::error_code ec;
+    std::filesystem::create_directories(config.png_dir, ec);
+    if (ec || !std::filesystem::is_directory(config.png_dir)) {
+      return motion::Error{config.png_dir, 0,
+                           "cannot create the PNG folder: " +
+                               (ec ? ec.message() : std::string("not a folder"))};
+    }
+    *description = "png " + config.png_dir;
+    return std::unique_ptr<render::FrameSink>(
+        std::make_unique<render::PngSink>(render::PngSink::Sequence(config.png_dir)));
+  }
+  render::KmsOptions options;
+  options.device = config.kms_device;
+  options.width = config.width;
+  options.height = config.height;
+  auto kms = render::KmsSink::TryOpen(options);
+  if (!kms) return kms.error();
+  *description = "kms " + std::to_string((*kms)->mode_width()) + "x" +
+                 std::to_string((*kms)->mode_height());
+  return std::unique_ptr<render::FrameSink>(std::move(*kms));
+}
+
+}  // namespace
+
+motion::Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(
+    const config::RenderConfig& config) {
+  if (config.sink == config::RenderSinkKind::kNone) return std::unique_ptr<KioskDisplay>();
+  std::string sink_description;
+  auto sink = OpenSink(config, &sink_description);
+  if (!sink) return sink.error();
+  render::RendererOptions options;
+  options.width = config.width;
+  options.height = config.height;
+  options.samples = config.samples;
+  options.context.backend = ToGlBackend(config.backend);
+  auto renderer = render::Renderer::TryCreate(options);
+  if (!renderer) return motion::Error{"", 0, "renderer: " + renderer.error().Message()};
+  return std::unique_ptr<KioskDisplay>(new KioskDisplay(std::move(*renderer), std::move(*sink),
+                                                        ToFigureLayout(config.layout),
+                                                        std::move(sink_description)));
+}
+
+KioskDisplay::KioskDisplay(render::Renderer renderer, std::unique_ptr<render::FrameSink> sink,
+                           render::FigureLayout layout, std::string sink_description)
+    : renderer_(std::move(renderer)),
+      sink_(std::move(sink)),
+      layout_(layout),
+      sink_description_(std::move(sink_description)) {}
+
+motion::Result<bool> KioskDisplay::Show(const render::Scene& scene) {
+  auto drawn = renderer_.Draw(scene, &image_);
+  if (!drawn) return drawn.error();
+  // The index advances even when the sink fails, so a PNG sequence's gaps show the lost frames.
+  return sink_->Show(image_, next_index_++);
+}
+
+double KioskDisplay::aspect() const {
+  return static_cast<double>(renderer_.width()) / renderer_.height();
+}
+
+std::string KioskDisplay::Describe() const {
+  return sink_description_ + ", " +
+         std::string(render::GlBackendName(renderer_.context().backend())) + ": " +
+         renderer_.context().description();
+}
+
+}  // namespace vt::daemon

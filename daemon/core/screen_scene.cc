@@ -1,0 +1,97 @@
+#include "daemon/core/screen_scene.h"
+
+#include <cstdio>
+#include <string_view>
+#include <vector>
+
+#include "daemon/core/exercise_runner.h"
+#include "motion/constraint_check.h"
+#include "render/exercise_scene.h"
+#include "render/status_scene.h"
+
+namespace vt::daemon {
+namespace {
+
+std::string ScoreLine(double score) {
+  char text[32];
+  std::snprintf(text, sizeof text, "Score %.0f", score);
+  return text;
+}
+
+// The exercise screen: played while the session runs, including its countdown, pauses and
+// rests, so the therapist stays on the screen and the patient sees where to start from.
+render::Scene ExerciseScreen(const Session& session, const ExerciseRunner& runner,
+                             const PatientView& patient, render::FigureLayout layout,
+                             double aspect) {
+  const bool exercising = session.state() == SessionState::kExercise;
+  const motion::TickFeedback& feedback = runner.feedback();
+  const motion::ComplianceTracker& tracker = runner.tracker();
+
+  // The instruction is the exercise's own while it plays; otherwise what the session says
+  // ("Get ready: 3", "Paused: press START to continue").
+  const std::string instruction =
+      exercising ? runner.program_exercise().entry.title : session.message();
+  char repetition[64];
+  std::snprintf(repetition, sizeof repetition, "Repetition %d of %d",
+                std::min(runner.completed() + 1, runner.total()), runner.total());
+  const std::string score = runner.completed() > 0 ? ScoreLine(session.last_score()) : "";
+
+  // A reminder being violated now says more than the last repetition's explanation.
+  std::vector<std::string> violated;
+  std::string detail = runner.completed() > 0 ? session.last_score_text() : "";
+  if (exercising && feedback.tracked) {
+    for (int i = 0; i < tracker.check_count(); ++i) {
+      if ((feedback.reminders & (1u << i)) == 0) continue;
+      violated.push_back(motion::CheckedJointName(tracker.check(i), tracker.patient_side()));
+      if (violated.size() == 1) detail = tracker.reminder(i);
+    }
+  }
+
+  render::ExerciseFrame frame;
+  frame.therapist_skeleton = &runner.exercise().skeleton();
+  frame.therapist_pose = &runner.therapist_model_pose();
+  frame.patient_joint_names = patient.joint_names;
+  frame.patient_positions = patient.positions;
+  frame.patient_tracked = patient.tracked;
+  if (exercising && feedback.tracked && feedback.has_arrow) {
+    frame.arrow = render::CorrectionArrow{std::string(feedback.arrow.joint),
+                                          feedback.arrow.direction, feedback.arrow.magnitude_m};
+  }
+  frame.violated_joints = violated;
+  frame.instruction = instruction;
+  frame.repetition = repetition;
+  frame.score = score;
+  frame.score_detail = detail;
+  frame.layout = layout;
+  return render::BuildExerciseScene(frame, aspect);
+}
+
+}  // namespace
+
+render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
+                               render::FigureLayout layout, double aspect) {
+  switch (session.state()) {
+    case SessionState::kIdle:
+      return render::BuildStatusScene(render::StatusScreen::kPressStart);
+    case SessionState::kNoPerson:
+      return render::BuildStatusScene(render::StatusScreen::kStepIntoView);
+    case SessionState::kSensorLost:
+      return render::BuildStatusScene(render::StatusScreen::kSensorDisconnected);
+    case SessionState::kDone:
+      return render::BuildStatusScene(
+          render::StatusScreen::kWellDone,
+          session.repetitions_done() > 0 ? ScoreLine(session.mean_score()) : "");
+    case SessionState::kCountdown:
+    case SessionState::kExercise:
+    case SessionState::kRest:
+    case SessionState::kPaused:
+      break;
+  }
+  if (const ExerciseRunner* runner = session.runner(); runner != nullptr) {
+    return ExerciseScreen(session, *runner, patient, layout, aspect);
+  }
+  // In a session there is always an exercise; should that ever fail, the kiosk still greets.
+  return render::BuildStatusScene(render::StatusScreen::kPressStart);
+}
+
+}  // namespace vt::daemon

@@ -1,0 +1,30 @@
+// What the kiosk shows at one tick (issue #6; the paper's Fig. 6): the exercise screen while a
+// session plays (the blue therapist, the patient's red figure, the correction arrow, violated
+// joints, the instruction, "Repetition 3 of 10" and the last score), a status screen otherwise
+// ("Press START", "Step into view", "Sensor disconnected", "Well done!"). Pure: what to draw, not
+// how, so it is tested without a GL context.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "daemon/core/session.h"
+#include "render/layout.h"
+#include "render/scene.h"
+
+namespace vt::daemon {
+
+// The patient's last captured frame (all empty when nobody was seen).
+struct PatientView {
+  std::span<const std::string> joint_names;
+  std::span<const Eigen::Vector3d> positions;
+  std::span<const uint8_t> tracked;
+};
+
+// The scene for `session`'s state, framed for `aspect` (width / height).
+render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
+                               render::FigureLayout layout, double aspect);
+
+}  // namespace vt::daemon

@@ -1,0 +1,95 @@
+// A Session on the shipped configuration and exercise with a simulated patient, driven tick by
+// tick as the service drives it (no devices, no database): the fixture of the session and
+// screen tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/daemon_config.h"
+#include "daemon/core/session.h"
+#include "hal/simulated_body_source.h"
+#include "motion/body_points.h"
+
+namespace vt::daemon {
+
+struct FakeRecorder : SessionRecorder {
+  int sessions = 0, exercises = 0;
+  std::vector<RepetitionOutcome> repetitions;
+  std::vector<std::string> events;
+  std::vector<SessionEnd> ends;
+  void SessionStarted(const SessionRecord&) override { ++sessions; }
+  void ExerciseStarted(int, const config::ProgramExercise&) override { ++exercises; }
+  void RepetitionDone(const RepetitionOutcome& o) override { repetitions.push_back(o); }
+  void Event(double, std::string_view kind, std::string_view detail) override {
+    events.push_back(std::string(kind) + ": " + std::string(detail));
+  }
+  void SessionEnded(const SessionEnd& end) override { ends.push_back(end); }
+};
+
+class SessionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto config = config::LoadDaemonConfig(std::string(VT_CONFIG_DIR) + "/vtherapist.toml");
+    ASSERT_TRUE(config.ok()) << config.error().Message();
+    config_ = *config;
+    auto exercise = motion::LoadExercise(config_.program.exercises[0].entry.demonstration);
+    ASSERT_TRUE(exercise.ok());
+    exercise_ = std::make_unique<motion::Exercise>(std::move(*exercise));
+    UsePatient(config_.body_source.patient);
+  }
+
+  // The simulated patient follows `profile` from now on, in a new session.
+  void UsePatient(const motion::PatientProfile& profile) {
+    auto source = hal::SimulatedBodySource::Create(*exercise_, profile);
+    ASSERT_TRUE(source.ok());
+    source_ = std::move(*source);
+    points_ = std::make_unique<motion::StreamBodyPoints>(source_->joint_names());
+    session_ = std::make_unique<Session>(config_, ClockKind::kVirtual, &recorder_, &timings_);
+    session_->on_repetition_start = [this](int i, double t, const motion::Prescription& p) {
+      ASSERT_TRUE(source_->ShowRepetition(i, t, p).ok());
+    };
+  }
+
+  // One tick at the current time; `status` overrides what the source says (fault injection).
+  void Tick(std::vector<hal::ButtonEvent> buttons = {},
+            std::optional<hal::SourceStatus> status = std::nullopt) {
+    SessionInputs in;
+    in.now_s = now_;
+    in.buttons = &buttons;
+    hal::SourceStatus polled = source_->Poll(now_, &frame_);
+    in.body_status = status.value_or(polled);
+    motion::BodyPoints points;
+    if (in.body_status == hal::SourceStatus::kNewFrame) {
+      points = points_->Extract(frame_.positions, frame_.tracked);
+      in.patient = &points;
+    }
+    session_->Tick(in);
+    now_ += 1.0 / 30;
+  }
+  void Run(double seconds, std::optional<hal::SourceStatus> status = std::nullopt) {
+    for (double end = now_ + seconds; now_ < end;) Tick({}, status);
+  }
+  void RunUntil(SessionState state, double limit_s = 200) {
+    for (double end = now_ + limit_s; now_ < end && session_->state() != state;) Tick();
+  }
+  hal::ButtonEvent Press(hal::Button b, hal::PressKind k = hal::PressKind::kShort) {
+    return {b, k, now_};
+  }
+
+  config::DaemonConfig config_;
+  FakeRecorder recorder_;
+  StageTimings timings_;
+  std::unique_ptr<motion::Exercise> exercise_;
+  std::unique_ptr<hal::SimulatedBodySource> source_;
+  std::unique_ptr<motion::StreamBodyPoints> points_;
+  std::unique_ptr<Session> session_;
+  hal::BodyFrame frame_;
+  double now_ = 100.0;
+};
+
+}  // namespace vt::daemon
