@@ -179,6 +179,14 @@ void ReadRender(TableReader& t, RenderConfig* out) {
   if (out->sink == RenderSinkKind::kKms) t.Path("kms_device", PathKind::kAny, &out->kms_device);
 }
 
+void ReadRecord(TableReader& t, RecordConfig* out) {
+  t.Bool("enabled", &out->enabled);
+  t.Path("library", PathKind::kAny, &out->library);
+  t.Number("countdown_s", Range::Closed(0, 60), &out->countdown_s);
+  t.Number("seconds", Range::OpenClosed(0, 120), &out->seconds);
+  t.Number("result_s", Range::Closed(0, 600), &out->result_s);
+}
+
 void ReadStore(TableReader& t, StoreConfig* out) {
   t.Path("database", PathKind::kAny, &out->database);
 }
@@ -236,6 +244,7 @@ motion::Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
   ReadSection(root, "buttons", &ReadButtons, &config.buttons);
   ReadSection(root, "render", &ReadRender, &config.render);
   ReadSection(root, "store", &ReadStore, &config.store);
+  ReadSection(root, "record", &ReadRecord, &config.record);
   if (root.Has("program")) {
     std::optional<TableReader> program = root.Table("program");
     if (program) {

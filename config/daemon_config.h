@@ -29,6 +29,8 @@
 //                  every_n_ticks [1, 1000] = 1; png only: png_dir = "png"; kms only:
 //                  kms_device = "" (the first card with a display)
 //   [store]        database = "/var/lib/vtherapist/sessions.db" (the daemon's --db overrides)
+//   [record]       enabled = true, library = "/var/lib/vtherapist/exercises", countdown_s
+//                  [0, 60] = 3, seconds (0, 120] = 20, result_s [0, 600] = 10
 //   [program]      required; either file = a program file (config/program_file.h: the
 //                  patient's program, with its own name, library and exercises; its patient_id,
 //                  when given, replaces [session] patient_id) and no other key, or the program
@@ -203,6 +205,21 @@ struct StoreConfig {
 };
 
 // A whole, validated configuration: every section, defaults where the file is silent.
+// [record]: recording an exercise by demonstration on the unit, entered by a long START press
+// while idle (issue #8). The capture goes into the library entry "recorded-<date>-<time>".
+struct RecordConfig {
+  bool enabled = true;
+  // Where recorded exercises are saved (absolute; created at the first save). Not the shipped
+  // library, which a hardened unit cannot write.
+  std::string library = "/var/lib/vtherapist/exercises";
+  // Before the capture starts, seconds [0, 60]; the longest capture, seconds (0, 120] (a START
+  // press ends it earlier).
+  double countdown_s = 3;
+  double seconds = 20;
+  // How long the result screen stays, seconds [0, 600].
+  double result_s = 10;
+};
+
 struct DaemonConfig {
   // The file it was read from, as given.
   std::string file;
@@ -212,6 +229,7 @@ struct DaemonConfig {
   ButtonsConfig buttons;
   RenderConfig render;
   StoreConfig store;
+  RecordConfig record;
   ProgramConfig program;
 };
 

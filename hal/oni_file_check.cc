@@ -14,7 +14,7 @@ namespace {
 
 // The format's constants (OpenNI2 Source/Core/OniDataRecords.h, as motion/oni_writer.cc writes).
 constexpr size_t kFileHeaderSize = 24;  // magic[4], version (u8 u8 u16 u32), max ts u64, max id u32
-constexpr uint32_t kRecordHeaderSize = 28;  // magic, type, node, fields, payload (u32), undo u64
+constexpr uint32_t kRecordHeaderSize = 28;     // magic, type, node, fields, payload (u32), undo u64
 constexpr uint32_t kRecordMagic = 0x0052494E;  // "NIR\0"
 constexpr uint32_t kNodeTypeDepth = 2;
 constexpr uint32_t kCodecUncompressed = 'N' | ('O' << 8) | ('N' << 16) | (uint32_t{'E'} << 24);
@@ -47,20 +47,34 @@ enum RecordType : uint32_t {
 
 std::string TypeName(uint32_t type) {
   switch (type) {
-    case kNodeAdded1004: return "node added, 1.0.0.4";
-    case kIntProperty: return "int property";
-    case kRealProperty: return "real property";
-    case kStringProperty: return "string property";
-    case kGeneralProperty: return "general property";
-    case kNodeRemoved: return "node removed";
-    case kNodeDataBegin: return "data begin";
-    case kNodeStateReady: return "state ready";
-    case kNewData: return "new data";
-    case kEnd: return "end";
-    case kNodeAdded1005: return "node added, 1.0.0.5";
-    case kNodeAdded: return "node added";
-    case kSeekTable: return "seek table";
-    default: return "type " + std::to_string(type);
+    case kNodeAdded1004:
+      return "node added, 1.0.0.4";
+    case kIntProperty:
+      return "int property";
+    case kRealProperty:
+      return "real property";
+    case kStringProperty:
+      return "string property";
+    case kGeneralProperty:
+      return "general property";
+    case kNodeRemoved:
+      return "node removed";
+    case kNodeDataBegin:
+      return "data begin";
+    case kNodeStateReady:
+      return "state ready";
+    case kNewData:
+      return "new data";
+    case kEnd:
+      return "end";
+    case kNodeAdded1005:
+      return "node added, 1.0.0.5";
+    case kNodeAdded:
+      return "node added";
+    case kSeekTable:
+      return "seek table";
+    default:
+      return "type " + std::to_string(type);
   }
 }
 
@@ -184,8 +198,8 @@ class OniChecker {
 
   motion::Result<OniFileSummary> Run() {
     const uint64_t size = source_->size();
-    if (size < kFileHeaderSize) return Fail(0, "file is " + std::to_string(size) +
-                                                   " bytes, shorter than the 24-byte header");
+    if (size < kFileHeaderSize)
+      return Fail(0, "file is " + std::to_string(size) + " bytes, shorter than the 24-byte header");
     uint8_t header[kFileHeaderSize];
     if (!source_->Read(0, header, sizeof header)) return Fail(0, "cannot read the header");
     if (std::memcmp(header, "NI10", 4) != 0) return Fail(0, "not an OpenNI2 recording (no NI10)");
@@ -417,8 +431,7 @@ class OniChecker {
       } else if (name == "xnSupportedMapOutputModes") {
         if (data.empty() || data.size() % kVideoModeSize != 0 ||
             data.size() / kVideoModeSize > kMaxSupportedModes ||
-            (d.supported_modes_count &&
-             data.size() != *d.supported_modes_count * kVideoModeSize)) {
+            (d.supported_modes_count && data.size() != *d.supported_modes_count * kVideoModeSize)) {
           return Fail(at, "a list of " + std::to_string(data.size()) +
                               " bytes does not match the supported modes' count");
         }
@@ -438,8 +451,8 @@ class OniChecker {
         (d.crop_width == 0 || d.crop_height == 0 || d.crop_x + d.crop_width > d.width ||
          d.crop_y + d.crop_height > d.height)) {
       return Fail(at, "cropping " + std::to_string(d.crop_width) + "x" +
-                          std::to_string(d.crop_height) + " at " + std::to_string(d.crop_x) +
-                          "," + std::to_string(d.crop_y) + " is not inside the " +
+                          std::to_string(d.crop_height) + " at " + std::to_string(d.crop_x) + "," +
+                          std::to_string(d.crop_y) + " is not inside the " +
                           std::to_string(d.width) + "x" + std::to_string(d.height) + " frame");
     }
     return std::nullopt;
@@ -553,8 +566,8 @@ class OniChecker {
     }
     if (d.seek_table_pos != 0 && d.seek_table_at != d.seek_table_pos) {
       return Fail(d.seek_table_pos_at, "the node-added record's seek table position " +
-                                        std::to_string(d.seek_table_pos) +
-                                        " is not a seek table of its stream");
+                                           std::to_string(d.seek_table_pos) +
+                                           " is not a seek table of its stream");
     }
     OniFileSummary summary;
     summary.width = d.width;

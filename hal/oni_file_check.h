@@ -51,8 +51,7 @@ struct OniFileSummary {
 };
 
 // Checks a recording held in memory; `file` is what errors name.
-motion::Result<OniFileSummary> CheckOniBytes(std::span<const uint8_t> bytes,
-                                             std::string_view file);
+motion::Result<OniFileSummary> CheckOniBytes(std::span<const uint8_t> bytes, std::string_view file);
 // Checks the recording at `path`, reading only record headers and fields (frame payloads are
 // skipped, so a long recording is not loaded). Errors name `path`.
 motion::Result<OniFileSummary> CheckOniFile(const std::string& path);

@@ -1,5 +1,7 @@
 #include "daemon/core/devices.h"
 
+#include <cstdio>
+
 #include "hal/gpiod_buttons.h"
 #include "hal/openni_body_source.h"
 #include "hal/replay_body_source.h"
@@ -54,6 +56,33 @@ motion::Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
       return std::unique_ptr<hal::BodySource>(std::make_unique<hal::OpenNiBodySource>(config.uri));
   }
   return motion::Error{"", 0, "unknown body source"};
+}
+
+std::unique_ptr<hal::UsbHotplugWatch> OpenSensorHotplug(const config::BodySourceConfig& config) {
+  if (config.kind != config::BodySourceKind::kOpenNi) return nullptr;
+  const std::string& uri = config.uri;
+  if (uri.size() >= 4 && uri.compare(uri.size() - 4, 4, ".oni") == 0) return nullptr;
+  auto watch = hal::UsbHotplugWatch::Create();
+  if (!watch) {
+    std::fprintf(stderr, "vtherapistd: no USB hotplug (%s): a replugged sensor is found by "
+                         "retrying every second\n", watch.error().Message().c_str());
+    return nullptr;
+  }
+  return std::move(*watch);
+}
+
+void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events,
+                          hal::OpenNiBodySource* source) {
+  for (const hal::UsbEvent& event : events) {
+    std::fprintf(stderr, "vtherapistd: USB: %s %s\n", event.id.name,
+                 event.arrived ? "plugged in" : "unplugged");
+    if (source == nullptr) continue;
+    if (event.arrived) {
+      source->OnPlugged();
+    } else {
+      source->OnUnplugged();
+    }
+  }
 }
 
 motion::Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsConfig& config) {

@@ -4,10 +4,13 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "config/daemon_config.h"
 #include "hal/body_source.h"
 #include "hal/buttons.h"
+#include "hal/openni_body_source.h"
+#include "hal/usb_hotplug.h"
 #include "motion/exercise.h"
 #include "motion/result.h"
 
@@ -17,6 +20,16 @@ namespace vt::daemon {
 // must outlive the source; unused by the other kinds).
 motion::Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
     const config::BodySourceConfig& config, const motion::Exercise* exercise);
+
+// The USB hotplug watch for a live OpenNI2 sensor (`config` kind "openni" with a device, not an
+// .oni recording); null otherwise, or when libusb cannot watch here (logged: the source then
+// finds a replugged sensor by its own retries, every second).
+std::unique_ptr<hal::UsbHotplugWatch> OpenSensorHotplug(const config::BodySourceConfig& config);
+
+// Tells `source` what `events` say of its sensor: unplugged (it reports kDisconnected at once)
+// or plugged in (it reopens at the next Poll).
+void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events,
+                          hal::OpenNiBodySource* source);
 
 // The buttons of `config`; null for kind "none". A GPIO chip that is missing at start is not an
 // error: the buttons start disconnected and are retried (hal::GpiodButtons::OpenOrRetry).

@@ -7,6 +7,7 @@
 #include "daemon/core/exercise_runner.h"
 #include "motion/constraint_check.h"
 #include "render/exercise_scene.h"
+#include "render/recording_scene.h"
 #include "render/status_scene.h"
 
 namespace vt::daemon {
@@ -92,6 +93,20 @@ render::Scene BuildScreenScene(const Session& session, const PatientView& patien
   }
   // In a session there is always an exercise; should that ever fail, the kiosk still greets.
   return render::BuildStatusScene(render::StatusScreen::kPressStart);
+}
+
+render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,
+                                double aspect) {
+  render::RecordingFrame frame;
+  frame.title = record.title();
+  frame.detail = record.detail();
+  // The result screen shows the outcome alone.
+  if (record.phase() != RecordMode::Phase::kResult) {
+    frame.joint_names = demonstrator.joint_names;
+    frame.positions = demonstrator.positions;
+    frame.tracked = demonstrator.tracked;
+  }
+  return render::BuildRecordingScene(frame, aspect);
 }
 
 }  // namespace vt::daemon

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
 #include "render/layout.h"
 #include "render/scene.h"
@@ -26,5 +27,9 @@ struct PatientView {
 // The scene for `session`'s state, framed for `aspect` (width / height).
 render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
                                render::FigureLayout layout, double aspect);
+
+// The scene while `record` is active: its title and line over the demonstrator's live figure.
+render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,
+                                double aspect);
 
 }  // namespace vt::daemon

@@ -54,6 +54,7 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   display_ = std::move(*display);
   if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
   session_ = std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_);
+  record_ = std::make_unique<RecordMode>(config_.record, options_.clock);
   session_->on_repetition_start = [this](int index, double start_s,
                                          const motion::Prescription& p) {
     OnRepetitionStart(index, start_s, p);
@@ -81,6 +82,7 @@ void Service::OpenDevices(const config::DaemonConfig& config) {
   if (!buttons) throw StartupError(kExitConfig, buttons.error().Message());
   body_ = std::move(*body);
   buttons_ = std::move(*buttons);
+  hotplug_ = OpenSensorHotplug(config.body_source);
   patient_exercise_ = std::move(patient_exercise);
   patient_exercise_path_ = patient_exercise_path;
   body_points_ = std::make_unique<motion::StreamBodyPoints>(body_->joint_names());
@@ -136,6 +138,9 @@ void Service::Capture(double now_s) {
       buttons_status_ = status;
     }
   }
+  if (hotplug_) {
+    ForwardHotplugEvents(hotplug_->Poll(), dynamic_cast<hal::OpenNiBodySource*>(body_.get()));
+  }
   body_status_ = body_->Poll(now_s, &frame_);
   if (body_status_ == hal::SourceStatus::kNewFrame) {
     points_ = body_points_->Extract(frame_.positions, frame_.tracked);
@@ -162,7 +167,7 @@ void Service::Reload(double now_s) {
 }
 
 void Service::ApplyPendingConfig(double now_s) {
-  if (!pending_config_ || session_->in_session()) return;
+  if (!pending_config_ || session_->in_session() || record_->active()) return;
   try {
     OpenDevices(*pending_config_);
   } catch (const StartupError& e) {
@@ -172,6 +177,7 @@ void Service::ApplyPendingConfig(double now_s) {
     return;
   }
   session_->Reconfigure(*pending_config_);
+  record_->Reconfigure(pending_config_->record);
   if (!(pending_config_->render == config_.render)) ReopenDisplay(pending_config_->render);
   if (pending_config_->loop.rate_hz != config_.loop.rate_hz) {
     schedule_ = StartSchedule(now_s, pending_config_->loop.rate_hz);
@@ -206,7 +212,9 @@ void Service::Render() {
     patient.tracked = frame_.tracked;
   }
   const render::Scene scene =
-      BuildScreenScene(*session_, patient, display_->layout(), display_->aspect());
+      record_->active()
+          ? BuildRecordScreen(*record_, patient, display_->aspect())
+          : BuildScreenScene(*session_, patient, display_->layout(), display_->aspect());
   if (auto shown = display_->Show(scene); !shown) {
     ++render_failures_;
     const double now = clock_->Now();
@@ -219,13 +227,31 @@ void Service::Render() {
   timings_.Record(Stage::kRender, StopwatchNow() - start);
 }
 
+void Service::RecordDemonstration(double now_s) {
+  // A long START between sessions starts a recording; while one runs, the presses are its own.
+  if (!record_->active() && config_.record.enabled && !session_->in_session()) {
+    for (auto it = button_events_.begin(); it != button_events_.end(); ++it) {
+      if (it->button == hal::Button::kStart && it->kind == hal::PressKind::kLong) {
+        button_events_.erase(it);
+        record_->Begin(now_s);
+        break;
+      }
+    }
+  }
+  if (!record_->active()) return;
+  record_->Tick(now_s, button_events_, body_status_, frame_, body_->joint_names());
+  button_events_.clear();
+}
+
 void Service::ReportStatus(double now_s) {
   if (now_s - last_status_s_ < 1.0) return;
   last_status_s_ = now_s;
   char text[240];
-  std::snprintf(text, sizeof text, "%s: %s; overruns %lld; frames failed %lld",
-                std::string(SessionStateName(session_->state())).c_str(),
-                session_->message().c_str(), static_cast<long long>(schedule_.overruns),
+  const std::string state = record_->active() ? "record" : std::string(SessionStateName(session_->state()));
+  const std::string message =
+      record_->active() ? record_->title() + ": " + record_->detail() : session_->message();
+  std::snprintf(text, sizeof text, "%s: %s; overruns %lld; frames failed %lld", state.c_str(),
+                message.c_str(), static_cast<long long>(schedule_.overruns),
                 static_cast<long long>(render_failures_));
   notifier_.Status(text);
 }
@@ -250,6 +276,8 @@ void Service::Tick() {
   Capture(now);
   const double captured = StopwatchNow();
   timings_.Record(Stage::kCapture, captured - tick_start);
+
+  RecordDemonstration(now);
 
   SessionInputs inputs;
   inputs.now_s = now;

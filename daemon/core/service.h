@@ -15,6 +15,7 @@
 #include "config/daemon_config.h"
 #include "daemon/core/clock.h"
 #include "daemon/core/kiosk_display.h"
+#include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
 #include "daemon/core/session_recorder.h"
 #include "daemon/core/session_store.h"
@@ -25,6 +26,7 @@
 #include "hal/body_frame.h"
 #include "hal/body_source.h"
 #include "hal/buttons.h"
+#include "hal/usb_hotplug.h"
 #include "motion/body_points.h"
 
 namespace vt::daemon {
@@ -76,6 +78,7 @@ class Service {
   const StageTimings& timings() const { return timings_; }
   const TickSchedule& schedule() const { return schedule_; }
   const Session& session() const { return *session_; }
+  const RecordMode& record_mode() const { return *record_; }
   int64_t ticks() const { return ticks_; }
   // The kiosk's screen; null for [render] sink = "none".
   const KioskDisplay* display() const { return display_.get(); }
@@ -95,6 +98,7 @@ class Service {
   void OpenDevices(const config::DaemonConfig& config);
   void ReopenDisplay(const config::RenderConfig& config);
   void Render();
+  void RecordDemonstration(double now_s);
   void OnRepetitionStart(int index, double start_s, const motion::Prescription& p);
   void ReportStatus(double now_s);
 
@@ -109,12 +113,14 @@ class Service {
   StageTimings timings_;
   TickSchedule schedule_;
   std::unique_ptr<Session> session_;
+  std::unique_ptr<RecordMode> record_;
 
   // The exercise the simulated patient copies (when the body source is simulated).
   std::unique_ptr<motion::Exercise> patient_exercise_;
   std::string patient_exercise_path_;
   std::unique_ptr<hal::BodySource> body_;
   std::unique_ptr<hal::Buttons> buttons_;
+  std::unique_ptr<hal::UsbHotplugWatch> hotplug_;
   std::unique_ptr<KioskDisplay> display_;
   std::unique_ptr<motion::StreamBodyPoints> body_points_;
   hal::BodyFrame frame_;

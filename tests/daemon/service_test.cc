@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "daemon/core/devices.h"
 #include "daemon/core/session_store.h"
+#include "hal/openni_depth_reader.h"
 #include "render/png_io.h"
 #include "daemon_process.h"
 #include "test_support.h"
@@ -149,6 +151,51 @@ TEST(Service, ABadPngFolderStopsTheStartWithItsName) {
     EXPECT_NE(std::string(e.what()).find((dir / "file/frames").string()), std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace vt::daemon
+
+namespace vt::daemon {
+namespace {
+
+TEST(Service, AMissingDepthSensorIsSensorDisconnectedNotAFailedStart) {
+  std::vector<std::string> uris;
+  ASSERT_TRUE(hal::ListOpenNiDevices(&uris));
+  if (!uris.empty()) GTEST_SKIP() << "a sensor is attached";
+  const auto dir = test::TempDir("service_openni_" + std::to_string(getpid()));
+  const std::string config = (dir / "openni.toml").string();
+  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  test::WriteText(config,
+                  "[session]\nauto_start = true\ncountdown_s = 0\n"
+                  "[body_source]\nkind = \"openni\"\nuri = \"\"\n"
+                  "[program]\nlibrary = \"" + library + "\"\n"
+                  "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n");
+  ServiceOptions options;
+  options.config_path = config;
+  options.db_path = (dir / "s.db").string();
+  options.clock = ClockKind::kVirtual;
+  options.max_ticks = 30 * 3;
+  Service service(options, nullptr);
+  while (service.Step()) {
+  }
+  EXPECT_EQ(service.session().state(), SessionState::kSensorLost);
+  EXPECT_NE(service.session().message().find("Sensor disconnected"), std::string::npos);
+}
+
+TEST(Service, HotplugEventsReachTheDepthSensorsBodySource) {
+  hal::OpenNiBodySource source("");  // no sensor here: disconnected either way
+  hal::BodyFrame frame;
+  EXPECT_EQ(source.Poll(0.0, &frame), hal::SourceStatus::kDisconnected);
+  const hal::UsbId xtion = hal::kDepthSensorIds[0];
+  ForwardHotplugEvents({{true, xtion}}, &source);
+  // Plugged in: the source tries again at once instead of after its reopen interval, and says
+  // why it still cannot open.
+  EXPECT_EQ(source.Poll(0.1, &frame), hal::SourceStatus::kDisconnected);
+  EXPECT_FALSE(source.last_error().empty());
+  ForwardHotplugEvents({{false, xtion}}, &source);
+  EXPECT_EQ(source.Poll(0.2, &frame), hal::SourceStatus::kDisconnected);
+  ForwardHotplugEvents({{false, xtion}}, nullptr);  // another source kind: only logged
 }
 
 }  // namespace

@@ -50,8 +50,7 @@ void CheckRoundTrip(const vt::motion::BvhDocument& doc) {
       for (int axis = 0; axis < 3; ++axis) {
         VT_FUZZ_CHECK(SameLength(doc.clip.translation(f, j)[axis],
                                  again->clip.translation(f, k)[axis], doc.metres_per_unit),
-                      "translation of '" + a.name(j) + "' frame " + std::to_string(f) +
-                          " changed");
+                      "translation of '" + a.name(j) + "' frame " + std::to_string(f) + " changed");
       }
     }
   }

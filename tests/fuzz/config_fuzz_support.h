@@ -79,14 +79,13 @@ inline void CheckDaemonConfig(const config::DaemonConfig& c) {
   VT_FUZZ_CHECK(!c.session.patient_id.empty() && c.session.patient_id.size() <= 64,
                 c.session.patient_id);
   VT_FUZZ_CHECK(c.render.width >= 16 && c.render.width <= 7680, std::to_string(c.render.width));
-  VT_FUZZ_CHECK(c.render.height >= 16 && c.render.height <= 4320,
-                std::to_string(c.render.height));
+  VT_FUZZ_CHECK(c.render.height >= 16 && c.render.height <= 4320, std::to_string(c.render.height));
   VT_FUZZ_CHECK(c.render.every_n_ticks >= 1 && c.render.every_n_ticks <= 1000, "every_n_ticks");
   if (c.buttons.kind == config::ButtonsKind::kGpiod) {
     VT_FUZZ_CHECK(c.buttons.debounce_ms >= 1 && c.buttons.debounce_ms <= 500, "debounce_ms");
-    VT_FUZZ_CHECK(c.buttons.long_press_ms > c.buttons.debounce_ms &&
-                      c.buttons.long_press_ms <= 60000,
-                  "long_press_ms");
+    VT_FUZZ_CHECK(
+        c.buttons.long_press_ms > c.buttons.debounce_ms && c.buttons.long_press_ms <= 60000,
+        "long_press_ms");
     VT_FUZZ_CHECK(!(c.buttons.start_line == c.buttons.stop_line), "start and stop lines equal");
   }
   if (c.body_source.kind == config::BodySourceKind::kReplay) {

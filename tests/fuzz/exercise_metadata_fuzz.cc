@@ -35,9 +35,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto entry = vt::config::LoadExerciseEntry(Library().string(), "fuzz", &all);
   if (!entry.ok()) {
     vt::fuzz::CheckErrors(entry.error(), all);
-    VT_FUZZ_CHECK(std::filesystem::path(entry.error().file).filename() ==
-                      vt::config::kExerciseFileName,
-                  "error does not name exercise.toml: " + entry.error().Message());
+    VT_FUZZ_CHECK(
+        std::filesystem::path(entry.error().file).filename() == vt::config::kExerciseFileName,
+        "error does not name exercise.toml: " + entry.error().Message());
     return 0;
   }
   VT_FUZZ_CHECK(all.empty(), "accepted with errors: " + all.front().Message());

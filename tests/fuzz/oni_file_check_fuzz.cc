@@ -32,8 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   VT_FUZZ_CHECK(summary->fps >= 1 && summary->fps <= 120, "fps");
   VT_FUZZ_CHECK(summary->frames >= 1, "no frames");
   VT_FUZZ_CHECK(summary->bytes == size, "size");
-  const uint64_t frame_bytes = uint64_t{2} * static_cast<uint64_t>(summary->width) *
-                               static_cast<uint64_t>(summary->height);
+  const uint64_t frame_bytes =
+      uint64_t{2} * static_cast<uint64_t>(summary->width) * static_cast<uint64_t>(summary->height);
   VT_FUZZ_CHECK(frame_bytes * static_cast<uint64_t>(summary->frames) <= size,
                 "frames larger than the file");
   VT_FUZZ_CHECK(!vt::hal::CheckOniBytes(bytes.first(size / 2), kFile).ok(), "half accepted");

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cstring>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -44,7 +44,8 @@ std::string WriteBytes(const std::filesystem::path& dir, const std::string& name
                        const std::vector<uint8_t>& bytes) {
   const std::string path = (dir / name).string();
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   return path;
 }
 
@@ -64,8 +65,8 @@ size_t AfterName(const std::vector<uint8_t>& bytes, const std::string& name) {
   const std::string message = result.error().Message();
   const std::string at = "bad.oni: byte " + std::to_string(offset);
   if (message.rfind(at, 0) != 0 || message.find(reason) == std::string::npos) {
-    return ::testing::AssertionFailure() << message << " (wanted '" << at << "' and '" << reason
-                                         << "')";
+    return ::testing::AssertionFailure()
+           << message << " (wanted '" << at << "' and '" << reason << "')";
   }
   return ::testing::AssertionSuccess();
 }

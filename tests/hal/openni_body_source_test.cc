@@ -32,7 +32,9 @@ TEST(OpenNiBodySource, TracksARecordingThroughTheFileDriverThenEnds) {
   SourceStatus status = SourceStatus::kNoNewFrame;
   double head_error = 0.0;
   const int head = placed.JointIndex("Head");
-  while (status != SourceStatus::kEnded && polls < 20000) {
+  // A deadline, not a poll budget: the file driver's thread is slower on a loaded machine.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (status != SourceStatus::kEnded && std::chrono::steady_clock::now() < deadline) {
     status = source.Poll(polls * 0.001, &frame);
     ++polls;
     ASSERT_NE(status, SourceStatus::kDisconnected) << source.Describe();

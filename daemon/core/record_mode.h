@@ -1,0 +1,59 @@
+// Recording an exercise on the unit (issue #8; the paper's programming by demonstration, §3): a
+// long START press while idle, a countdown, the capture of the body source, then the rest
+// trimmed, the analysis and, when the motion can be played, a new library entry
+// (daemon/core/demonstration_import.h); the result stays on the screen for a while. START ends
+// the capture early, STOP cancels it. Driven tick by tick with the time passed in; never throws.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/daemon_config.h"
+#include "daemon/core/session_records.h"
+#include "daemon/core/stream_capture.h"
+#include "hal/body_frame.h"
+#include "hal/body_source.h"
+#include "hal/buttons.h"
+
+namespace vt::daemon {
+
+class RecordMode {
+ public:
+  enum class Phase { kOff, kCountdown, kCapturing, kResult };
+
+  RecordMode(const config::RecordConfig& config, ClockKind clock);
+  // Takes `config` for the next recording (between recordings only; false otherwise).
+  bool Reconfigure(const config::RecordConfig& config);
+
+  // Starts the countdown (from kOff; ignored otherwise).
+  void Begin(double now_s);
+  // One tick: the presses since the last one, the body source's status and, for kNewFrame, its
+  // frame with the source's joint names.
+  void Tick(double now_s, const std::vector<hal::ButtonEvent>& buttons, hal::SourceStatus status,
+            const hal::BodyFrame& frame, const std::vector<std::string>& joint_names);
+
+  Phase phase() const { return phase_; }
+  bool active() const { return phase_ != Phase::kOff; }
+  // What the screen says: "Recording in 3" / "Recording" / "Exercise saved" / "Not saved", and
+  // the line under it.
+  const std::string& title() const { return title_; }
+  const std::string& detail() const { return detail_; }
+  // The entries saved since start, by name.
+  const std::vector<std::string>& saved() const { return saved_; }
+
+ private:
+  void Finish(double now_s, bool cancelled);
+  void Show(double now_s, std::string title, std::string detail);
+
+  config::RecordConfig config_;
+  ClockKind clock_;
+  Phase phase_ = Phase::kOff;
+  double phase_since_s_ = 0;
+  std::optional<StreamCapture> capture_;
+  std::string title_;
+  std::string detail_;
+  std::vector<std::string> saved_;
+};
+
+}  // namespace vt::daemon

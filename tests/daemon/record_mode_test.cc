@@ -1,0 +1,145 @@
+// Recording an exercise on the unit, in the service on the virtual clock: a long START press
+// while idle, the countdown, the capture of a real recording (IRDS) replayed as the body source
+// with the demonstrator standing still before and after, and the new library entry; STOP
+// cancels and saves nothing; the screen shows each step.
+#include "daemon/core/record_mode.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "config/exercise_library.h"
+#include "daemon/core/screen_scene.h"
+#include "daemon/core/service.h"
+#include "daemon/core/session_store.h"
+#include "motion/skeleton_stream_csv.h"
+#include "daemon_process.h"
+#include "test_support.h"
+
+namespace vt::daemon {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The IRDS abduction with `before_s` of its first frame before it and `after_s` of its last
+// after it, written as a CSV in `dir`.
+std::string StandMoveStand(const fs::path& dir, double before_s, double after_s) {
+  auto stream = motion::ReadSkeletonStreamCsvFile(
+      test::SharedData("irds_215_shoulder-abduction-left_05_correct.csv"));
+  EXPECT_TRUE(stream.ok());
+  const motion::SkeletonStream& in = *stream;
+  motion::SkeletonStream out = in;
+  out.times.clear();
+  out.positions.clear();
+  out.tracked.clear();
+  auto copy = [&](int frame, double t) {
+    out.times.push_back(t);
+    for (int j = 0; j < in.joint_count(); ++j) {
+      out.positions.push_back(in.position(frame, j));
+      out.tracked.push_back(in.is_tracked(frame, j) ? 1 : 0);
+    }
+  };
+  const double dt = 1.0 / 30;
+  double t = 0;
+  for (; t < before_s; t += dt) copy(0, t);
+  const double start = t;
+  for (int f = 0; f < in.frame_count(); ++f) copy(f, start + in.times[f]);
+  const double end = start + in.times.back();
+  for (t = end + dt; t < end + after_s; t += dt) copy(in.frame_count() - 1, t);
+  const std::string path = (dir / "stand_move_stand.csv").string();
+  EXPECT_TRUE(motion::WriteSkeletonStreamCsvFile(path, out).ok());
+  return path;
+}
+
+struct RecordRun {
+  std::vector<RecordMode::Phase> phases;  // each phase as it was entered
+  std::vector<std::string> titles;        // each new title shown
+  std::vector<std::string> saved;
+  // The first frame of the capture kept after trimming the rest (of the first entry saved).
+  int kept_first = -1;
+  int sessions = -1;
+};
+
+RecordRun RunWithScript(const std::string& script) {
+  const auto dir = test::TempDir("record_mode_" + std::to_string(getpid()) + "_" +
+                                 std::to_string(std::hash<std::string>()(script) % 1000));
+  fs::remove_all(dir / "recorded");
+  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  test::WriteText((dir / "buttons.txt").string(), script);
+  test::WriteText((dir / "record.toml").string(),
+                  "[body_source]\nkind = \"replay\"\nfile = \"" +
+                      StandMoveStand(dir, 3.0, 2.0) + "\"\n"
+                      "[buttons]\nkind = \"scripted\"\nscript = \"buttons.txt\"\n"
+                      "[record]\nlibrary = \"recorded\"\ncountdown_s = 1\nresult_s = 2\n"
+                      "[program]\nlibrary = \"" + library + "\"\n"
+                      "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n");
+  ServiceOptions options;
+  options.config_path = (dir / "record.toml").string();
+  options.db_path = (dir / "s.db").string();
+  options.clock = ClockKind::kVirtual;
+  Service service(options, nullptr);
+  RecordRun run;
+  for (int tick = 0; tick < 30 * 12 && service.Step(); ++tick) {
+    const RecordMode& record = service.record_mode();
+    if (run.phases.empty() || run.phases.back() != record.phase()) run.phases.push_back(record.phase());
+    if (record.active() && (run.titles.empty() || run.titles.back() != record.title())) {
+      run.titles.push_back(record.title());
+      // The screen while recording: the title, and the demonstrator's figure until the result.
+      PatientView view;
+      const render::Scene scene = BuildRecordScreen(record, view, 16.0 / 9.0);
+      EXPECT_FALSE(scene.texts.empty());
+      EXPECT_EQ(scene.texts.front().text, record.title());
+    }
+  }
+  run.saved = service.record_mode().saved();
+  for (const std::string& name : run.saved) {
+    auto entry = config::LoadExerciseEntry((dir / "recorded").string(), name);
+    EXPECT_TRUE(entry.ok()) << entry.error().Message();
+    if (entry.ok()) {
+      EXPECT_EQ(entry->arm, "right");
+      std::ifstream file(entry->analysis);
+      run.kept_first = nlohmann::json::parse(file)["trim"]["kept"][0];
+    }
+  }
+  auto store = SessionStore::Open(options.db_path);
+  if (store.ok()) {
+    if (auto sessions = store->Sessions(); sessions.ok()) run.sessions = static_cast<int>(sessions->size());
+  }
+  return run;
+}
+
+using Phase = RecordMode::Phase;
+
+TEST(RecordMode, ALongStartPressRecordsTheDemonstrationIntoTheLibrary) {
+  const RecordRun run = RunWithScript("0.5 start long\n");
+  EXPECT_EQ(run.phases, (std::vector<Phase>{Phase::kOff, Phase::kCountdown, Phase::kCapturing,
+                                            Phase::kResult, Phase::kOff}));
+  ASSERT_EQ(run.saved.size(), 1u);
+  EXPECT_EQ(run.saved[0].rfind("recorded-", 0), 0u) << run.saved[0];
+  ASSERT_FALSE(run.titles.empty());
+  EXPECT_EQ(run.titles.front(), "Recording in 1");
+  EXPECT_EQ(run.titles.back(), "Exercise saved");
+  // The capture began 1.5 s before the arm moved: all but 0.3 s of that rest is trimmed.
+  EXPECT_GE(run.kept_first, 30);
+  EXPECT_LE(run.kept_first, 45);
+  EXPECT_EQ(run.sessions, 0);  // recording is not a therapy session
+}
+
+TEST(RecordMode, StopCancelsAndSavesNothing) {
+  const RecordRun run = RunWithScript("0.5 start long\n2.5 stop tap\n");
+  EXPECT_TRUE(run.saved.empty());
+  ASSERT_FALSE(run.titles.empty());
+  EXPECT_EQ(run.titles.back(), "Not saved");
+}
+
+TEST(RecordMode, AShortStartStillStartsASession) {
+  const RecordRun run = RunWithScript("0.5 start tap\n");
+  EXPECT_TRUE(run.saved.empty());
+  EXPECT_EQ(run.phases, (std::vector<Phase>{Phase::kOff}));
+  EXPECT_EQ(run.sessions, 1);
+}
+
+}  // namespace
+}  // namespace vt::daemon
