@@ -25,7 +25,7 @@
 //                  = 30, long_press_ms [100, 60000] = 1500 (more than debounce_ms)
 //   [render]       sink = "none" (default) | "png" | "kms", backend = "auto" | "egl-device" |
 //                  "egl-surfaceless" | "osmesa", layout = "side-by-side" | "superimposed",
-//                  width [16, 7680] = 1280, height [16, 4320] = 720, samples [0, 16] = 4,
+//                  width [16, 7680] = 1280, height [16, 4320] = 720, samples [0, 16] = 0,
 //                  every_n_ticks [1, 1000] = 1; png only: png_dir = "png"; kms only:
 //                  kms_device = "" (the first card with a display)
 //   [store]        database = "/var/lib/vtherapist/sessions.db" (the daemon's --db overrides)
@@ -185,8 +185,9 @@ struct RenderConfig {
   // Frame size, pixels: width [16, 7680], height [16, 4320].
   int width = 1280;
   int height = 720;
-  // Multisample anti-aliasing samples, [0, 16] (0: none).
-  int samples = 4;
+  // Multisample anti-aliasing samples, [0, 16] (0: none). None by default: 4x triples a frame's
+  // cost on a software rasteriser (BENCHMARKS.md); a kiosk with a GPU sets 4.
+  int samples = 0;
   // png: where frames are written (absolute; default <config dir>/png; created at start).
   // Empty for the other sinks.
   std::string png_dir;

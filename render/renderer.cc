@@ -18,9 +18,9 @@ using motion::Error;
 using motion::Result;
 
 // Unit mesh resolution: enough for smooth silhouettes of a 0.1 m head on a 720-line screen.
-constexpr int kSphereRings = 14;
-constexpr int kSphereSegments = 24;
-constexpr int kCylinderSegments = 20;
+constexpr int kSphereRings = 10;
+constexpr int kSphereSegments = 16;
+constexpr int kCylinderSegments = 14;
 // Floor quad half size and the distances (from under the figures) over which it fades into the
 // background, metres: a calm horizon rather than a hard edge.
 constexpr float kFloorHalfSizeM = 8.0f;
@@ -187,7 +187,7 @@ struct Renderer::State {
     Program program;
     program.id = *id;
     program.view_projection = gl().GetUniformLocation(program.id, "u_view_projection");
-    program.eye = gl().GetUniformLocation(program.id, "u_eye");
+    program.eye = gl().GetUniformLocation(program.id, "u_to_eye");
     program.emissive = gl().GetUniformLocation(program.id, "u_emissive");
     return program;
   }
@@ -478,13 +478,13 @@ struct Renderer::State {
   }
 
   void DrawLit(const Program& program, GLuint vao, GLsizei index_count, GLsizei instances,
-               const float* view_projection, const Eigen::Vector3d& eye, float emissive) {
+               const float* view_projection, const Eigen::Vector3d& to_eye, float emissive) {
     if (instances == 0) return;
     const GlApi& g = gl();
     g.UseProgram(program.id);
     g.UniformMatrix4fv(program.view_projection, 1, GL_FALSE, view_projection);
-    g.Uniform3f(program.eye, static_cast<float>(eye.x()), static_cast<float>(eye.y()),
-                static_cast<float>(eye.z()));
+    g.Uniform3f(program.eye, static_cast<float>(to_eye.x()), static_cast<float>(to_eye.y()),
+                static_cast<float>(to_eye.z()));
     g.Uniform1f(program.emissive, emissive);
     g.BindVertexArray(vao);
     g.DrawElementsInstanced(GL_TRIANGLES, index_count, GL_UNSIGNED_SHORT, nullptr, instances);
@@ -556,6 +556,10 @@ struct Renderer::State {
     flip(1, 1) = -1.0;
     const Eigen::Matrix4f view_projection =
         (flip * scene.camera.Projection() * scene.camera.View()).cast<float>();
+    // One direction to the viewer for every fragment: the camera stands metres away from
+    // figures half a metre wide, and the per-fragment vector cost llvmpipe a normalize and an
+    // interpolated position.
+    const Eigen::Vector3d to_eye = (scene.camera.eye - scene.camera.target).normalized();
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LESS);
     g.DepthMask(GL_TRUE);
@@ -571,10 +575,10 @@ struct Renderer::State {
     Upload(sphere_instances, sphere_data, &sphere_capacity);
     Upload(cylinder_instances, cylinder_data, &cylinder_capacity);
     DrawLit(sphere, sphere_vao, sphere_index_count, static_cast<GLsizei>(sphere_data.size() / 8),
-            view_projection.data(), scene.camera.eye, 0.0f);
+            view_projection.data(), to_eye, 0.0f);
     DrawLit(cylinder, cylinder_vao, cylinder_index_count,
             static_cast<GLsizei>(cylinder_data.size() / 12), view_projection.data(),
-            scene.camera.eye, 0.0f);
+            to_eye, 0.0f);
 
     // Translucent figures: depth first with colour writes off, then colour only where the
     // nearest surface is, so the figure reads as one see-through body, not overlapping layers.
@@ -590,9 +594,9 @@ struct Renderer::State {
         g.DepthMask(colour_pass ? GL_FALSE : GL_TRUE);
         g.DepthFunc(colour_pass ? GL_LEQUAL : GL_LESS);
         DrawLit(sphere, sphere_vao, sphere_index_count, spheres, view_projection.data(),
-                scene.camera.eye, 0.0f);
+                to_eye, 0.0f);
         DrawLit(cylinder, cylinder_vao, cylinder_index_count, bones, view_projection.data(),
-                scene.camera.eye, 0.0f);
+                to_eye, 0.0f);
       }
       g.DepthMask(GL_TRUE);
       g.DepthFunc(GL_LESS);
@@ -606,7 +610,7 @@ struct Renderer::State {
       Upload(sphere_instances, highlight_data, &sphere_capacity);
       DrawLit(sphere, sphere_vao, sphere_index_count,
               static_cast<GLsizei>(highlight_data.size() / 8), view_projection.data(),
-              scene.camera.eye, kHighlightEmissive);
+              to_eye, kHighlightEmissive);
       g.DepthMask(GL_TRUE);
     }
 

@@ -14,13 +14,12 @@ layout(location = 1) in vec4 a_centre_radius;
 layout(location = 2) in vec4 a_colour;
 uniform mat4 u_view_projection;
 out vec3 v_normal;
-out vec3 v_world;
 out vec4 v_colour;
 void main() {
   v_normal = a_position.xyz;
-  v_world = a_centre_radius.xyz + a_position.xyz * a_centre_radius.w;
+  vec3 world = a_centre_radius.xyz + a_position.xyz * a_centre_radius.w;
   v_colour = a_colour;
-  gl_Position = u_view_projection * vec4(v_world, 1.0);
+  gl_Position = u_view_projection * vec4(world, 1.0);
 }
 )";
 
@@ -31,7 +30,6 @@ layout(location = 2) in vec4 a_end;
 layout(location = 3) in vec4 a_colour;
 uniform mat4 u_view_projection;
 out vec3 v_normal;
-out vec3 v_world;
 out vec4 v_colour;
 void main() {
   vec3 axis = a_end.xyz - a_start.xyz;
@@ -42,32 +40,39 @@ void main() {
   vec3 v = cross(w, u);
   vec3 radial = a_ring.x * u + a_ring.y * v;
   float r = mix(a_start.w, a_end.w, a_ring.z);
-  v_world = mix(a_start.xyz, a_end.xyz, a_ring.z) + r * radial;
+  vec3 world = mix(a_start.xyz, a_end.xyz, a_ring.z) + r * radial;
   // The side's normal leans toward the thin end by the taper's slope.
   v_normal = a_ring.w == 0.0 ? normalize(radial * len + w * (a_start.w - a_end.w))
                              : w * a_ring.w;
   v_colour = a_colour;
-  gl_Position = u_view_projection * vec4(v_world, 1.0);
+  gl_Position = u_view_projection * vec4(world, 1.0);
 }
 )";
 
 const std::string_view kLitFragmentShader = R"(
 in vec3 v_normal;
-in vec3 v_world;
 in vec4 v_colour;
-uniform vec3 u_eye;
+uniform vec3 u_to_eye;  // unit direction toward the camera
 uniform float u_emissive;
 layout(location = 0) out vec4 frag_colour;
 void main() {
   vec3 n = normalize(v_normal);
   // Key light from above, in front of the figures (toward the camera) and a little to the left.
   vec3 l = normalize(vec3(0.35, 0.8, -0.55));
-  vec3 view = normalize(u_eye - v_world);
+  vec3 view = u_to_eye;
   float diffuse = max(dot(n, l), 0.0);
   vec3 ambient = mix(vec3(0.28), vec3(0.52), 0.5 + 0.5 * n.y);
   vec3 h = normalize(l + view);
-  float specular = diffuse > 0.0 ? 0.30 * pow(max(dot(n, h), 0.0), 40.0) : 0.0;
-  float rim = 0.12 * pow(1.0 - max(dot(n, view), 0.0), 3.0);
+  // Powers by multiplication: llvmpipe evaluates pow() as exp2(log2()) per fragment, which
+  // cost more than the rest of the shader.
+  float s1 = max(dot(n, h), 0.0);
+  float s2 = s1 * s1;
+  float s4 = s2 * s2;
+  float s8 = s4 * s4;
+  float s32 = s8 * s8 * s8 * s8;
+  float specular = diffuse > 0.0 ? 0.30 * s32 * s8 : 0.0;
+  float r1 = 1.0 - max(dot(n, view), 0.0);
+  float rim = 0.12 * r1 * r1 * r1;
   vec3 c = v_colour.rgb * (ambient + 0.62 * diffuse) + vec3(specular + rim);
   c = mix(c, v_colour.rgb, u_emissive);
   frag_colour = vec4(min(c, vec3(1.0)), v_colour.a);

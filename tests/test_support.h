@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -30,9 +31,12 @@ inline std::vector<std::string> SharedKinectRecordings() {
   std::sort(out.begin(), out.end());
   return out;
 }
-// A fresh empty directory under the system's temporary directory, for files a test writes.
+// A fresh empty directory under the system's temporary directory, for files a test writes. The
+// process id keeps two test binaries (say the normal and the sanitizer build, run side by side)
+// out of each other's files.
 inline std::filesystem::path TempDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("vt_test_" + name);
+  auto dir = std::filesystem::temp_directory_path() /
+             ("vt_test_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

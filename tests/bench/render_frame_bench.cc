@@ -104,6 +104,35 @@ void DrawFrame(benchmark::State& state, GlBackend backend) {
   state.SetLabel(renderer->context().description());
 }
 
+// Where a frame's time goes, on EGL surfaceless without MSAA. Arg 0: an empty scene (the
+// clear, the floor and the read-back); 1: the figures, arrow and highlight without text; 2:
+// the whole frame.
+void DrawFrameParts(benchmark::State& state) {
+  const BenchTick& tick = Tick();
+  Scene scene = tick.scene;
+  if (state.range(0) < 2) scene.texts.clear();
+  if (state.range(0) < 1) {
+    scene.figures.clear();
+    scene.arrows.clear();
+    scene.highlights.clear();
+  }
+  auto renderer = Renderer::TryCreate(Options(GlBackend::kEglSurfaceless, 0));
+  if (!renderer.ok()) {
+    state.SkipWithError(renderer.error().reason.c_str());
+    return;
+  }
+  Image image;
+  if (!renderer->Draw(scene, &image).ok()) {
+    state.SkipWithError("first frame failed");
+    return;
+  }
+  for (auto _ : state) {
+    auto drawn = renderer->Draw(scene, &image);
+    benchmark::DoNotOptimize(image.rgba.data());
+    if (!drawn.ok()) state.SkipWithError(drawn.error().reason.c_str());
+  }
+}
+
 void StartupToFirstFrame(benchmark::State& state, GlBackend backend) {
   const BenchTick& tick = Tick();
   for (auto _ : state) {
@@ -135,6 +164,7 @@ BENCHMARK_CAPTURE(DrawFrame, osmesa, GlBackend::kOsMesa)
     ->Arg(4)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(DrawFrameParts)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(StartupToFirstFrame, egl_surfaceless, GlBackend::kEglSurfaceless)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
