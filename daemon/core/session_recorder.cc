@@ -49,6 +49,7 @@ void StoreRecorder::ExerciseStarted(int index, const config::ProgramExercise& ex
   record.name = exercise.entry.name;
   record.demonstration = exercise.entry.demonstration;
   record.prescription = exercise.prescription;
+  record.sets = exercise.sets;
   auto id = store_->BeginExercise(record);
   if (!id) return Report(id.error());
   exercise_id_ = *id;

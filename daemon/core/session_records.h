@@ -84,8 +84,10 @@ struct ExerciseRecord {
   std::string name;
   // The demonstration file (BVH or skeleton-stream CSV) the therapist recorded.
   std::string demonstration;
-  // Amplitude in (0, 1], hold and wait in seconds, speed multiplier, repetitions >= 1.
+  // Amplitude in (0, 1], hold and wait in seconds, speed multiplier, repetitions >= 1 (per set).
   motion::Prescription prescription;
+  // Sets of those repetitions, >= 1.
+  int sets = 1;
 };
 
 // The parameters one repetition was played with (after adaptation; the paper's a, h, w, s).

@@ -27,7 +27,7 @@ constexpr std::string_view kInsertSession =
     "VALUES (?1, ?2, ?3, ?4, ?5)";
 constexpr std::string_view kInsertExercise =
     "INSERT INTO exercises (session_id, position, name, demonstration, amplitude, hold_s, wait_s, "
-    "speed, repetitions) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)";
+    "speed, repetitions, sets) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
 constexpr std::string_view kInsertRepetition =
     "INSERT INTO repetitions (exercise_id, position, start_s, end_s, amplitude, hold_s, wait_s, "
     "speed, trajectory_m, apex_m, hold_m, hold_completion, rom_elevation_deg, rom_plane_deg, "
@@ -45,7 +45,7 @@ constexpr std::string_view kSelectSessions =
     "FROM sessions ORDER BY id";
 constexpr std::string_view kSelectExercises =
     "SELECT id, session_id, position, name, demonstration, amplitude, hold_s, wait_s, speed, "
-    "repetitions FROM exercises WHERE session_id = ?1 ORDER BY id";
+    "repetitions, sets FROM exercises WHERE session_id = ?1 ORDER BY id";
 constexpr std::string_view kSelectRepetitions =
     "SELECT id, exercise_id, position, start_s, end_s, amplitude, hold_s, wait_s, speed, "
     "trajectory_m, apex_m, hold_m, hold_completion, rom_elevation_deg, rom_plane_deg, rom_plane, "
@@ -381,7 +381,8 @@ Result<int64_t> SessionStore::BeginExercise(const ExerciseRecord& exercise) {
         .Real(p.hold_s)
         .Real(p.wait_s)
         .Real(p.speed)
-        .Int(p.repetitions);
+        .Int(p.repetitions)
+        .Int(exercise.sets);
     if (!bind.ok()) return DbError("cannot bind the exercise");
     if (auto done = StepDone(*statement, "add exercise " + std::to_string(exercise.index) +
                                              " to session " + std::to_string(exercise.session_id));
@@ -529,6 +530,7 @@ Result<std::vector<Stored<ExerciseRecord>>> SessionStore::Exercises(int64_t sess
     r.prescription.wait_s = ColumnReal(s, 7);
     r.prescription.speed = ColumnReal(s, 8);
     r.prescription.repetitions = ColumnInt(s, 9);
+    r.sets = ColumnInt(s, 10);
     out.push_back(std::move(exercise));
   }
   if (rc != SQLITE_DONE) {

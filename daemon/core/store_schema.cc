@@ -72,9 +72,16 @@ CREATE INDEX repetitions_by_exercise ON repetitions (exercise_id, position);
 CREATE INDEX events_by_session ON events (session_id, time_s);
 )sql";
 
-constexpr std::array<SchemaMigration, 2> kMigrations = {{
+// How many sets of the repetitions the program prescribed, so a report compares what was done
+// with repetitions x sets. Sessions stored before it had one set.
+constexpr const char* kVersion3 = R"sql(
+ALTER TABLE exercises ADD COLUMN sets INTEGER NOT NULL DEFAULT 1 CHECK (sets >= 1);
+)sql";
+
+constexpr std::array<SchemaMigration, 3> kMigrations = {{
     {1, kVersion1},
     {2, kVersion2},
+    {3, kVersion3},
 }};
 
 }  // namespace

@@ -177,7 +177,9 @@ std::string ExerciseSection(const ExerciseReport& exercise) {
              std::to_string(s.done) + " done of " + std::to_string(s.prescribed) + " prescribed");
   out +=
       Row("Prescribed", "amplitude " + Fmt(p.amplitude, 2) + ", hold " + Fmt(p.hold_s, 1) +
-                            " s, speed " + Fmt(p.speed, 2) + ", wait " + Fmt(p.wait_s, 1) + " s");
+                            " s, speed " + Fmt(p.speed, 2) + ", wait " + Fmt(p.wait_s, 1) +
+                            " s; " + std::to_string(p.repetitions) + " repetitions x " +
+                            std::to_string(exercise.record.sets) + " set(s)");
   out += Row("Mean score", Fmt(s.mean_score, 0));
   out += Row("Range of motion",
              "mean " + Fmt(s.mean_rom_deg, 0) + " deg, best " + Fmt(s.best_rom_deg, 0) +

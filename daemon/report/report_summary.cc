@@ -74,7 +74,7 @@ IsoWeek NextIsoWeek(const IsoWeek& week) {
 ExerciseSummary SummarizeExercise(const ExerciseReport& exercise) {
   ExerciseSummary out;
   out.done = static_cast<int>(exercise.repetitions.size());
-  out.prescribed = exercise.record.prescription.repetitions;
+  out.prescribed = exercise.record.prescription.repetitions * exercise.record.sets;
   Accumulator score, rom;
   for (const RepetitionReport& rep : exercise.repetitions) {
     score.Add(rep.record.metrics.score);
@@ -95,7 +95,7 @@ SessionSummary SummarizeSession(const SessionReport& session) {
   bool any = false;
   double first_s = 0, last_s = 0;
   for (const ExerciseReport& exercise : session.exercises) {
-    out.prescribed += exercise.record.prescription.repetitions;
+    out.prescribed += exercise.record.prescription.repetitions * exercise.record.sets;
     out.done += static_cast<int>(exercise.repetitions.size());
     for (const RepetitionReport& rep : exercise.repetitions) {
       score.Add(rep.record.metrics.score);

@@ -146,11 +146,14 @@ Result<std::vector<SessionReport>> ReadSessions(sqlite3* db, const std::string& 
   return out;
 }
 
-Result<bool> ReadExercises(sqlite3* db, const std::string& path, SessionReport* session) {
-  auto query = Query::Prepare(db, path,
-                              "SELECT id, position, name, demonstration, amplitude, hold_s, "
-                              "wait_s, speed, repetitions FROM exercises WHERE session_id = ?1 "
-                              "ORDER BY position, id");
+// Sets are stored from schema version 3; before, every exercise had one set.
+Result<bool> ReadExercises(sqlite3* db, const std::string& path, int schema_version,
+                           SessionReport* session) {
+  const std::string sql = std::string("SELECT id, position, name, demonstration, amplitude, ") +
+                          "hold_s, wait_s, speed, repetitions, " +
+                          (schema_version >= 3 ? "sets" : "1") +
+                          " FROM exercises WHERE session_id = ?1 ORDER BY position, id";
+  auto query = Query::Prepare(db, path, sql.c_str());
   if (!query) return query.error();
   sqlite3_bind_int64(query->get(), 1, session->session.id);
   for (;;) {
@@ -169,6 +172,7 @@ Result<bool> ReadExercises(sqlite3* db, const std::string& path, SessionReport* 
     r.prescription.wait_s = query->Real(6);
     r.prescription.speed = query->Real(7);
     r.prescription.repetitions = query->Int(8);
+    r.sets = query->Int(9);
     session->exercises.push_back(std::move(exercise));
   }
 }
@@ -273,7 +277,7 @@ Result<ReportData> ReadStore(const std::string& path, const std::string& patient
   if (!sessions) return sessions.error();
   data.sessions = std::move(*sessions);
   for (SessionReport& session : data.sessions) {
-    if (auto ok = ReadExercises(raw, path, &session); !ok) return ok.error();
+    if (auto ok = ReadExercises(raw, path, data.schema_version, &session); !ok) return ok.error();
     for (ExerciseReport& exercise : session.exercises) {
       if (auto ok = ReadRepetitions(raw, path, &exercise); !ok) return ok.error();
     }

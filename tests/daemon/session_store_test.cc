@@ -63,6 +63,7 @@ ExerciseRecord MakeExercise(int64_t session_id) {
   exercise.prescription.wait_s = 1.25;
   exercise.prescription.speed = 0.75;
   exercise.prescription.repetitions = 10;
+  exercise.sets = 3;
   return exercise;
 }
 
@@ -233,6 +234,7 @@ TEST_F(SessionStoreTest, RoundTripsEveryField) {
   EXPECT_EQ(got.prescription.hold_s, want.prescription.hold_s);
   EXPECT_EQ(got.prescription.wait_s, want.prescription.wait_s);
   EXPECT_EQ(got.prescription.speed, want.prescription.speed);
+  EXPECT_EQ(got.sets, 3);
   EXPECT_EQ(got.prescription.repetitions, want.prescription.repetitions);
 
   auto repetitions = store->Repetitions(exercise_id);

@@ -56,6 +56,13 @@ TEST(ReportSummarizeExercise, CountsDoneAgainstPrescribedAndWarnings) {
   EXPECT_DOUBLE_EQ(*e.best_rom_deg, 80);
 }
 
+TEST(ReportSummarizeExercise, PrescribedCountsEverySet) {
+  SessionReport s = MakeSession("2024-05-01", 3, 5, SessionStatus::kStopped);
+  s.exercises[0].record.sets = 3;
+  EXPECT_EQ(SummarizeExercise(s.exercises[0]).prescribed, 15);
+  EXPECT_EQ(SummarizeSession(s).prescribed, 15);
+}
+
 TEST(ReportSummarizeSession, LeavesUnmeasuredScoresOutOfTheMean) {
   SessionReport s = MakeSession("2024-05-01", 2, 2, std::nullopt);
   s.exercises[0].repetitions[1].record.metrics.score = std::nan("");
