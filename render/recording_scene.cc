@@ -13,13 +13,7 @@ constexpr double kFramingMargin = 0.16;
 constexpr Rgba kTextPanel{1.0f, 1.0f, 1.0f, 0.75f};
 
 TextDrawable Line(std::string_view text, double y, double height, bool bold) {
-  TextDrawable line;
-  line.text = std::string(text);
-  line.x = 0.5;
-  line.y = y;
-  line.height = height;
-  line.bold = bold;
-  line.align = TextDrawable::Align::kCentre;
+  TextDrawable line = CentredLine(text, y, height, bold);
   line.panel = kTextPanel;
   return line;
 }

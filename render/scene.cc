@@ -24,6 +24,18 @@ Eigen::AlignedBox3d FiguresBounds(const std::vector<FigureDrawable>& figures) {
   return box;
 }
 
+TextDrawable CentredLine(std::string_view text, double y, double height, bool bold, Rgba colour) {
+  TextDrawable line;
+  line.text = std::string(text);
+  line.x = 0.5;
+  line.y = y;
+  line.height = height;
+  line.bold = bold;
+  line.colour = colour;
+  line.align = TextDrawable::Align::kCentre;
+  return line;
+}
+
 void TranslateFigure(const Eigen::Vector3d& offset, FigureDrawable* figure) {
   for (Eigen::Vector3d& joint : figure->joints) joint += offset;
 }

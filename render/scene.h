@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -114,5 +115,10 @@ Eigen::AlignedBox3d FiguresBounds(const std::vector<FigureDrawable>& figures);
 
 // Moves every joint of `figure` by `offset` (metres).
 void TranslateFigure(const Eigen::Vector3d& offset, FigureDrawable* figure);
+
+// A line of `text` centred across the screen, its top at `y` (fraction of the screen height),
+// `height` high (the status and recording screens' titles and lines).
+TextDrawable CentredLine(std::string_view text, double y, double height, bool bold,
+                         Rgba colour = kTextDark);
 
 }  // namespace vt::render

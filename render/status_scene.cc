@@ -22,18 +22,6 @@ std::string_view Subtitle(StatusScreen screen) {
   return {};
 }
 
-TextDrawable Line(std::string_view text, double y, double height, bool bold, Rgba colour) {
-  TextDrawable line;
-  line.text = std::string(text);
-  line.x = 0.5;
-  line.y = y;
-  line.height = height;
-  line.bold = bold;
-  line.colour = colour;
-  line.align = TextDrawable::Align::kCentre;
-  return line;
-}
-
 }  // namespace
 
 std::string_view StatusTitle(StatusScreen screen) {
@@ -55,13 +43,13 @@ Scene BuildStatusScene(StatusScreen screen, std::string_view score) {
   scene.floor_height_m = 0.0;  // below the default camera (eye at 1 m): a calm horizon
   const Rgba title_colour =
       screen == StatusScreen::kSensorDisconnected ? Rgba{0.62f, 0.10f, 0.08f, 1.0f} : kTitleInk;
-  scene.texts.push_back(Line(StatusTitle(screen), 0.26, kStatusTitleHeight, true, title_colour));
+  scene.texts.push_back(CentredLine(StatusTitle(screen), 0.26, kStatusTitleHeight, true, title_colour));
   double y = 0.46;
   if (screen == StatusScreen::kWellDone && !score.empty()) {
-    scene.texts.push_back(Line(score, y, kStatusTitleHeight * 0.75, true, kTherapistBlue));
+    scene.texts.push_back(CentredLine(score, y, kStatusTitleHeight * 0.75, true, kTherapistBlue));
     y += kStatusTitleHeight * 0.75 + 0.04;
   }
-  scene.texts.push_back(Line(Subtitle(screen), y, kStatusSubtitleHeight, false, kTextDark));
+  scene.texts.push_back(CentredLine(Subtitle(screen), y, kStatusSubtitleHeight, false, kTextDark));
   return scene;
 }
 

@@ -11,6 +11,7 @@
 #include "daemon/core/analysis_json.h"
 #include "motion/exercise.h"
 #include "motion/skeleton_stream_csv.h"
+#include "service_fixture.h"
 #include "test_support.h"
 
 namespace vt::daemon {
@@ -22,33 +23,15 @@ const char kAbduction[] = "irds_215_shoulder-abduction-left_05_correct.csv";
 // Stops before the arm comes back: not parameterizable.
 const char kUnfinished[] = "irds_215_shoulder-flexion-right_06_incorrect.csv";
 
-// `name` from the shared recordings with `rest_s` of its first frame before it and of its last
-// after it, as a therapist standing still before and after the demonstration.
+// `name` from the shared recordings with `rest_s` of rest before and after it, written to `dir`
+// and read back as a motion file.
 motion::MotionFile WithRest(const std::string& name, double rest_s, const fs::path& dir) {
   auto stream = motion::ReadSkeletonStreamCsvFile(test::SharedData(name));
   EXPECT_TRUE(stream.ok());
-  const motion::SkeletonStream& in = *stream;
-  motion::SkeletonStream out = in;
-  out.times.clear();
-  out.positions.clear();
-  out.tracked.clear();
-  const int joints = in.joint_count();
-  const double dt = 1.0 / 30;
-  const int pad = static_cast<int>(rest_s * 30);
-  auto copy_frame = [&](int frame, double t) {
-    out.times.push_back(t);
-    for (int j = 0; j < joints; ++j) {
-      out.positions.push_back(in.position(frame, j));
-      out.tracked.push_back(in.is_tracked(frame, j) ? 1 : 0);
-    }
-  };
-  double t = 0;
-  for (int i = 0; i < pad; ++i, t += dt) copy_frame(0, t);
-  for (int f = 0; f < in.frame_count(); ++f) copy_frame(f, t + in.times[f]);
-  t += in.times.back() + dt;
-  for (int i = 0; i < pad; ++i, t += dt) copy_frame(in.frame_count() - 1, t);
   const std::string path = (dir / "padded.csv").string();
-  EXPECT_TRUE(motion::WriteSkeletonStreamCsvFile(path, out).ok());
+  EXPECT_TRUE(motion::WriteSkeletonStreamCsvFile(
+                  path, test_fixture::WithRestAround(*stream, rest_s, rest_s))
+                  .ok());
   auto file = motion::ReadMotionFile(path);
   EXPECT_TRUE(file.ok()) << file.error().Message();
   return std::move(*file);

@@ -15,7 +15,7 @@
 #include "daemon/core/service.h"
 #include "daemon/core/session_store.h"
 #include "motion/skeleton_stream_csv.h"
-#include "daemon_process.h"
+#include "service_fixture.h"
 #include "test_support.h"
 
 namespace vt::daemon {
@@ -23,33 +23,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The IRDS abduction with `before_s` of its first frame before it and `after_s` of its last
-// after it, written as a CSV in `dir`.
+// The IRDS abduction with `before_s` of rest before it and `after_s` after it, as a CSV in `dir`.
 std::string StandMoveStand(const fs::path& dir, double before_s, double after_s) {
   auto stream = motion::ReadSkeletonStreamCsvFile(
       test::SharedData("irds_215_shoulder-abduction-left_05_correct.csv"));
   EXPECT_TRUE(stream.ok());
-  const motion::SkeletonStream& in = *stream;
-  motion::SkeletonStream out = in;
-  out.times.clear();
-  out.positions.clear();
-  out.tracked.clear();
-  auto copy = [&](int frame, double t) {
-    out.times.push_back(t);
-    for (int j = 0; j < in.joint_count(); ++j) {
-      out.positions.push_back(in.position(frame, j));
-      out.tracked.push_back(in.is_tracked(frame, j) ? 1 : 0);
-    }
-  };
-  const double dt = 1.0 / 30;
-  double t = 0;
-  for (; t < before_s; t += dt) copy(0, t);
-  const double start = t;
-  for (int f = 0; f < in.frame_count(); ++f) copy(f, start + in.times[f]);
-  const double end = start + in.times.back();
-  for (t = end + dt; t < end + after_s; t += dt) copy(in.frame_count() - 1, t);
   const std::string path = (dir / "stand_move_stand.csv").string();
-  EXPECT_TRUE(motion::WriteSkeletonStreamCsvFile(path, out).ok());
+  EXPECT_TRUE(motion::WriteSkeletonStreamCsvFile(
+                  path, test_fixture::WithRestAround(*stream, before_s, after_s))
+                  .ok());
   return path;
 }
 
@@ -66,19 +48,14 @@ RecordRun RunWithScript(const std::string& script) {
   const auto dir = test::TempDir("record_mode_" + std::to_string(getpid()) + "_" +
                                  std::to_string(std::hash<std::string>()(script) % 1000));
   fs::remove_all(dir / "recorded");
-  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
-  test::WriteText((dir / "buttons.txt").string(), script);
-  test::WriteText((dir / "record.toml").string(),
-                  "[body_source]\nkind = \"replay\"\nfile = \"" +
-                      StandMoveStand(dir, 3.0, 2.0) + "\"\n"
-                      "[buttons]\nkind = \"scripted\"\nscript = \"buttons.txt\"\n"
-                      "[record]\nlibrary = \"recorded\"\ncountdown_s = 1\nresult_s = 2\n"
-                      "[program]\nlibrary = \"" + library + "\"\n"
-                      "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n");
-  ServiceOptions options;
-  options.config_path = (dir / "record.toml").string();
-  options.db_path = (dir / "s.db").string();
-  options.clock = ClockKind::kVirtual;
+  test::WriteText(dir / "buttons.txt", script);
+  const ServiceOptions options = test_fixture::VirtualService(
+      dir,
+      "[body_source]\nkind = \"replay\"\nfile = \"" + StandMoveStand(dir, 3.0, 2.0) +
+          "\"\n[buttons]\nkind = \"scripted\"\nscript = \"buttons.txt\"\n"
+          "[record]\nlibrary = \"recorded\"\ncountdown_s = 1\nresult_s = 2\n" +
+          test_fixture::ShippedProgram(),
+      0);
   Service service(options, nullptr);
   RecordRun run;
   for (int tick = 0; tick < 30 * 12 && service.Step(); ++tick) {

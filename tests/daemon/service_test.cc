@@ -9,6 +9,7 @@
 #include "hal/openni_depth_reader.h"
 #include "render/png_io.h"
 #include "daemon_process.h"
+#include "service_fixture.h"
 #include "test_support.h"
 
 namespace vt::daemon {
@@ -33,22 +34,15 @@ class UnpluggedSource : public hal::BodySource {
 };
 
 TEST(Service, ABodySourceThatFailsMidSessionPausesItAndNothingIsLost) {
-  const auto dir = test::TempDir("service_unplugged_" + std::to_string(getpid()));
-  const std::string config = (dir / "replay.toml").string();
-  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  const auto dir = test::TempDir("service_unplugged");
   // The patient is a replayed real recording of the exercise, looping.
-  test::WriteText(config,
-                  "[session]\ncountdown_s = 1\nauto_start = true\n"
-                  "[body_source]\nkind = \"replay\"\nloop = true\nfile = \"" + library +
-                      "/shoulder-abduction-right/demonstration.csv\"\n"
-                      "[program]\nname = \"replay\"\nlibrary = \"" + library + "\"\n"
-                      "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n"
-                      "hold_s = 1\nwait_s = 1\nrepetitions = 6\n");
-  ServiceOptions options;
-  options.config_path = config;
-  options.db_path = (dir / "s.db").string();
-  options.clock = ClockKind::kVirtual;
-  options.max_ticks = 30 * 90;
+  const ServiceOptions options = test_fixture::VirtualService(
+      dir,
+      "[session]\ncountdown_s = 1\nauto_start = true\n"
+      "[body_source]\nkind = \"replay\"\nloop = true\nfile = \"" +
+          std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv\"\n" +
+          test_fixture::ShippedProgram("hold_s = 1\nwait_s = 1\nrepetitions = 6\n"),
+      30 * 90);
   Service service(options, nullptr);
   // Unplugged from 12 s to 17 s of the session, in the middle of a repetition.
   service.ReplaceBodySource(std::make_unique<UnpluggedSource>(service.TakeBodySource(), 12, 17));
@@ -95,21 +89,14 @@ bool IsTherapistBlue(const uint8_t* p) { return p[2] > p[0] + 40 && p[2] > p[1] 
 bool IsPatientRed(const uint8_t* p) { return p[0] > p[1] + 50 && p[0] > p[2] + 50; }
 
 TEST(Service, DrawsTheKioskScreenIntoPngFilesEveryNthTick) {
-  const auto dir = test::TempDir("service_png_" + std::to_string(getpid()));
-  const std::string config = (dir / "png.toml").string();
-  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
-  test::WriteText(config,
-                  "[session]\ncountdown_s = 1\nauto_start = true\ndone_s = 60\n"
-                  "[render]\nsink = \"png\"\npng_dir = \"frames\"\nwidth = 320\nheight = 180\n"
-                  "samples = 0\nevery_n_ticks = 15\n"
-                  "[program]\nname = \"png\"\nlibrary = \"" + library + "\"\n"
-                  "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n"
-                  "hold_s = 1\nwait_s = 1\nrepetitions = 2\n");
-  ServiceOptions options;
-  options.config_path = config;
-  options.db_path = (dir / "s.db").string();
-  options.clock = ClockKind::kVirtual;
-  options.max_ticks = 30 * 40;
+  const auto dir = test::TempDir("service_png");
+  const ServiceOptions options = test_fixture::VirtualService(
+      dir,
+      "[session]\ncountdown_s = 1\nauto_start = true\ndone_s = 60\n"
+      "[render]\nsink = \"png\"\npng_dir = \"frames\"\nwidth = 320\nheight = 180\n"
+      "samples = 0\nevery_n_ticks = 15\n" +
+          test_fixture::ShippedProgram("hold_s = 1\nwait_s = 1\nrepetitions = 2\n"),
+      30 * 40);
   Service service(options, nullptr);
   ASSERT_NE(service.display(), nullptr);
   ASSERT_EQ(service.Run(), 0);
@@ -131,18 +118,11 @@ TEST(Service, DrawsTheKioskScreenIntoPngFilesEveryNthTick) {
 }
 
 TEST(Service, ABadPngFolderStopsTheStartWithItsName) {
-  const auto dir = test::TempDir("service_png_bad_" + std::to_string(getpid()));
+  const auto dir = test::TempDir("service_png_bad");
   test::WriteText((dir / "file").string(), "not a folder");
-  const std::string config = (dir / "bad.toml").string();
-  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
-  test::WriteText(config,
-                  "[render]\nsink = \"png\"\npng_dir = \"file/frames\"\n"
-                  "[program]\nlibrary = \"" + library + "\"\n"
-                  "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n");
-  ServiceOptions options;
-  options.config_path = config;
-  options.db_path = (dir / "s.db").string();
-  options.clock = ClockKind::kVirtual;
+  const ServiceOptions options = test_fixture::VirtualService(
+      dir, "[render]\nsink = \"png\"\npng_dir = \"file/frames\"\n" + test_fixture::ShippedProgram(),
+      0);
   try {
     Service service(options, nullptr);
     FAIL() << "the service started without its PNG folder";
@@ -163,19 +143,12 @@ TEST(Service, AMissingDepthSensorIsSensorDisconnectedNotAFailedStart) {
   std::vector<std::string> uris;
   ASSERT_TRUE(hal::ListOpenNiDevices(&uris));
   if (!uris.empty()) GTEST_SKIP() << "a sensor is attached";
-  const auto dir = test::TempDir("service_openni_" + std::to_string(getpid()));
-  const std::string config = (dir / "openni.toml").string();
-  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
-  test::WriteText(config,
-                  "[session]\nauto_start = true\ncountdown_s = 0\n"
-                  "[body_source]\nkind = \"openni\"\nuri = \"\"\n"
-                  "[program]\nlibrary = \"" + library + "\"\n"
-                  "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n");
-  ServiceOptions options;
-  options.config_path = config;
-  options.db_path = (dir / "s.db").string();
-  options.clock = ClockKind::kVirtual;
-  options.max_ticks = 30 * 3;
+  const auto dir = test::TempDir("service_openni");
+  const ServiceOptions options = test_fixture::VirtualService(
+      dir,
+      "[session]\nauto_start = true\ncountdown_s = 0\n"
+      "[body_source]\nkind = \"openni\"\nuri = \"\"\n" + test_fixture::ShippedProgram(),
+      30 * 3);
   Service service(options, nullptr);
   while (service.Step()) {
   }
