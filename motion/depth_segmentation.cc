@@ -70,11 +70,12 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
   std::vector<int> stack;
   std::vector<int> sizes = {0};
   std::vector<double> centre_distance = {0.0};
+  std::vector<double> depth_sum = {0.0};
   for (size_t seed = 0; seed < n; ++seed) {
     if (label[seed] != -1) continue;
     const int id = static_cast<int>(sizes.size());
     int size = 0;
-    double su = 0, sv = 0;
+    double su = 0, sv = 0, sd = 0;
     stack.assign(1, static_cast<int>(seed));
     label[seed] = id;
     while (!stack.empty()) {
@@ -85,6 +86,7 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
       su += u;
       sv += v;
       const int d = image.depth_mm[static_cast<size_t>(i)];
+      sd += d;
       const int neighbours[4] = {u > 0 ? i - 1 : -1, u + 1 < w ? i + 1 : -1, v > 0 ? i - w : -1,
                                  v + 1 < h ? i + w : -1};
       for (const int j : neighbours) {
@@ -95,6 +97,7 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
       }
     }
     sizes.push_back(size);
+    depth_sum.push_back(sd);
     centre_distance.push_back(std::hypot(su / size - w / 2.0, sv / size - h / 2.0));
   }
   const double area_scale = static_cast<double>(n) / (320.0 * 240.0);
@@ -110,12 +113,54 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
   }
   if (best == 0) return out;
   out.found = true;
-  out.pixel_count = sizes[best];
+  // Limbs in front of the body are cut off from it by their depth edges (and the holes along
+  // them): a region that touches the person across a few pixels and is not behind the body is
+  // the person's too. Twice, so that a forearm attached through its upper arm joins.
+  std::vector<uint8_t> person(sizes.size(), 0);
+  person[static_cast<size_t>(best)] = 1;
+  const double body_mm = depth_sum[static_cast<size_t>(best)] / sizes[best];
+  const int min_part = std::max(4, static_cast<int>(options.min_limb_pixels * area_scale));
+  const int reach = std::max(1, static_cast<int>(std::lround(options.limb_gap_pixels * w / 320.0)));
+  std::vector<uint8_t> near(n, 0), rows(n, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    // The person's mask dilated by `reach` pixels: a separable box, each pass a sliding count.
+    auto is_person = [&](size_t i) {
+      return label[i] > 0 && person[static_cast<size_t>(label[i])] != 0 ? 1 : 0;
+    };
+    for (int v = 0; v < h; ++v) {
+      const size_t row = static_cast<size_t>(v) * w;
+      int count = 0;
+      for (int u = 0; u < std::min(reach, w); ++u) count += is_person(row + u);
+      for (int u = 0; u < w; ++u) {
+        if (u + reach < w) count += is_person(row + u + reach);
+        if (u - reach - 1 >= 0) count -= is_person(row + u - reach - 1);
+        rows[row + u] = count > 0 ? 1 : 0;
+      }
+    }
+    for (int u = 0; u < w; ++u) {
+      int count = 0;
+      for (int v = 0; v < std::min(reach, h); ++v) count += rows[static_cast<size_t>(v) * w + u];
+      for (int v = 0; v < h; ++v) {
+        if (v + reach < h) count += rows[static_cast<size_t>(v + reach) * w + u];
+        if (v - reach - 1 >= 0) count -= rows[static_cast<size_t>(v - reach - 1) * w + u];
+        near[static_cast<size_t>(v) * w + u] = count > 0 ? 1 : 0;
+      }
+    }
+    std::vector<int> touching(sizes.size(), 0);
+    for (size_t i = 0; i < n; ++i) {
+      if (label[i] > 0 && near[i] != 0) ++touching[static_cast<size_t>(label[i])];
+    }
+    for (size_t id = 1; id < sizes.size(); ++id) {
+      if (person[id] != 0 || touching[id] == 0 || sizes[id] < min_part) continue;
+      if (depth_sum[id] / sizes[id] < body_mm + options.limb_behind_m * 1000.0) person[id] = 1;
+    }
+  }
   const int stride = std::max(1, options.cloud_stride);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const size_t i = static_cast<size_t>(v) * w + u;
-      if (label[i] != best) continue;
+      if (label[i] <= 0 || person[static_cast<size_t>(label[i])] == 0) continue;
+      ++out.pixel_count;
       out.mask[i] = 1;
       if (u % stride == 0 && v % stride == 0) {
         out.cloud.push_back(k.Unproject(u, v, image.depth_mm[i] / 1000.0).cast<float>());

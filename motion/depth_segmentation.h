@@ -22,6 +22,13 @@ struct SegmentationOptions {
   double floor_margin_m = 0.04;
   // A region smaller than this (pixels at 320x240; scaled with the image area) is not a person.
   int min_person_pixels = 800;
+  // Smaller regions that touch the person across at most limb_gap_pixels (at 320x240; scaled
+  // with the width) and lie no more than limb_behind_m behind the person's mean depth are the
+  // person's limbs, cut off by depth edges; they join from min_limb_pixels (at 320x240, scaled
+  // with the area).
+  int limb_gap_pixels = 3;
+  double limb_behind_m = 0.15;
+  int min_limb_pixels = 8;
   // Every `stride`-th pixel in each direction goes into the point cloud (1 = all).
   int cloud_stride = 2;
 };
@@ -49,7 +56,8 @@ FloorPlane FindFloor(const DepthImage& image);
 
 // Segments the person: depth range, floor removal (FindFloor), then 4-connected regions of
 // smooth depth; the person is the largest region of at least min_person_pixels, ties to the one
-// nearest the image centre. `scratch` is reused between calls to avoid allocation.
+// nearest the image centre, with the limb regions that touch it (SegmentationOptions). `scratch` is
+// reused between calls to avoid allocation.
 PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& options = {});
 
 }  // namespace vt::motion

@@ -9,14 +9,15 @@
 //   cheaply but do not by themselves give elbows and shoulders;
 // - articulated ICP / model fitting (Ganapathi et al., ECCV 2012; Grest et al. 2005) fits a
 //   kinematic body to the point cloud from the previous pose: accurate, cheap per frame, and it
-//   needs only a body model, but it must be (re)initialised.
-// So: segmentation (depth range, floor plane, connected region), then an articulated fit of a
-// capsule body (motion/depth_body_model.h, the same shapes the synthesis renders: torso, girdle,
-// neck, head, upper arms, forearms, hands) by ICP with bone-length constraints, started from the
-// previous pose; when lost it is re-initialised by a detector in the geodesic-extrema spirit
-// (head at the top of the body's central column, shoulders from the head, each hand at the
-// point of its side farthest from the shoulder). A light exponential filter smooths the output
-// and every joint gets a confidence from how many points support its segments.
+//   needs only a body model, but it must be (re)initialised and it follows slowly.
+// So, per frame: segmentation (motion/depth_segmentation.h); when lost, the trunk detected afresh
+// (motion/depth_upper_body_detection.h); a point-to-capsule ICP of the whole body from the
+// previous pose (motion/depth_upper_body_fit.h); then each arm refitted from several hypotheses
+// (where ICP left it, where its motion carries it, at rest, and toward each candidate for its
+// hand: the geodesic and straight-line extrema of its region and its point nearest the sensor,
+// with the elbow straight or bent) and the best kept by the points it explains and the free
+// space it respects; a One Euro filter on the output (motion/depth_joint_filter.h) and a
+// confidence per joint from the points that support its segments.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,7 +26,10 @@
 #include <vector>
 
 #include "motion/depth_image.h"
+#include "motion/depth_joint_filter.h"
 #include "motion/depth_segmentation.h"
+#include "motion/depth_upper_body.h"
+#include "motion/depth_upper_body_fit.h"
 
 namespace vt::motion {
 
@@ -36,16 +40,16 @@ inline constexpr std::array<const char*, 11> kDepthTrackerJoints = {
 
 struct DepthTrackerOptions {
   SegmentationOptions segmentation;
-  // ICP iterations per frame (>= 1).
-  int iterations = 8;
+  // ICP iterations per frame for the whole body (>= 1).
+  int iterations = 6;
   // Points farther than this from every body segment (metres) are ignored as not modelled
   // (legs, a chair, noise).
   double outlier_distance_m = 0.10;
   // The fit is lost, and the next frame re-initialised, when fewer than this fraction of the
   // person's points lie within 3 cm of the body model.
-  double min_inlier_fraction = 0.55;
-  // Weight of the new fit in the output filter, in (0, 1]; 1 disables filtering.
-  double filter_alpha = 0.7;
+  double min_inlier_fraction = 0.45;
+  // The output filter (One Euro); filter.min_cutoff_hz <= 0 disables filtering.
+  OneEuroOptions filter;
 };
 
 // One tracked frame.
@@ -72,8 +76,10 @@ class DepthTracker {
   // with nobody in view returns tracked = false and the next person is detected afresh.
   DepthTrackedBody Track(const DepthImage& image);
 
-  // Fits the body to an already segmented cloud (metres, sensor frame); Track's second half.
-  DepthTrackedBody TrackCloud(const std::vector<Eigen::Vector3f>& cloud);
+  // Fits the body to an already segmented cloud (metres, sensor frame) taken at `timestamp_us`
+  // (microseconds; 0 for frames 1/30 s apart); Track's second half, without the free-space check
+  // that needs the image.
+  DepthTrackedBody TrackCloud(const std::vector<Eigen::Vector3f>& cloud, uint64_t timestamp_us = 0);
 
   // Forgets the previous pose: the next frame is detected afresh.
   void Reset();
@@ -82,39 +88,16 @@ class DepthTracker {
   static std::vector<std::string> JointNames();
 
  private:
-  // Internal joints: the fitted ones.
-  enum Joint {
-    kBase,
-    kTop,
-    kHead,
-    kShoulderL,
-    kElbowL,
-    kWristL,
-    kShoulderR,
-    kElbowR,
-    kWristR,
-    kJointCount
-  };
-  bool Detect(const std::vector<Eigen::Vector3f>& cloud);
-  // Places each arm from the current shoulders toward its extremity in `cloud`.
-  void DetectArms(const std::vector<Eigen::Vector3f>& cloud);
-  void Fit(const std::vector<Eigen::Vector3f>& cloud, DepthTrackedBody* out);
-  void EnforceLengths();
-  // Moves the segment lengths toward those of the current fit (within adult ranges).
-  void AdaptLengths();
+  DepthTrackedBody TrackEvidence(const DepthEvidence& evidence, uint64_t timestamp_us);
 
   DepthTrackerOptions options_;
   bool locked_ = false;
   int frames_locked_ = 0;
-  std::array<Eigen::Vector3d, kJointCount> joints_{};
-  // Segment lengths, metres: spine (base to top), shoulder centre to top, top to head, centre to
-  // each shoulder,
-  // upper arm,
-  // forearm. Start at adult averages and adapt to the person while tracked.
-  double spine_m_ = 0.50, top_offset_m_ = 0.04, head_m_ = 0.15, shoulder_m_ = 0.17,
-         upper_arm_m_ = 0.26, forearm_m_ = 0.24;
-  bool have_output_ = false;
-  std::array<Eigen::Vector3d, kDepthTrackerJoints.size()> filtered_{};
+  UpperBodyPose pose_;
+  // The fitted pose of the frame before, for the constant-velocity arm hypothesis.
+  UpperBodyPose previous_pose_;
+  OneEuroPointFilter filter_;
+  uint64_t last_timestamp_us_ = 0;
 };
 
 }  // namespace vt::motion

@@ -78,7 +78,7 @@ void Evaluate(const std::string& file, int max_frames, uint32_t seed, Accuracy* 
     ++acc->frames;
     if (!body.tracked) continue;
     ++acc->tracked;
-    // The first frames of a (re)lock converge; score from the third tracked frame on.
+    // Every tracked frame counts, the first ones of a (re)lock included.
     for (size_t j = 0; j < names.size(); ++j) {
       const int truth = placed.JointIndex(names[j]);
       if (truth < 0 || !placed.is_tracked(f, truth)) continue;
@@ -107,6 +107,13 @@ void Print(const char* title, const Accuracy& acc) {
   std::printf("  shoulder elevation mean error %.2f deg\n", acc.MeanElevation());
 }
 
+// No recording on its own may lose a wrist either: the hardest, IRDS forward elevation with the
+// hands joined in front of the body, reaches 4.3 cm.
+void ExpectNoWristFarOff(const char* file, const Accuracy& acc) {
+  EXPECT_LT(acc.Mean("WristLeft"), 0.06) << file;
+  EXPECT_LT(acc.Mean("WristRight"), 0.06) << file;
+}
+
 TEST(DepthTracker, TracksRealRecordingsRenderedWithKinectNoise) {
   Accuracy acc;
   for (const char* file : {"uiprmd_m07_s01_e01_correct.csv", "uiprmd_m10_s01_e02_correct.csv",
@@ -115,15 +122,25 @@ TEST(DepthTracker, TracksRealRecordingsRenderedWithKinectNoise) {
     Accuracy one;
     Evaluate(file, 0, 3, &one);
     Print(file, one);
+    ExpectNoWristFarOff(file, one);
     acc.Add(one);
   }
-  Evaluate("kimore_es1_p1.csv", 60, 4, &acc);
+  Accuracy kimore;
+  Evaluate("kimore_es1_p1.csv", 60, 4, &kimore);
+  Print("kimore_es1_p1.csv (60 frames)", kimore);
+  ExpectNoWristFarOff("kimore_es1_p1.csv", kimore);
+  acc.Add(kimore);
   Print("depth tracker, 320x240, Kinect noise", acc);
-  // The goals are <= 3 cm per arm joint and <= 5 degrees of elevation; the tracker does
-  // not reach them yet (see the printed figures). These bounds only catch regressions.
-  EXPECT_GT(acc.tracked, acc.frames * 75 / 100);
-  EXPECT_LT(acc.Mean("Head"), 0.15);
-  for (const char* joint : {"ShoulderLeft", "ShoulderRight"}) EXPECT_LT(acc.Mean(joint), 0.25);
+  // The goals: <= 3 cm mean error per arm joint and <= 5 degrees of shoulder elevation.
+  // The bounds sit a little above what the tracker reaches (shoulders 1.7-2.3 cm, elbows
+  // 2.3-2.4 cm, wrists 1.9-2.7 cm, elevation 2.5 degrees), so that a regression fails.
+  EXPECT_EQ(acc.tracked, acc.frames);
+  EXPECT_LT(acc.Mean("Head"), 0.02);
+  for (const char* joint :
+       {"ShoulderLeft", "ShoulderRight", "ElbowLeft", "ElbowRight", "WristLeft", "WristRight"}) {
+    EXPECT_LT(acc.Mean(joint), 0.03) << joint;
+  }
+  EXPECT_LT(acc.MeanElevation(), 3.5);
 }
 
 // A person who walks out of view and comes back is found again within a second.
@@ -150,8 +167,15 @@ TEST(DepthTracker, RecoversWithinOneSecondAfterLeavingAndReentering) {
       continue;
     }
     if (f >= 35 && body.tracked && first_tracked_after < 0) {
-      const int head = placed.JointIndex("Head");
-      if ((body.positions[4] - placed.position(f, head)).norm() < 0.10) first_tracked_after = f;
+      // Recovered: head and shoulders back within 5 cm, wrists within 10 cm (the person comes
+      // back with the right arm overhead and moving fast).
+      bool near = true;
+      for (const size_t j : {4u, 5u, 7u, 8u, 10u}) {
+        const int truth = placed.JointIndex(kDepthTrackerJoints[j]);
+        const double e = (body.positions[j] - placed.position(f, truth)).norm();
+        near = near && e < (j == 7u || j == 10u ? 0.10 : 0.05);
+      }
+      if (near) first_tracked_after = f;
     }
   }
   ASSERT_GE(first_tracked_after, 35);
