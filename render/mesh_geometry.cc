@@ -5,28 +5,10 @@
 
 namespace vt::render {
 
-UnitMesh UnitSphere(int rings, int segments) {
+UnitMesh UnitSquare() {
   UnitMesh mesh;
-  for (int i = 0; i <= rings; ++i) {
-    const double theta = std::numbers::pi * i / rings;  // 0 at the top (+y)
-    for (int j = 0; j <= segments; ++j) {
-      const double phi = 2.0 * std::numbers::pi * j / segments;
-      mesh.vertices.insert(
-          mesh.vertices.end(),
-          {static_cast<float>(std::sin(theta) * std::cos(phi)), static_cast<float>(std::cos(theta)),
-           static_cast<float>(-std::sin(theta) * std::sin(phi)), 0.0f});
-    }
-  }
-  const int stride = segments + 1;
-  for (int i = 0; i < rings; ++i) {
-    for (int j = 0; j < segments; ++j) {
-      const auto a = static_cast<uint16_t>(i * stride + j);
-      const auto b = static_cast<uint16_t>((i + 1) * stride + j);
-      const auto c = static_cast<uint16_t>((i + 1) * stride + j + 1);
-      const auto d = static_cast<uint16_t>(i * stride + j + 1);
-      mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
-    }
-  }
+  mesh.vertices = {-1, -1, 0, 0, 1, -1, 0, 0, 1, 1, 0, 0, -1, 1, 0, 0};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
   return mesh;
 }
 

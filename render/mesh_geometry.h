@@ -14,9 +14,9 @@ struct UnitMesh {
   std::vector<uint16_t> indices;
 };
 
-// A unit sphere: vertex = (x, y, z, 0), on the sphere of radius 1 (so also its normal).
-// `rings` >= 2 latitude bands, `segments` >= 3 longitude bands.
-UnitMesh UnitSphere(int rings, int segments);
+// The square [-1, 1]^2 as two triangles: vertex = (x, y, 0, 0). Each joint's sphere is one of
+// these facing the eye, ray cast per fragment (render/shaders.h).
+UnitMesh UnitSquare();
 
 // A capped tapered cylinder along its own axis: vertex = (cos a, sin a, t, cap), t in {0, 1} the
 // end the vertex belongs to, cap 0 on the side, -1 on the start disc, +1 on the end disc (disc

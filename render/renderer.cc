@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -17,10 +18,12 @@ namespace {
 using motion::Error;
 using motion::Result;
 
-// Unit mesh resolution: enough for smooth silhouettes of a 0.1 m head on a 720-line screen.
-constexpr int kSphereRings = 10;
-constexpr int kSphereSegments = 16;
+// Bone mesh resolution: smooth outlines of 0.1 m wide limbs on a 720-line screen.
 constexpr int kCylinderSegments = 14;
+// The joint spheres are exact (ray cast) while the bones are prisms whose flat sides lie inside
+// their radius by this factor; a sphere of the full radius bulges out of every side where a bone
+// meets it, as a ring of beads, so it is drawn this much smaller.
+const float kJointSphereScale = static_cast<float>(std::cos(std::numbers::pi / kCylinderSegments));
 // Floor quad half size and the distances (from under the figures) over which it fades into the
 // background, metres: a calm horizon rather than a hard edge.
 constexpr float kFloorHalfSizeM = 8.0f;
@@ -49,8 +52,11 @@ struct AtlasTexture {
 struct Program {
   GLuint id = 0;
   GLint view_projection = -1;
-  GLint eye = -1;
+  GLint to_eye = -1;
   GLint emissive = -1;
+  // The sphere impostors' only.
+  GLint eye = -1;
+  GLint soft_edge = -1;
 };
 
 std::string GlErrorName(GLenum error) {
@@ -181,14 +187,18 @@ struct Renderer::State {
     return program;
   }
 
-  Result<Program> LitProgram(std::string_view vertex, const char* what) {
-    auto id = Link(vertex, kLitFragmentShader, what);
+  Result<Program> LitProgram(std::string_view vertex, std::string_view fragment_main,
+                             const char* what) {
+    const std::string fragment = std::string(kLitShading) + std::string(fragment_main);
+    auto id = Link(vertex, fragment, what);
     if (!id.ok()) return id.error();
     Program program;
     program.id = *id;
     program.view_projection = gl().GetUniformLocation(program.id, "u_view_projection");
-    program.eye = gl().GetUniformLocation(program.id, "u_to_eye");
+    program.to_eye = gl().GetUniformLocation(program.id, "u_to_eye");
     program.emissive = gl().GetUniformLocation(program.id, "u_emissive");
+    program.eye = gl().GetUniformLocation(program.id, "u_eye");
+    program.soft_edge = gl().GetUniformLocation(program.id, "u_soft_edge");
     return program;
   }
 
@@ -268,10 +278,12 @@ struct Renderer::State {
 
   Result<bool> Init() {
     const GlApi& g = gl();
-    auto sphere_program = LitProgram(kSphereVertexShader, "sphere");
+    auto sphere_program =
+        LitProgram(kSphereImpostorVertexShader, kSphereImpostorFragmentShader, "sphere impostor");
     if (!sphere_program.ok()) return sphere_program.error();
     sphere = *sphere_program;
-    auto cylinder_program = LitProgram(kTaperedCylinderVertexShader, "tapered cylinder");
+    auto cylinder_program =
+        LitProgram(kTaperedCylinderVertexShader, kMeshFragmentShader, "tapered cylinder");
     if (!cylinder_program.ok()) return cylinder_program.error();
     cylinder = *cylinder_program;
     auto floor = Link(kFloorVertexShader, kFloorFragmentShader, "floor");
@@ -298,7 +310,7 @@ struct Renderer::State {
     text_colour = g.GetUniformLocation(text_program, "u_colour");
     text_solid = g.GetUniformLocation(text_program, "u_solid");
 
-    const UnitMesh sphere_mesh = UnitSphere(kSphereRings, kSphereSegments);
+    const UnitMesh sphere_mesh = UnitSquare();
     sphere_index_count = static_cast<GLsizei>(sphere_mesh.indices.size());
     MakeInstancedVao(sphere_mesh, 2, &sphere_vao, &sphere_vertices, &sphere_indices,
                      &sphere_instances);
@@ -450,7 +462,7 @@ struct Renderer::State {
       std::vector<float>* spheres = translucent ? &clear_sphere_data : &sphere_data;
       std::vector<float>* bones = translucent ? &clear_cylinder_data : &cylinder_data;
       for (size_t i = 0; i < figure.joints.size(); ++i) {
-        Push(spheres, figure.joints[i], figure.joint_radius_m[i]);
+        Push(spheres, figure.joints[i], figure.joint_radius_m[i] * kJointSphereScale);
         Push(spheres, figure.colour);
       }
       for (const auto& [parent, child] : figure.bones) {
@@ -477,17 +489,55 @@ struct Renderer::State {
     }
   }
 
+  // What every lit draw of a frame shares.
+  struct LitView {
+    const float* view_projection;
+    Eigen::Vector3d eye;
+    Eigen::Vector3d to_eye;
+  };
+
   void DrawLit(const Program& program, GLuint vao, GLsizei index_count, GLsizei instances,
-               const float* view_projection, const Eigen::Vector3d& to_eye, float emissive) {
+               const LitView& view, float emissive) {
     if (instances == 0) return;
     const GlApi& g = gl();
     g.UseProgram(program.id);
-    g.UniformMatrix4fv(program.view_projection, 1, GL_FALSE, view_projection);
-    g.Uniform3f(program.eye, static_cast<float>(to_eye.x()), static_cast<float>(to_eye.y()),
-                static_cast<float>(to_eye.z()));
+    g.UniformMatrix4fv(program.view_projection, 1, GL_FALSE, view.view_projection);
+    g.Uniform3f(program.to_eye, static_cast<float>(view.to_eye.x()),
+                static_cast<float>(view.to_eye.y()), static_cast<float>(view.to_eye.z()));
     g.Uniform1f(program.emissive, emissive);
     g.BindVertexArray(vao);
     g.DrawElementsInstanced(GL_TRIANGLES, index_count, GL_UNSIGNED_SHORT, nullptr, instances);
+  }
+
+  // Sphere impostors. `soft_edge`: the outline fades into alpha over a pixel, for blended draws
+  // and for alpha to coverage; otherwise it is cut. The squares face the eye, so they are never
+  // culled.
+  void DrawSpheres(GLsizei instances, const LitView& view, float emissive, bool soft_edge) {
+    if (instances == 0) return;
+    const GlApi& g = gl();
+    g.UseProgram(sphere.id);
+    g.Uniform3f(sphere.eye, static_cast<float>(view.eye.x()), static_cast<float>(view.eye.y()),
+                static_cast<float>(view.eye.z()));
+    g.Uniform1i(sphere.soft_edge, soft_edge ? 1 : 0);
+    g.Disable(GL_CULL_FACE);
+    DrawLit(sphere, sphere_vao, sphere_index_count, instances, view, emissive);
+    g.Enable(GL_CULL_FACE);
+  }
+
+  // The opaque spheres: with multisampling their outline becomes coverage (alpha to coverage),
+  // with the alpha channel itself left opaque.
+  void DrawOpaqueSpheres(GLsizei instances, const LitView& view) {
+    const GlApi& g = gl();
+    const bool multisampled = samples > 0;
+    if (multisampled) {
+      g.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+      g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+    }
+    DrawSpheres(instances, view, 0.0f, multisampled);
+    if (multisampled) {
+      g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      g.Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    }
   }
 
   // Appends a screen rectangle (pixels) as two triangles of text vertices.
@@ -559,7 +609,8 @@ struct Renderer::State {
     // One direction to the viewer for every fragment: the camera stands metres away from
     // figures half a metre wide, and the per-fragment vector cost llvmpipe a normalize and an
     // interpolated position.
-    const Eigen::Vector3d to_eye = (scene.camera.eye - scene.camera.target).normalized();
+    const LitView view{view_projection.data(), scene.camera.eye,
+                       (scene.camera.eye - scene.camera.target).normalized()};
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LESS);
     g.DepthMask(GL_TRUE);
@@ -574,11 +625,9 @@ struct Renderer::State {
     CollectInstances(scene);
     Upload(sphere_instances, sphere_data, &sphere_capacity);
     Upload(cylinder_instances, cylinder_data, &cylinder_capacity);
-    DrawLit(sphere, sphere_vao, sphere_index_count, static_cast<GLsizei>(sphere_data.size() / 8),
-            view_projection.data(), to_eye, 0.0f);
+    DrawOpaqueSpheres(static_cast<GLsizei>(sphere_data.size() / 8), view);
     DrawLit(cylinder, cylinder_vao, cylinder_index_count,
-            static_cast<GLsizei>(cylinder_data.size() / 12), view_projection.data(),
-            to_eye, 0.0f);
+            static_cast<GLsizei>(cylinder_data.size() / 12), view, 0.0f);
 
     // Translucent figures: depth first with colour writes off, then colour only where the
     // nearest surface is, so the figure reads as one see-through body, not overlapping layers.
@@ -593,10 +642,8 @@ struct Renderer::State {
         g.ColorMask(colour_pass, colour_pass, colour_pass, colour_pass);
         g.DepthMask(colour_pass ? GL_FALSE : GL_TRUE);
         g.DepthFunc(colour_pass ? GL_LEQUAL : GL_LESS);
-        DrawLit(sphere, sphere_vao, sphere_index_count, spheres, view_projection.data(),
-                to_eye, 0.0f);
-        DrawLit(cylinder, cylinder_vao, cylinder_index_count, bones, view_projection.data(),
-                to_eye, 0.0f);
+        DrawSpheres(spheres, view, 0.0f, true);
+        DrawLit(cylinder, cylinder_vao, cylinder_index_count, bones, view, 0.0f);
       }
       g.DepthMask(GL_TRUE);
       g.DepthFunc(GL_LESS);
@@ -608,9 +655,8 @@ struct Renderer::State {
       g.DepthMask(GL_FALSE);
       // The sphere instance buffer is reused: the opaque spheres are drawn already.
       Upload(sphere_instances, highlight_data, &sphere_capacity);
-      DrawLit(sphere, sphere_vao, sphere_index_count,
-              static_cast<GLsizei>(highlight_data.size() / 8), view_projection.data(),
-              to_eye, kHighlightEmissive);
+      DrawSpheres(static_cast<GLsizei>(highlight_data.size() / 8), view, kHighlightEmissive,
+                  true);
       g.DepthMask(GL_TRUE);
     }
 

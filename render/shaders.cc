@@ -8,18 +8,29 @@ std::string ShaderSource(std::string_view body, bool gles) {
   return source;
 }
 
-const std::string_view kSphereVertexShader = R"(
-layout(location = 0) in vec4 a_position;
+const std::string_view kSphereImpostorVertexShader = R"(
+layout(location = 0) in vec4 a_position;  // a corner of [-1, 1]^2
 layout(location = 1) in vec4 a_centre_radius;
 layout(location = 2) in vec4 a_colour;
 uniform mat4 u_view_projection;
-out vec3 v_normal;
+uniform vec3 u_eye;
+out vec3 v_world;
+out vec4 v_sphere;
 out vec4 v_colour;
 void main() {
-  v_normal = a_position.xyz;
-  vec3 world = a_centre_radius.xyz + a_position.xyz * a_centre_radius.w;
+  // A square facing the eye through the sphere's centre, a little larger than the sphere: seen
+  // from a finite distance its outline is a circle of radius r * D / sqrt(D^2 - r^2) in that
+  // plane, under 5 % more than r while the eye is 3.3 radii away or farther.
+  vec3 c = a_centre_radius.xyz;
+  float r = a_centre_radius.w;
+  vec3 to_eye = normalize(u_eye - c);
+  vec3 helper = abs(to_eye.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+  vec3 right = normalize(cross(helper, to_eye));
+  vec3 up = cross(to_eye, right);
+  v_world = c + 1.05 * r * (a_position.x * right + a_position.y * up);
+  v_sphere = a_centre_radius;
   v_colour = a_colour;
-  gl_Position = u_view_projection * vec4(world, 1.0);
+  gl_Position = u_view_projection * vec4(v_world, 1.0);
 }
 )";
 
@@ -49,14 +60,11 @@ void main() {
 }
 )";
 
-const std::string_view kLitFragmentShader = R"(
-in vec3 v_normal;
-in vec4 v_colour;
+const std::string_view kLitShading = R"(
 uniform vec3 u_to_eye;  // unit direction toward the camera
 uniform float u_emissive;
-layout(location = 0) out vec4 frag_colour;
-void main() {
-  vec3 n = normalize(v_normal);
+// The colour of a surface of `colour` with unit normal `n`.
+vec3 Shade(vec3 n, vec4 colour) {
   // Key light from above, in front of the figures (toward the camera) and a little to the left.
   vec3 l = normalize(vec3(0.35, 0.8, -0.55));
   vec3 view = u_to_eye;
@@ -73,9 +81,47 @@ void main() {
   float specular = diffuse > 0.0 ? 0.30 * s32 * s8 : 0.0;
   float r1 = 1.0 - max(dot(n, view), 0.0);
   float rim = 0.12 * r1 * r1 * r1;
-  vec3 c = v_colour.rgb * (ambient + 0.62 * diffuse) + vec3(specular + rim);
-  c = mix(c, v_colour.rgb, u_emissive);
-  frag_colour = vec4(min(c, vec3(1.0)), v_colour.a);
+  vec3 c = colour.rgb * (ambient + 0.62 * diffuse) + vec3(specular + rim);
+  return min(mix(c, colour.rgb, u_emissive), vec3(1.0));
+}
+)";
+
+const std::string_view kMeshFragmentShader = R"(
+in vec3 v_normal;
+in vec4 v_colour;
+layout(location = 0) out vec4 frag_colour;
+void main() { frag_colour = vec4(Shade(normalize(v_normal), v_colour), v_colour.a); }
+)";
+
+const std::string_view kSphereImpostorFragmentShader = R"(
+in vec3 v_world;
+in vec4 v_sphere;
+in vec4 v_colour;
+uniform mat4 u_view_projection;
+uniform vec3 u_eye;
+// 1 with multisampling: the outline fades over a pixel into alpha (alpha to coverage) instead
+// of being cut by the discard, which would alias it.
+uniform int u_soft_edge;
+layout(location = 0) out vec4 frag_colour;
+void main() {
+  // The eye's ray through this fragment against the sphere (ray casting, so the outline, the
+  // depth and the normal are exact under perspective).
+  vec3 dir = normalize(v_world - u_eye);
+  vec3 oc = u_eye - v_sphere.xyz;
+  float b = dot(oc, dir);
+  float h = b * b - dot(oc, oc) + v_sphere.w * v_sphere.w;  // < 0: the ray misses
+  float edge = 1.0;
+  if (u_soft_edge == 1) {
+    edge = clamp(0.5 + h / max(fwidth(h), 1e-12), 0.0, 1.0);
+    if (edge <= 0.0) discard;
+  } else if (h < 0.0) {
+    discard;
+  }
+  vec3 hit = u_eye + (-b - sqrt(max(h, 0.0))) * dir;
+  vec4 clip = u_view_projection * vec4(hit, 1.0);
+  gl_FragDepth = 0.5 + 0.5 * clip.z / clip.w;
+  vec3 n = (hit - v_sphere.xyz) / v_sphere.w;
+  frag_colour = vec4(Shade(n, v_colour), v_colour.a * edge);
 }
 )";
 

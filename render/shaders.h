@@ -10,12 +10,18 @@ namespace vt::render {
 // `body` with the version header of the context's flavour prepended.
 std::string ShaderSource(std::string_view body, bool gles);
 
-// Joint spheres (instanced unit sphere: centre and radius, colour per instance).
-extern const std::string_view kSphereVertexShader;
+// Joint spheres as impostors: one square per sphere facing the eye (instanced: centre and
+// radius, colour), the sphere itself ray cast per fragment. A sphere mesh smooth enough for a
+// head cost llvmpipe hundreds of triangles a joint, most of a frame's set-up and rasterising.
+extern const std::string_view kSphereImpostorVertexShader;
+extern const std::string_view kSphereImpostorFragmentShader;
 // Bones and arrows (instanced tapered cylinder: two ends with radii, colour per instance).
 extern const std::string_view kTaperedCylinderVertexShader;
-// Lit surface of both: soft key light, sky/ground ambient, highlight, rim.
-extern const std::string_view kLitFragmentShader;
+// The lighting both share, a GLSL function Shade(normal, colour) to put before either
+// fragment shader: soft key light, sky/ground ambient, highlight, rim.
+extern const std::string_view kLitShading;
+// Lit meshes (the bones and arrows).
+extern const std::string_view kMeshFragmentShader;
 // The floor: a large grid, fading into the background far away (colour per vertex).
 extern const std::string_view kFloorVertexShader;
 extern const std::string_view kFloorFragmentShader;

@@ -2,6 +2,7 @@
 // KMS sink's failure without a device, back-end names, and the exercise and status scenes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -19,31 +20,23 @@
 namespace vt::render {
 namespace {
 
-TEST(UnitMeshes, SphereVerticesLieOnTheUnitSphereAndIndicesAreInRange) {
-  const UnitMesh sphere = UnitSphere(8, 12);
-  ASSERT_EQ(sphere.vertices.size(), 9u * 13u * 4u);
-  for (size_t v = 0; v < sphere.vertices.size(); v += 4) {
-    const Eigen::Vector3f p(sphere.vertices[v], sphere.vertices[v + 1], sphere.vertices[v + 2]);
-    EXPECT_NEAR(p.norm(), 1.0f, 1e-5f);
+// The impostors' square covers [-1, 1]^2 exactly once: two triangles of area 2, indices in range.
+TEST(UnitMeshes, SquareCoversTheUnitSquareOnce) {
+  const UnitMesh square = UnitSquare();
+  ASSERT_EQ(square.indices.size(), 6u);
+  double area = 0.0;
+  for (size_t t = 0; t < square.indices.size(); t += 3) {
+    Eigen::Vector2d corner[3];
+    for (int k = 0; k < 3; ++k) {
+      const uint16_t i = square.indices[t + k];
+      ASSERT_LT(i, square.vertices.size() / 4);
+      corner[k] = Eigen::Vector2d(square.vertices[4 * i], square.vertices[4 * i + 1]);
+      EXPECT_EQ(corner[k].cwiseAbs(), Eigen::Vector2d(1.0, 1.0));
+    }
+    const Eigen::Vector2d u = corner[1] - corner[0], v = corner[2] - corner[0];
+    area += std::abs(u.x() * v.y() - u.y() * v.x()) / 2.0;
   }
-  EXPECT_EQ(sphere.indices.size(), 8u * 12u * 6u);
-  for (uint16_t i : sphere.indices) EXPECT_LT(i, sphere.vertices.size() / 4);
-}
-
-TEST(UnitMeshes, SphereTrianglesWindCounterClockwiseFromOutside) {
-  const UnitMesh sphere = UnitSphere(8, 12);
-  auto vertex = [&](uint16_t i) {
-    return Eigen::Vector3f(sphere.vertices[4 * i], sphere.vertices[4 * i + 1],
-                           sphere.vertices[4 * i + 2]);
-  };
-  for (size_t t = 0; t < sphere.indices.size(); t += 3) {
-    const Eigen::Vector3f a = vertex(sphere.indices[t]);
-    const Eigen::Vector3f b = vertex(sphere.indices[t + 1]);
-    const Eigen::Vector3f c = vertex(sphere.indices[t + 2]);
-    const Eigen::Vector3f normal = (b - a).cross(c - a);
-    if (normal.norm() < 1e-6f) continue;  // degenerate at the poles
-    EXPECT_GT(normal.dot(a + b + c), 0.0f) << "triangle " << t / 3;
-  }
+  EXPECT_DOUBLE_EQ(area, 4.0);
 }
 
 TEST(UnitMeshes, TaperedCylinderHasSideAndTwoCaps) {
