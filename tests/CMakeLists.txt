@@ -9,12 +9,18 @@ target_compile_definitions(vt_test_support INTERFACE
   VT_CONFIG_DIR="${VT_CONFIG_DIR}"
   VT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# In the sanitizer build every test, and every process a test starts, reads the one list of
+# leaks that are not ours (sanitizers/lsan_suppressions.txt, each entry with its reason). Only the
+# sanitizer runtime reads LSAN_OPTIONS, so the other builds carry it unused.
+set(VT_TEST_ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_suppressions.txt:print_suppressions=0")
+
 # One test binary per module; every *_test.cc in a module's folder belongs to it.
 file(GLOB motion_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/motion/*_test.cc)
 add_executable(motion_tests ${motion_test_sources})
 target_link_libraries(motion_tests PRIVATE motion vt_test_support GTest::gtest_main)
 vt_warnings(motion_tests)
-gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${VT_TEST_ENVIRONMENT}")
 
 # tests/<folder> tests the library target of the same name (daemon/core is `daemon_core`,
 # daemon/report is `daemon_report`).
@@ -31,7 +37,8 @@ foreach(folder config hal render daemon report)
     add_executable(${module}_tests ${module_test_sources})
     target_link_libraries(${module}_tests PRIVATE ${library} vt_test_support GTest::gtest_main)
     vt_warnings(${module}_tests)
-    gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "${VT_TEST_ENVIRONMENT}")
   endif()
 endforeach()
 

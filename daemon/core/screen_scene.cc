@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "daemon/core/exercise_runner.h"
@@ -69,8 +70,11 @@ render::Scene ExerciseScreen(const Session& session, const ExerciseRunner& runne
 
 }  // namespace
 
-render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
-                               render::FigureLayout layout, double aspect) {
+namespace {
+
+// The screen of the session's state alone.
+render::Scene StateScreen(const Session& session, const PatientView& patient,
+                          render::FigureLayout layout, double aspect) {
   switch (session.state()) {
     case SessionState::kIdle:
       return render::BuildStatusScene(render::StatusScreen::kPressStart);
@@ -93,6 +97,21 @@ render::Scene BuildScreenScene(const Session& session, const PatientView& patien
   }
   // In a session there is always an exercise; should that ever fail, the kiosk still greets.
   return render::BuildStatusScene(render::StatusScreen::kPressStart);
+}
+
+}  // namespace
+
+render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
+                               render::FigureLayout layout, double aspect,
+                               std::string_view store_notice) {
+  render::Scene scene = StateScreen(session, patient, layout, aspect);
+  if (!store_notice.empty()) {
+    render::TextDrawable notice =
+        render::CentredLine(store_notice, kStoreNoticeY, kStoreNoticeHeight, false);
+    notice.panel = render::Rgba{1.0f, 1.0f, 1.0f, 0.85f};
+    scene.texts.push_back(std::move(notice));
+  }
+  return scene;
 }
 
 render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
@@ -24,9 +25,16 @@ struct PatientView {
   std::span<const uint8_t> tracked;
 };
 
-// The scene for `session`'s state, framed for `aspect` (width / height).
+// The scene for `session`'s state, framed for `aspect` (width / height). `store_notice`, when
+// not empty, is a line about the results ("Results not saved yet: disk full") on a light panel
+// under the screen's top line, on every screen.
 render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
-                               render::FigureLayout layout, double aspect);
+                               render::FigureLayout layout, double aspect,
+                               std::string_view store_notice = {});
+
+// Where the store's notice goes, fractions of the screen height: its top and its line height.
+inline constexpr double kStoreNoticeY = 0.12;
+inline constexpr double kStoreNoticeHeight = 0.05;
 
 // The scene while `record` is active: its title and line over the demonstrator's live figure.
 render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,

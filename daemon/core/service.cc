@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 
 #include "daemon/core/devices.h"
 #include "daemon/core/screen_scene.h"
@@ -39,7 +41,7 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
     clock_ = std::make_unique<MonotonicClock>();
   }
   const std::string db = options_.db_path.empty() ? config_.store.database : options_.db_path;
-  auto store = SessionStore::Open(db);
+  auto store = SessionStore::Open(db, options_.store_vfs);
   if (!store) throw StartupError(kExitCantCreate, store.error().Message());
   store_.emplace(std::move(*store));
   if (auto interrupted = store_->EndOpenSessionsAsInterrupted(Timestamp(ClockKind::kMonotonic, 0));
@@ -86,6 +88,7 @@ void Service::OpenDevices(const config::DaemonConfig& config) {
   patient_exercise_ = std::move(patient_exercise);
   patient_exercise_path_ = patient_exercise_path;
   body_points_ = std::make_unique<motion::StreamBodyPoints>(body_->joint_names());
+  plausibility_.Reset();
   std::fprintf(stderr, "vtherapistd: body source: %s; buttons: %s\n", body_->Describe().c_str(),
                buttons_ ? buttons_->Describe().c_str() : "none");
 }
@@ -93,6 +96,7 @@ void Service::OpenDevices(const config::DaemonConfig& config) {
 void Service::ReplaceBodySource(std::unique_ptr<hal::BodySource> source) {
   body_ = std::move(source);
   body_points_ = std::make_unique<motion::StreamBodyPoints>(body_->joint_names());
+  plausibility_.Reset();
 }
 
 void Service::OnRepetitionStart(int index, double start_s, const motion::Prescription& p) {
@@ -141,7 +145,29 @@ void Service::Capture(double now_s) {
   if (hotplug_) {
     ForwardHotplugEvents(hotplug_->Poll(), dynamic_cast<hal::OpenNiBodySource*>(body_.get()));
   }
-  body_status_ = body_->Poll(now_s, &frame_);
+  body_status_ = body_->Poll(now_s, &polled_);
+  if (body_status_ == hal::SourceStatus::kNewFrame) {
+    // An implausible frame is discarded: this tick goes on as if no frame had come.
+    frame_fault_ = plausibility_.Check(polled_);
+    if (frame_fault_ != FrameFault::kNone) {
+      body_status_ = hal::SourceStatus::kNoNewFrame;
+      if (now_s - last_discard_log_s_ >= kOverrunLogIntervalS) {
+        std::fprintf(stderr, "vtherapistd: body frame discarded: %s (%lld in all)\n",
+                     std::string(FrameFaultName(frame_fault_)).c_str(),
+                     static_cast<long long>(plausibility_.discarded_total()));
+        last_discard_log_s_ = now_s;
+      }
+    }
+  } else if (body_status_ == hal::SourceStatus::kDisconnected) {
+    plausibility_.Reset();  // it may come back with its clock started over
+    frame_fault_ = FrameFault::kNone;
+  }
+  if (body_status_ == hal::SourceStatus::kNewFrame ||
+      body_status_ == hal::SourceStatus::kNoPerson) {
+    std::swap(frame_, polled_);
+    last_frame_s_ = now_s;
+    if (body_status_ == hal::SourceStatus::kNoPerson) frame_fault_ = FrameFault::kNone;
+  }
   if (body_status_ == hal::SourceStatus::kNewFrame) {
     points_ = body_points_->Extract(frame_.positions, frame_.tracked);
   }
@@ -214,7 +240,8 @@ void Service::Render() {
   const render::Scene scene =
       record_->active()
           ? BuildRecordScreen(*record_, patient, display_->aspect())
-          : BuildScreenScene(*session_, patient, display_->layout(), display_->aspect());
+          : BuildScreenScene(*session_, patient, display_->layout(), display_->aspect(),
+                             recorder_->ScreenNotice(clock_->Now()));
   if (auto shown = display_->Show(scene); !shown) {
     ++render_failures_;
     const double now = clock_->Now();
@@ -253,7 +280,37 @@ void Service::ReportStatus(double now_s) {
   std::snprintf(text, sizeof text, "%s: %s; overruns %lld; frames failed %lld", state.c_str(),
                 message.c_str(), static_cast<long long>(schedule_.overruns),
                 static_cast<long long>(render_failures_));
-  notifier_.Status(text);
+  status_text_ = text;
+  // Why the patient may be "gone": body frames discarded (daemon/core/frame_plausibility.h), or
+  // none coming from a source that still says it works.
+  if (plausibility_.discarded_total() > 0) {
+    std::snprintf(text, sizeof text, "; body frames discarded %lld (",
+                  static_cast<long long>(plausibility_.discarded_total()));
+    status_text_ += text;
+    const char* separator = "";
+    for (int i = 1; i < kFrameFaultCount; ++i) {
+      const auto fault = static_cast<FrameFault>(i);
+      if (plausibility_.discarded(fault) == 0) continue;
+      std::snprintf(text, sizeof text, "%s%s %lld", separator,
+                    std::string(FrameFaultName(fault)).c_str(),
+                    static_cast<long long>(plausibility_.discarded(fault)));
+      status_text_ += text;
+      separator = ", ";
+    }
+    status_text_ += ")";
+    if (frame_fault_ != FrameFault::kNone) {
+      status_text_ += "; frames discarded now: " + std::string(FrameFaultName(frame_fault_));
+    }
+  }
+  if (body_status_ != hal::SourceStatus::kDisconnected && last_frame_s_ > -1e9 &&
+      now_s - last_frame_s_ >= 1.0) {
+    std::snprintf(text, sizeof text, "; no usable body frame for %.0f s", now_s - last_frame_s_);
+    status_text_ += text;
+  }
+  if (const std::string store = recorder_->StatusText(); !store.empty()) {
+    status_text_ += "; " + store;
+  }
+  notifier_.Status(status_text_);
 }
 
 void Service::Tick() {
@@ -285,7 +342,9 @@ void Service::Tick() {
   inputs.buttons = &button_events_;
   inputs.body_status = body_status_;
   inputs.patient = body_status_ == hal::SourceStatus::kNewFrame ? &points_ : nullptr;
+  if (frame_fault_ != FrameFault::kNone) inputs.discarded_why = FrameFaultName(frame_fault_);
   session_->Tick(inputs);  // metrics, adaptation and playback, timed inside
+  recorder_->Retry(now);  // results the store could not take yet
   if (display_ && ticks_ % config_.render.every_n_ticks == 0) Render();
 
   notifier_.MaybeKickWatchdog(now);
@@ -318,6 +377,7 @@ int Service::Run() {
   }
   notifier_.Stopping();
   session_->Shutdown(clock_->Now());
+  recorder_->FlushAtShutdown();
   std::fprintf(stderr, "vtherapistd: %lld ticks; %s\n", static_cast<long long>(ticks_),
                timings_.Report().c_str());
   return 0;

@@ -14,6 +14,7 @@
 
 #include "config/daemon_config.h"
 #include "daemon/core/clock.h"
+#include "daemon/core/frame_plausibility.h"
 #include "daemon/core/kiosk_display.h"
 #include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
@@ -54,6 +55,9 @@ struct ServiceOptions {
   ClockKind clock = ClockKind::kMonotonic;
   // Ends the loop by itself after this many ticks; 0 runs until SIGTERM or SIGINT.
   int64_t max_ticks = 0;
+  // The SQLite VFS the store opens its database with; empty: the default (tests name one that
+  // fails writes on demand).
+  std::string store_vfs;
 };
 
 class Service {
@@ -78,12 +82,18 @@ class Service {
   const StageTimings& timings() const { return timings_; }
   const TickSchedule& schedule() const { return schedule_; }
   const Session& session() const { return *session_; }
+  // Where the session's results go: what waits for the store, and why.
+  const StoreRecorder& recorder() const { return *recorder_; }
   const RecordMode& record_mode() const { return *record_; }
   int64_t ticks() const { return ticks_; }
   // The kiosk's screen; null for [render] sink = "none".
   const KioskDisplay* display() const { return display_.get(); }
   // Frames that could not be drawn or shown.
   int64_t render_failures() const { return render_failures_; }
+  // The body frames discarded as implausible, by reason (daemon/core/frame_plausibility.h).
+  const FramePlausibility& frame_checks() const { return plausibility_; }
+  // The last STATUS= line (sent once a second, whether or not systemd listens); empty before.
+  const std::string& status_text() const { return status_text_; }
 
   // For fault injection in tests: hands the body source over, to be wrapped (e.g. in one that
   // fails mid-session) and put back with ReplaceBodySource before Run.
@@ -123,7 +133,16 @@ class Service {
   std::unique_ptr<hal::UsbHotplugWatch> hotplug_;
   std::unique_ptr<KioskDisplay> display_;
   std::unique_ptr<motion::StreamBodyPoints> body_points_;
+  // The last usable body frame (what metrics, recording and the screen see), and the one the
+  // source writes into, swapped in once it passed plausibility_.
   hal::BodyFrame frame_;
+  hal::BodyFrame polled_;
+  FramePlausibility plausibility_;
+  // Why the frames since the last usable one were discarded; kNone after a usable one.
+  FrameFault frame_fault_ = FrameFault::kNone;
+  double last_frame_s_ = -1e9;  // when the last usable (or nobody-tracked) frame came
+  double last_discard_log_s_ = -1e9;
+  std::string status_text_;
   motion::BodyPoints points_;
   std::vector<hal::ButtonEvent> button_events_;
   hal::SourceStatus body_status_ = hal::SourceStatus::kNoNewFrame;

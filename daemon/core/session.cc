@@ -183,6 +183,10 @@ void Session::Tick(const SessionInputs& in) {
     present_since_s_ = -1;
   }
   const bool absent = now - last_person_s_ > kAbsentAfterS;
+  auto absent_why = [&in]() {
+    return in.discarded_why.empty() ? std::string("nobody in view")
+                                    : "frames discarded: " + std::string(in.discarded_why);
+  };
 
   switch (state_) {
     case SessionState::kIdle:
@@ -199,8 +203,10 @@ void Session::Tick(const SessionInputs& in) {
       break;
     case SessionState::kCountdown:
       if (absent) {
-        Interrupt(SessionState::kNoPerson, now, "nobody in view");
+        Interrupt(SessionState::kNoPerson, now, absent_why());
       } else if (now - state_since_s_ >= config_.session.countdown_s) {
+        // Resumed from a pause in the rest: that exercise is done, the next one begins.
+        if (runner_->phase() == ExerciseRunner::Phase::kFinished && !BeginExercise(now)) break;
         Enter(SessionState::kExercise, now, "");
         runner_->StartRepetition(now);
       }
@@ -212,7 +218,7 @@ void Session::Tick(const SessionInputs& in) {
       break;
     case SessionState::kExercise:
       if (absent) {
-        Interrupt(SessionState::kNoPerson, now, "nobody in view");
+        Interrupt(SessionState::kNoPerson, now, absent_why());
         break;
       }
       {

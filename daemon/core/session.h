@@ -45,6 +45,9 @@ struct SessionInputs {
   hal::SourceStatus body_status = hal::SourceStatus::kNoNewFrame;
   // The patient's points when this tick brought a new frame with somebody in it, else null.
   const motion::BodyPoints* patient = nullptr;
+  // Why the body frames since the last usable one were discarded (FrameFaultName, e.g. "jump");
+  // empty when the newest frame was usable. Names the cause when the patient seems gone.
+  std::string_view discarded_why;
 };
 
 class Session {

@@ -1,6 +1,8 @@
 #include "daemon/core/session_recorder.h"
 
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include "daemon/core/metrics_json.h"
 
@@ -31,44 +33,131 @@ RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id)
   return r;
 }
 
-void StoreRecorder::Report(const motion::Error& error) {
-  ++failed_writes_;
-  std::fprintf(stderr, "vtherapistd: session store: %s\n", error.Message().c_str());
+void StoreRecorder::Journal(const std::string& line) {
+  std::fprintf(stderr, "vtherapistd: session store: %s\n", line.c_str());
+}
+
+void StoreRecorder::Record(PendingWrite write, bool now) {
+  const bool waiting = !pending_.empty();
+  if (!pending_.Push(std::move(write))) {
+    ++lost_;
+    ++dropped_past_capacity_;
+    if (dropped_past_capacity_ == 1 || now_s_ - last_journal_s_ >= kJournalIntervalS) {
+      Journal(std::to_string(pending_.capacity()) +
+              " records already wait to be saved: newer ones are dropped (" +
+              std::to_string(dropped_past_capacity_) + " so far)");
+      last_journal_s_ = now_s_;
+    }
+  }
+  if (!waiting || now) Flush();
+}
+
+void StoreRecorder::Flush() {
+  const StoreFault before = fault_;
+  last_try_s_ = now_s_;
+  FlushResult result = pending_.Flush(store_);
+  if (before != StoreFault::kNone) {
+    written_late_ += result.written;
+    late_this_fault_ += result.written;
+  }
+  lost_ += result.dropped;
+  for (const motion::Error& error : result.refused) Journal(error.Message() + " (not kept)");
+  if (result.fault != StoreFault::kNone) {
+    ++failed_tries_;
+    fault_ = result.fault;
+    const std::string what = std::string(StoreFaultText(fault_));
+    if (before == StoreFault::kNone) {
+      fault_since_s_ = now_s_;
+      late_this_fault_ = 0;
+      Journal("results not saved (" + what + "): " + result.error->Message() + "; " +
+              std::to_string(pending_.size()) + " record(s) kept in memory, retried every " +
+              std::to_string(static_cast<int>(kRetryIntervalS)) + " s");
+      last_journal_s_ = now_s_;
+    } else if (fault_ != before || now_s_ - last_journal_s_ >= kJournalIntervalS) {
+      Journal("results still not saved (" + what + "): " + result.error->Message() + "; " +
+              std::to_string(pending_.size()) + " record(s) waiting");
+      last_journal_s_ = now_s_;
+    }
+    return;
+  }
+  if (before != StoreFault::kNone) {
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "results saved again: %lld record(s) written late, after %.0f s of %s",
+                  static_cast<long long>(late_this_fault_), now_s_ - fault_since_s_,
+                  std::string(StoreFaultText(before)).c_str());
+    Journal(line);
+    last_journal_s_ = now_s_;
+    saved_at_s_ = now_s_;
+    fault_ = StoreFault::kNone;
+  }
+}
+
+void StoreRecorder::Retry(double now_s) {
+  now_s_ = now_s;
+  if (pending_.empty() || now_s - last_try_s_ < kRetryIntervalS) return;
+  Flush();
+}
+
+size_t StoreRecorder::FlushAtShutdown() {
+  if (pending_.empty()) return 0;
+  Flush();
+  if (!pending_.empty()) {
+    Journal(std::to_string(pending_.size()) + " record(s) could not be saved (" +
+            std::string(StoreFaultText(fault_)) + ") and are lost as the service stops");
+  }
+  return pending_.size();
+}
+
+std::string StoreRecorder::ScreenNotice(double now_s) const {
+  if (fault_ != StoreFault::kNone) {
+    return "Results not saved yet: " + std::string(StoreFaultText(fault_));
+  }
+  if (now_s - saved_at_s_ < kSavedNoticeS) return "All results saved";
+  return "";
+}
+
+std::string StoreRecorder::StatusText() const {
+  if (fault_ == StoreFault::kNone) return "";
+  return "results not saved: " + std::string(StoreFaultText(fault_)) + " (" +
+         std::to_string(pending_.size()) + " waiting)";
 }
 
 void StoreRecorder::SessionStarted(const SessionRecord& session) {
-  auto id = store_->BeginSession(session);
-  if (!id) return Report(id.error());
-  session_id_ = *id;
+  session_key_ = next_key_++;
+  exercise_key_ = 0;
+  Record({session, session_key_, 0}, false);
 }
 
 void StoreRecorder::ExerciseStarted(int index, const config::ProgramExercise& exercise) {
+  if (session_key_ == 0) return;
   ExerciseRecord record;
-  record.session_id = session_id_;
   record.index = index;
   record.name = exercise.entry.name;
   record.demonstration = exercise.entry.demonstration;
   record.prescription = exercise.prescription;
   record.sets = exercise.sets;
-  auto id = store_->BeginExercise(record);
-  if (!id) return Report(id.error());
-  exercise_id_ = *id;
+  exercise_key_ = next_key_++;
+  Record({std::move(record), exercise_key_, session_key_}, false);
 }
 
 void StoreRecorder::RepetitionDone(const RepetitionOutcome& outcome) {
-  if (auto id = store_->AddRepetition(ToRecord(outcome, exercise_id_)); !id) Report(id.error());
+  if (exercise_key_ == 0) return;
+  Record({ToRecord(outcome, 0), 0, exercise_key_}, false);
 }
 
 void StoreRecorder::Event(double time_s, std::string_view kind, std::string_view detail) {
-  if (session_id_ == 0) return;  // events outside a session go to the log only
-  EventRecord record{session_id_, time_s, std::string(kind), std::string(detail)};
-  if (auto id = store_->AddEvent(record); !id) Report(id.error());
+  if (session_key_ == 0) return;  // events outside a session go to the log only
+  now_s_ = time_s;
+  Record({EventRecord{0, time_s, std::string(kind), std::string(detail)}, 0, session_key_}, false);
 }
 
 void StoreRecorder::SessionEnded(const SessionEnd& end) {
-  if (session_id_ == 0) return;
-  if (auto ok = store_->EndSession(session_id_, end); !ok) Report(ok.error());
-  session_id_ = exercise_id_ = 0;
+  if (session_key_ == 0) return;
+  // The end is tried at once, with everything still waiting before it.
+  Record({end, 0, session_key_}, true);
+  session_key_ = exercise_key_ = 0;
+  if (pending_.empty()) pending_.ForgetKeys();
 }
 
 }  // namespace vt::daemon

@@ -259,11 +259,11 @@ Result<int> Migrate(sqlite3* db, const std::string& path) {
 
 }  // namespace
 
-Result<SessionStore> SessionStore::Open(const std::string& path) {
+Result<SessionStore> SessionStore::Open(const std::string& path, const std::string& vfs) {
   if (path.empty()) return Error{"", 0, "the session database path is empty"};
   const PrivateUmask private_umask;
   if (auto created = CreateParentDirectories(path); !created) return created.error();
-  auto db = OpenSqlite(path, /*create=*/true);
+  auto db = OpenSqlite(path, /*create=*/true, vfs);
   if (!db) return db.error();
   sqlite3* raw = db->get();
   sqlite3_busy_timeout(raw, kBusyTimeoutMs);
@@ -285,8 +285,13 @@ Result<SessionStore> SessionStore::Open(const std::string& path) {
   }
   // FULL syncs the WAL at every commit: a committed repetition survives a power cut, not only a
   // crash (NORMAL would). trusted_schema stays on: the schema's CHECK (json_valid(...)) needs
-  // it, and only the service user can write the file.
-  if (auto set = ExecSql(raw, path, "PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;"); !set) {
+  // it, and only the service user can write the file. A 256 KiB page cache instead of the
+  // default 2000 KiB: the loop writes a row every few seconds and reads little, and an appliance
+  // that runs for months should not hold 2 MB for it (RELIABILITY.md, "Soak").
+  if (auto set = ExecSql(raw, path,
+                         "PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON; "
+                         "PRAGMA cache_size = -256;");
+      !set) {
     return set.error();
   }
   if (auto made_private = MakeFilesPrivate(path); !made_private) return made_private.error();
@@ -302,7 +307,8 @@ Result<SessionStore> SessionStore::Open(const std::string& path) {
 SessionStore::SessionStore(std::string path, SqliteDb db, int schema_version)
     : path_(std::move(path)), db_(std::move(db)), schema_version_(schema_version) {}
 
-Error SessionStore::DbError(std::string_view what) const {
+Error SessionStore::DbError(std::string_view what) {
+  last_error_code_ = sqlite3_extended_errcode(db_.get());
   return SqliteError(db_.get(), path_, std::string(what));
 }
 
@@ -314,7 +320,10 @@ Result<sqlite3_stmt*> SessionStore::Statement(std::string_view sql) {
   if (!db_) return ClosedError();
   if (auto found = statements_.find(sql); found != statements_.end()) return found->second.get();
   auto prepared = PrepareSql(db_.get(), path_, std::string(sql));
-  if (!prepared) return prepared.error();
+  if (!prepared) {
+    last_error_code_ = sqlite3_extended_errcode(db_.get());
+    return prepared.error();
+  }
   sqlite3_stmt* statement = prepared->get();
   statements_.emplace(sql, std::move(*prepared));
   return statement;
@@ -328,6 +337,7 @@ Result<bool> SessionStore::StepDone(sqlite3_stmt* statement, std::string_view wh
 
 Result<int64_t> SessionStore::InTransaction(std::string_view what,
                                             const std::function<Result<int64_t>()>& body) {
+  last_error_code_ = SQLITE_OK;
   auto begin = Statement(kBegin);
   if (!begin) return begin.error();
   if (auto begun = StepDone(*begin, "begin a transaction to " + std::string(what)); !begun) {
@@ -335,10 +345,12 @@ Result<int64_t> SessionStore::InTransaction(std::string_view what,
   }
   auto rollback = [&](const Error& error) -> Result<int64_t> {
     // A failed COMMIT may have rolled back already (SQLITE_FULL, SQLITE_IOERR); then there is
-    // no transaction left to end.
+    // no transaction left to end. The write's failure, not the rollback's, is the one kept.
+    const int failure_code = last_error_code_;
     if (sqlite3_get_autocommit(db_.get()) == 0) {
       if (auto statement = Statement(kRollback)) (void)StepDone(*statement, "roll back");
     }
+    last_error_code_ = failure_code;
     return error;
   };
   Result<int64_t> result = body();

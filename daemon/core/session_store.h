@@ -32,8 +32,10 @@ class SessionStore {
   // the files with mode 0600 (and makes an existing database 0600), switches to WAL with
   // synchronous=FULL and foreign keys on, and applies the missing schema migrations. Errors name
   // `path` and say why: SQLite's message, "not a database", another program's database, or a
-  // schema newer than this program's. The umask is 077 while it runs (process-wide).
-  static motion::Result<SessionStore> Open(const std::string& path);
+  // schema newer than this program's. The umask is 077 while it runs (process-wide). `vfs` names
+  // the SQLite VFS the connection uses (empty: the default; the fault tests register one that
+  // fails writes on demand).
+  static motion::Result<SessionStore> Open(const std::string& path, const std::string& vfs = "");
 
   SessionStore(SessionStore&&) noexcept = default;
   SessionStore& operator=(SessionStore&&) noexcept = default;
@@ -62,6 +64,11 @@ class SessionStore {
   // PRAGMA integrity_check's answer, its lines joined with '\n': "ok" for a sound database.
   motion::Result<std::string> IntegrityCheck();
 
+  // SQLite's extended result code for the last call that failed with an SQLite error
+  // (SQLITE_FULL, SQLITE_IOERR_WRITE, ...); 0 (SQLITE_OK) when the last write failed for another
+  // reason (a missing parent, an ended session) or nothing has failed. Each write resets it.
+  int last_error_code() const { return last_error_code_; }
+
   // The database file, as passed to Open.
   const std::string& path() const { return path_; }
   // The schema version in use (LatestSchemaVersion() once open).
@@ -79,8 +86,9 @@ class SessionStore {
                                         const std::function<motion::Result<int64_t>()>& body);
   // Steps `statement` (an INSERT or UPDATE, already bound) to completion.
   motion::Result<bool> StepDone(sqlite3_stmt* statement, std::string_view what);
-  // An error for this database: "`what`: <SQLite's message>".
-  motion::Error DbError(std::string_view what) const;
+  // An error for this database: "`what`: <SQLite's message>"; keeps SQLite's code for
+  // last_error_code().
+  motion::Error DbError(std::string_view what);
   // The error every call returns on a moved-from store.
   motion::Error ClosedError() const;
 
@@ -88,6 +96,7 @@ class SessionStore {
   SqliteDb db_;  // declared before statements_, so the statements are finalized first
   std::unordered_map<std::string_view, SqliteStatement> statements_;
   int schema_version_ = 0;
+  int last_error_code_ = 0;
 };
 
 }  // namespace vt::daemon

@@ -13,11 +13,11 @@ motion::Error SqliteError(sqlite3* db, const std::string& path, const std::strin
   return motion::Error{path, 0, what + ": " + message};
 }
 
-motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create) {
+motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create, const std::string& vfs) {
   sqlite3* raw = nullptr;
   int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
   if (create) flags |= SQLITE_OPEN_CREATE;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
+  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, vfs.empty() ? nullptr : vfs.c_str());
   // sqlite3_open_v2 hands back a handle even on failure (it carries the message); own it first.
   SqliteDb db(raw);
   if (rc != SQLITE_OK) return SqliteError(db.get(), path, "cannot open the database");

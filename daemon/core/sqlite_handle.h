@@ -28,9 +28,11 @@ using SqliteDb = std::unique_ptr<sqlite3, SqliteCloser>;
 // it belongs to, so members are destroyed in the right order).
 using SqliteStatement = std::unique_ptr<sqlite3_stmt, SqliteFinalizer>;
 
-// Opens `path` read-write, creating it when `create` is set, with extended result codes on. The
-// error names `path` and SQLite's message.
-motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create);
+// Opens `path` read-write, creating it when `create` is set, with extended result codes on,
+// through the SQLite VFS named `vfs` (empty: the default one). The error names `path` and
+// SQLite's message.
+motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create,
+                                    const std::string& vfs = "");
 
 // Runs `sql` (one or more statements, no results wanted). The error names `path` (the database
 // file, for the message) and SQLite's message.

@@ -16,12 +16,4 @@ else()
   message(STATUS "chromium not found: the report's browser test (CliReport.Chromium*) is not built")
 endif()
 vt_warnings(cli_tests)
-if(VT_SANITIZE)
-  # The render and depth commands load Mesa and OpenNI2, whose drivers leak by design (never shut
-  # down, see render/gl_context.h and hal/openni_depth_reader.h); in the child `vtherapist` process
-  # LeakSanitizer cannot tell their frames apart, so leak checking is off for these process tests
-  # only. Address and undefined-behaviour checks stay on, and the in-process tests keep LSan.
-  gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-else()
-  gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
-endif()
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${VT_TEST_ENVIRONMENT}")

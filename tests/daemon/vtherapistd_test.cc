@@ -8,6 +8,7 @@
 
 #include "daemon/core/session_store.h"
 #include "daemon_process.h"
+#include "stored_repetitions.h"
 #include "test_support.h"
 
 namespace vt::daemon {
@@ -38,23 +39,7 @@ std::string QuickConfig(bool auto_start, const std::string& exercise_extra = "")
          exercise_extra;
 }
 
-std::vector<Stored<RepetitionRecord>> AllRepetitions(const std::string& db) {
-  auto store = SessionStore::Open(db);
-  EXPECT_TRUE(store.ok()) << (store.ok() ? "" : store.error().Message());
-  std::vector<Stored<RepetitionRecord>> all;
-  if (!store.ok()) return all;
-  auto sessions = store->Sessions();
-  if (!sessions.ok()) return all;
-  for (const StoredSession& s : *sessions) {
-    auto exercises = store->Exercises(s.id);
-    if (!exercises.ok()) continue;
-    for (const auto& e : *exercises) {
-      auto reps = store->Repetitions(e.id);
-      if (reps.ok()) all.insert(all.end(), reps->begin(), reps->end());
-    }
-  }
-  return all;
-}
+using test_fixture::AllRepetitions;
 
 TEST(Vtherapistd, RunsTheShippedProgramOnTheVirtualClockTheSameTwice) {
   const auto dir = Dir("virtual");

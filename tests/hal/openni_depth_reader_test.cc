@@ -14,12 +14,6 @@
 #include "motion/oni_writer.h"
 #include "test_support.h"
 
-// OpenNI2 is never shut down (hal/openni_depth_reader.cc says why), so its drivers' own
-// allocations are still held at exit; LeakSanitizer is told they are not ours.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libOniFile\nleak:libPSLink\nleak:libPS1080\nleak:libOpenNI2\nleak:libDummyDevice\n";
-}
-
 namespace vt::hal {
 namespace {
 
