@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "config/toml_character_check.h"
+
 namespace vt::config {
 namespace {
 
@@ -65,6 +67,7 @@ motion::Result<TomlDocument> ParseTomlFile(const std::string& path) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return motion::Error{path, 0, "cannot read: input error"};
 
+  if (auto refused = CheckTomlCharacters(text, path)) return *refused;
   TomlDocument document;
   try {
     document.root = toml::parse(std::string_view(text), std::string_view(path));

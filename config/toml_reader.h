@@ -35,7 +35,8 @@ struct TomlDocument {
 };
 
 // Reads and parses `path`. Errors: no such file, not a regular file, larger than 1 MiB, not
-// readable (line 0); a TOML syntax error (the parser's line and description).
+// readable (line 0); a character the TOML library cannot take (config/toml_character_check.h);
+// a TOML syntax error (the parser's line and description).
 motion::Result<TomlDocument> ParseTomlFile(const std::string& path);
 
 // What a path read from a file must be.

@@ -29,6 +29,21 @@ int64_t FramePlausibility::discarded_total() const {
   return total;
 }
 
+std::string FramePlausibility::DescribeDiscards() const {
+  if (discarded_total() == 0) return "";
+  std::string text = "body frames discarded " + std::to_string(discarded_total()) + " (";
+  const char* separator = "";
+  for (int i = 1; i < kFrameFaultCount; ++i) {
+    const auto fault = static_cast<FrameFault>(i);
+    if (discarded(fault) == 0) continue;
+    text += separator;
+    text += FrameFaultName(fault);
+    text += " " + std::to_string(discarded(fault));
+    separator = ", ";
+  }
+  return text + ")";
+}
+
 void FramePlausibility::Reset() {
   have_time_ = false;
   std::fill(seen_.begin(), seen_.end(), 0);

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -66,6 +67,9 @@ class FramePlausibility {
   // Frames discarded in all, and accepted.
   int64_t discarded_total() const;
   int64_t accepted() const { return accepted_; }
+  // What STATUS= says of the discards: "body frames discarded 12 (non-finite 8, jump 4)", or ""
+  // when none were.
+  std::string DescribeDiscards() const;
 
  private:
   void Accept(const hal::BodyFrame& frame);

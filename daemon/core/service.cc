@@ -283,21 +283,8 @@ void Service::ReportStatus(double now_s) {
   status_text_ = text;
   // Why the patient may be "gone": body frames discarded (daemon/core/frame_plausibility.h), or
   // none coming from a source that still says it works.
-  if (plausibility_.discarded_total() > 0) {
-    std::snprintf(text, sizeof text, "; body frames discarded %lld (",
-                  static_cast<long long>(plausibility_.discarded_total()));
-    status_text_ += text;
-    const char* separator = "";
-    for (int i = 1; i < kFrameFaultCount; ++i) {
-      const auto fault = static_cast<FrameFault>(i);
-      if (plausibility_.discarded(fault) == 0) continue;
-      std::snprintf(text, sizeof text, "%s%s %lld", separator,
-                    std::string(FrameFaultName(fault)).c_str(),
-                    static_cast<long long>(plausibility_.discarded(fault)));
-      status_text_ += text;
-      separator = ", ";
-    }
-    status_text_ += ")";
+  if (const std::string discards = plausibility_.DescribeDiscards(); !discards.empty()) {
+    status_text_ += "; " + discards;
     if (frame_fault_ != FrameFault::kNone) {
       status_text_ += "; frames discarded now: " + std::string(FrameFaultName(frame_fault_));
     }

@@ -37,6 +37,14 @@ TEST(FramePlausibility, RefusesFramesOfTheWrongShapeOrWithNonFiniteTrackedJoints
   EXPECT_EQ(check.discarded(FrameFault::kNonFinite), 3);
   EXPECT_EQ(check.discarded_total(), 4);
   EXPECT_EQ(check.accepted(), 1);
+  EXPECT_EQ(check.DescribeDiscards(), "body frames discarded 4 (wrong-size 1, non-finite 3)");
+}
+
+TEST(FramePlausibility, DescribesNothingBeforeADiscard) {
+  FramePlausibility check;
+  EXPECT_EQ(check.DescribeDiscards(), "");
+  EXPECT_EQ(check.Check(Frame(0)), FrameFault::kNone);
+  EXPECT_EQ(check.DescribeDiscards(), "");
 }
 
 TEST(FramePlausibility, RefusesTimesThatStallOrGoBackAndTakesAClockThatStartedOver) {
