@@ -49,7 +49,11 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
     std::fprintf(stderr, "vtherapistd: %d session(s) left open by an earlier run marked interrupted\n",
                  *interrupted);
   }
-  recorder_ = std::make_unique<StoreRecorder>(&*store_);
+  // On the real clock a commit waiting for the disk must not stall the loop; on the virtual
+  // clock writing inline keeps every run the same (daemon/core/session_recorder.h).
+  recorder_ = std::make_unique<StoreRecorder>(&*store_, options_.clock == ClockKind::kVirtual
+                                                            ? StoreWriting::kInline
+                                                            : StoreWriting::kBackground);
   OpenDevices(config_);
   auto display = KioskDisplay::Open(config_.render);
   if (!display) throw StartupError(kExitUnavailable, "render: " + display.error().Message());

@@ -76,7 +76,8 @@ class Service {
   bool Step();
 
   // The sessions in the store with their exercises and repetitions, as JSON text (the summary
-  // the main job prints).
+  // the main job prints). On the real clock only after Run(): until then the store belongs to
+  // the recorder's writer thread.
   std::string SummaryJson();
 
   const StageTimings& timings() const { return timings_; }

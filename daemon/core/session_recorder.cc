@@ -33,29 +33,103 @@ RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id)
   return r;
 }
 
+StoreRecorder::StoreRecorder(SessionStore* store, StoreWriting writing, size_t capacity)
+    : store_(store), pending_(capacity) {
+  if (writing == StoreWriting::kBackground) writer_ = std::thread([this] { WriteInBackground(); });
+}
+
+StoreRecorder::~StoreRecorder() { StopWriter(); }
+
 void StoreRecorder::Journal(const std::string& line) {
   std::fprintf(stderr, "vtherapistd: session store: %s\n", line.c_str());
 }
 
 void StoreRecorder::Record(PendingWrite write, bool now) {
-  const bool waiting = !pending_.empty();
-  if (!pending_.Push(std::move(write))) {
-    ++lost_;
-    ++dropped_past_capacity_;
-    if (dropped_past_capacity_ == 1 || now_s_ - last_journal_s_ >= kJournalIntervalS) {
-      Journal(std::to_string(pending_.capacity()) +
-              " records already wait to be saved: newer ones are dropped (" +
-              std::to_string(dropped_past_capacity_) + " so far)");
-      last_journal_s_ = now_s_;
+  bool flush = now;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (queued_ + inbox_.size() < pending_.capacity()) {
+      inbox_.push_back(std::move(write));
+    } else {
+      DropPastCapacity();
     }
+    // While records wait for a retry, new ones join them and go on the retry's schedule.
+    flush = flush || fault_ == StoreFault::kNone;
   }
-  if (!waiting || now) Flush();
+  if (flush) RequestFlush();
+}
+
+void StoreRecorder::DropPastCapacity() {
+  ++lost_;
+  ++dropped_past_capacity_;
+  if (dropped_past_capacity_ == 1 || now_s_ - last_journal_s_ >= kJournalIntervalS) {
+    Journal(std::to_string(pending_.capacity()) +
+            " records already wait to be saved: newer ones are dropped (" +
+            std::to_string(dropped_past_capacity_) + " so far)");
+    last_journal_s_ = now_s_;
+  }
+}
+
+void StoreRecorder::RequestFlush() {
+  if (!writer_.joinable()) {
+    Flush();
+    return;
+  }
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    flush_requested_ = true;
+  }
+  wake_.notify_one();
+}
+
+void StoreRecorder::WriteInBackground() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return flush_requested_ || stopping_; });
+    const bool last = stopping_;
+    flush_requested_ = false;
+    lock.unlock();
+    Flush();
+    lock.lock();
+    if (last) return;
+  }
+}
+
+void StoreRecorder::StopWriter() {
+  if (!writer_.joinable()) return;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_one();
+  writer_.join();
 }
 
 void StoreRecorder::Flush() {
-  const StoreFault before = fault_;
-  last_try_s_ = now_s_;
-  FlushResult result = pending_.Flush(store_);
+  StoreFault before = StoreFault::kNone;
+  bool forget_keys = false;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (PendingWrite& write : inbox_) {
+      if (!pending_.Push(std::move(write))) DropPastCapacity();
+    }
+    inbox_.clear();
+    queued_ = pending_.size();
+    before = fault_;
+    forget_keys = session_over_;
+    last_try_s_ = now_s_;
+  }
+  // The slow part, outside the lock: each write is a transaction synced to disk.
+  const FlushResult result = pending_.Flush(store_);
+  if (forget_keys && pending_.empty()) pending_.ForgetKeys();
+  const std::lock_guard<std::mutex> lock(mutex_);
+  session_row_id_ = pending_.RowId(session_key_);
+  UpdateAfterFlush(result, before, pending_.size());
+}
+
+void StoreRecorder::UpdateAfterFlush(const FlushResult& result, StoreFault before,
+                                     size_t still_waiting) {
+  queued_ = still_waiting;
   if (before != StoreFault::kNone) {
     written_late_ += result.written;
     late_this_fault_ += result.written;
@@ -70,12 +144,12 @@ void StoreRecorder::Flush() {
       fault_since_s_ = now_s_;
       late_this_fault_ = 0;
       Journal("results not saved (" + what + "): " + result.error->Message() + "; " +
-              std::to_string(pending_.size()) + " record(s) kept in memory, retried every " +
+              std::to_string(still_waiting) + " record(s) kept in memory, retried every " +
               std::to_string(static_cast<int>(kRetryIntervalS)) + " s");
       last_journal_s_ = now_s_;
     } else if (fault_ != before || now_s_ - last_journal_s_ >= kJournalIntervalS) {
       Journal("results still not saved (" + what + "): " + result.error->Message() + "; " +
-              std::to_string(pending_.size()) + " record(s) waiting");
+              std::to_string(still_waiting) + " record(s) waiting");
       last_journal_s_ = now_s_;
     }
     return;
@@ -94,22 +168,62 @@ void StoreRecorder::Flush() {
 }
 
 void StoreRecorder::Retry(double now_s) {
-  now_s_ = now_s;
-  if (pending_.empty() || now_s - last_try_s_ < kRetryIntervalS) return;
-  Flush();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    now_s_ = now_s;
+    const bool waiting = queued_ > 0 || !inbox_.empty();
+    if (!waiting || now_s - last_try_s_ < kRetryIntervalS) return;
+    // Due: counted from now, so a slow write is not asked for again while it runs.
+    last_try_s_ = now_s;
+  }
+  RequestFlush();
 }
 
 size_t StoreRecorder::FlushAtShutdown() {
-  if (pending_.empty()) return 0;
+  StopWriter();  // its last Flush writes what it can
+  if (pending() == 0) return 0;
   Flush();
-  if (!pending_.empty()) {
-    Journal(std::to_string(pending_.size()) + " record(s) could not be saved (" +
+  const size_t waiting = pending();
+  if (waiting > 0) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    Journal(std::to_string(waiting) + " record(s) could not be saved (" +
             std::string(StoreFaultText(fault_)) + ") and are lost as the service stops");
   }
-  return pending_.size();
+  return waiting;
+}
+
+StoreFault StoreRecorder::fault() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return fault_;
+}
+
+size_t StoreRecorder::pending() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return queued_ + inbox_.size();
+}
+
+int64_t StoreRecorder::written_late() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return written_late_;
+}
+
+int64_t StoreRecorder::lost() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return lost_;
+}
+
+int64_t StoreRecorder::failed_tries() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return failed_tries_;
+}
+
+int64_t StoreRecorder::session_id() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return session_row_id_;
 }
 
 std::string StoreRecorder::ScreenNotice(double now_s) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (fault_ != StoreFault::kNone) {
     return "Results not saved yet: " + std::string(StoreFaultText(fault_));
   }
@@ -118,19 +232,26 @@ std::string StoreRecorder::ScreenNotice(double now_s) const {
 }
 
 std::string StoreRecorder::StatusText() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (fault_ == StoreFault::kNone) return "";
   return "results not saved: " + std::string(StoreFaultText(fault_)) + " (" +
-         std::to_string(pending_.size()) + " waiting)";
+         std::to_string(queued_ + inbox_.size()) + " waiting)";
 }
 
 void StoreRecorder::SessionStarted(const SessionRecord& session) {
-  session_key_ = next_key_++;
+  int64_t key = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    key = session_key_ = next_key_++;
+    session_over_ = false;
+  }
   exercise_key_ = 0;
-  Record({session, session_key_, 0}, false);
+  Record({session, key, 0}, false);
 }
 
 void StoreRecorder::ExerciseStarted(int index, const config::ProgramExercise& exercise) {
-  if (session_key_ == 0) return;
+  const int64_t session_key = CurrentSessionKey();
+  if (session_key == 0) return;
   ExerciseRecord record;
   record.index = index;
   record.name = exercise.entry.name;
@@ -138,7 +259,7 @@ void StoreRecorder::ExerciseStarted(int index, const config::ProgramExercise& ex
   record.prescription = exercise.prescription;
   record.sets = exercise.sets;
   exercise_key_ = next_key_++;
-  Record({std::move(record), exercise_key_, session_key_}, false);
+  Record({std::move(record), exercise_key_, session_key}, false);
 }
 
 void StoreRecorder::RepetitionDone(const RepetitionOutcome& outcome) {
@@ -147,17 +268,33 @@ void StoreRecorder::RepetitionDone(const RepetitionOutcome& outcome) {
 }
 
 void StoreRecorder::Event(double time_s, std::string_view kind, std::string_view detail) {
-  if (session_key_ == 0) return;  // events outside a session go to the log only
-  now_s_ = time_s;
-  Record({EventRecord{0, time_s, std::string(kind), std::string(detail)}, 0, session_key_}, false);
+  int64_t session_key = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    session_key = session_key_;
+    now_s_ = time_s;
+  }
+  if (session_key == 0) return;  // events outside a session go to the log only
+  Record({EventRecord{0, time_s, std::string(kind), std::string(detail)}, 0, session_key}, false);
 }
 
 void StoreRecorder::SessionEnded(const SessionEnd& end) {
-  if (session_key_ == 0) return;
+  int64_t session_key = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    session_key = session_key_;
+    session_key_ = 0;
+    session_over_ = true;
+  }
+  if (session_key == 0) return;
+  exercise_key_ = 0;
   // The end is tried at once, with everything still waiting before it.
-  Record({end, 0, session_key_}, true);
-  session_key_ = exercise_key_ = 0;
-  if (pending_.empty()) pending_.ForgetKeys();
+  Record({end, 0, session_key}, true);
+}
+
+int64_t StoreRecorder::CurrentSessionKey() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return session_key_;
 }
 
 }  // namespace vt::daemon

@@ -5,12 +5,21 @@
 // retried every kRetryIntervalS and when the session ends; the fault is in the journal
 // (throttled), on the kiosk's screen and in STATUS= until every kept record is written
 // (RELIABILITY.md, "Faults").
+//
+// On the real clock the writes run on a thread of the recorder's own (StoreWriting::kBackground):
+// each commit waits for the disk (synchronous = FULL), which took 830 ms once on a VM's disk and
+// can on an SD card, and the loop must keep its rate meanwhile. On the virtual clock they run in
+// the caller (kInline), so that a run is the same every time.
 #pragma once
 
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
+#include <vector>
 
 #include "config/daemon_config.h"
 #include "daemon/core/exercise_runner.h"
@@ -35,6 +44,9 @@ class SessionRecorder {
 // adaptation's log.
 RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id);
 
+// Who writes to the store: the thread that records (kInline), or the recorder's own thread.
+enum class StoreWriting { kInline, kBackground };
+
 class StoreRecorder : public SessionRecorder {
  public:
   // Seconds between two tries while records wait.
@@ -45,10 +57,15 @@ class StoreRecorder : public SessionRecorder {
   // Seconds the screen says the results were saved after a fault ended.
   static constexpr double kSavedNoticeS = 5.0;
 
-  // `store` must outlive the recorder. `capacity`: records kept at most while the store fails;
-  // past it a new record is dropped (counted in lost(), said in the journal).
-  explicit StoreRecorder(SessionStore* store, size_t capacity = PendingWrites::kDefaultCapacity)
-      : store_(store), pending_(capacity) {}
+  // `store` must outlive the recorder, and nothing else may use it while a background recorder
+  // lives (the writer thread owns it until FlushAtShutdown). `capacity`: records kept at most
+  // while the store fails; past it a new record is dropped (counted in lost(), said in the
+  // journal).
+  explicit StoreRecorder(SessionStore* store, StoreWriting writing = StoreWriting::kInline,
+                         size_t capacity = PendingWrites::kDefaultCapacity);
+  ~StoreRecorder() override;
+  StoreRecorder(const StoreRecorder&) = delete;
+  StoreRecorder& operator=(const StoreRecorder&) = delete;
 
   void SessionStarted(const SessionRecord& session) override;
   void ExerciseStarted(int index, const config::ProgramExercise& exercise) override;
@@ -59,22 +76,24 @@ class StoreRecorder : public SessionRecorder {
   // Called every tick with the session's clock (seconds): tries the waiting records again once
   // kRetryIntervalS has passed since the last try. Nothing to do while none waits.
   void Retry(double now_s);
-  // The last try, as the service stops: writes what it can and says in the journal how many
-  // records could not be saved. Returns that number (0: everything is in the store).
+  // The last try, as the service stops: writes what it can (a background recorder's thread
+  // finishes its writes and ends) and says in the journal how many records could not be saved.
+  // Returns that number (0: everything is in the store). Later records are written inline.
   size_t FlushAtShutdown();
 
+  // What follows is as of the last write, which a background recorder may still be making.
   // Why records wait (kNone: every record so far is in the store, or was dropped).
-  StoreFault fault() const { return fault_; }
-  // Records waiting in memory.
-  size_t pending() const { return pending_.size(); }
+  StoreFault fault() const;
+  // Records not in the store yet: waiting for a retry, or for the writer thread.
+  size_t pending() const;
   // Records written after having waited, since the recorder was made.
-  int64_t written_late() const { return written_late_; }
+  int64_t written_late() const;
   // Records never stored: refused by the store, or dropped past the capacity.
-  int64_t lost() const { return lost_; }
+  int64_t lost() const;
   // Tries that failed with a retried fault.
-  int64_t failed_tries() const { return failed_tries_; }
+  int64_t failed_tries() const;
   // The store's row id of the session in progress (0 outside one, or while its row waits).
-  int64_t session_id() const { return pending_.RowId(session_key_); }
+  int64_t session_id() const;
 
   // The kiosk's line about the results at `now_s`: "Results not saved yet: disk full" while
   // records wait, "All results saved" for kSavedNoticeS after; empty otherwise.
@@ -85,17 +104,43 @@ class StoreRecorder : public SessionRecorder {
 
  private:
   // Queues `write` and, unless records already wait (their retry comes on its schedule), or
-  // when `now` is set, writes what waits.
+  // when `now` is set, has what waits written.
   void Record(PendingWrite write, bool now);
-  // Writes what waits and keeps the fault's state, the counts and the journal up to date.
+  // Writes now (inline) or wakes the writer thread.
+  void RequestFlush();
+  // Writes what waits and keeps the fault's state, the counts and the journal up to date. Runs
+  // on the writer thread (background) or the caller's; takes mutex_ itself, and not while the
+  // store writes.
   void Flush();
+  // The writer thread: a Flush per request until stopping_, then a last one.
+  void WriteInBackground();
+  // Ends the writer thread after its last Flush (nothing when there is none).
+  void StopWriter();
+  int64_t CurrentSessionKey() const;
+  // Called with mutex_ held.
   void Journal(const std::string& line);
+  void DropPastCapacity();
+  void UpdateAfterFlush(const FlushResult& result, StoreFault before, size_t still_waiting);
 
   SessionStore* store_;
+  // Touched only by whoever runs Flush (one thread at a time: the writer thread, or the caller).
   PendingWrites pending_;
+  // The caller's: keys of the rows in progress.
   int64_t next_key_ = 1;
-  int64_t session_key_ = 0;
   int64_t exercise_key_ = 0;
+
+  // Everything below is shared with the writer thread, under mutex_.
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::thread writer_;
+  bool flush_requested_ = false;
+  bool stopping_ = false;
+  // Records made since the last Flush took them into pending_.
+  std::vector<PendingWrite> inbox_;
+  // pending_.size() as of the last change Flush made to it: records taken in, or written.
+  size_t queued_ = 0;
+  int64_t session_key_ = 0;
+  int64_t session_row_id_ = 0;
   // The session's clock as last seen (Retry, Event), seconds.
   double now_s_ = 0;
   double last_try_s_ = 0;
@@ -108,6 +153,9 @@ class StoreRecorder : public SessionRecorder {
   int64_t lost_ = 0;
   int64_t dropped_past_capacity_ = 0;
   int64_t failed_tries_ = 0;
+  // Set when a session ends, cleared when the next starts: the row ids of its keys may be
+  // forgotten once nothing waits (PendingWrites::ForgetKeys).
+  bool session_over_ = false;
 };
 
 }  // namespace vt::daemon

@@ -13,10 +13,13 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "daemon/core/pending_writes.h"
@@ -24,6 +27,7 @@
 #include "daemon/core/service.h"
 #include "daemon/core/session_recorder.h"
 #include "daemon/core/session_store.h"
+#include "fault_vfs.h"
 #include "render/png_io.h"
 #include "service_fixture.h"
 #include "stored_repetitions.h"
@@ -33,172 +37,6 @@ namespace vt::daemon {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A VFS named kName over the default one: while a fault is set, every xWrite and xTruncate of a
-// file opened through it returns `write_code`, every xSync `sync_code`, every xOpen `open_code`
-// (0: that call works). Registered once, never the default, so only a store opened with
-// vfs = kName meets the faults.
-class FaultVfs {
- public:
-  static constexpr const char* kName = "vt-fault";
-
-  static void Register() {
-    static const bool registered = [] {
-      sqlite3_vfs* real = sqlite3_vfs_find(nullptr);
-      static sqlite3_vfs vfs{};
-      vfs.iVersion = 2;
-      vfs.szOsFile = static_cast<int>(sizeof(File)) + real->szOsFile;
-      vfs.mxPathname = real->mxPathname;
-      vfs.zName = kName;
-      vfs.pAppData = real;
-      vfs.xOpen = Open;
-      vfs.xDelete = [](sqlite3_vfs* v, const char* name, int sync) {
-        return Real(v)->xDelete(Real(v), name, sync);
-      };
-      vfs.xAccess = [](sqlite3_vfs* v, const char* name, int flags, int* out) {
-        return Real(v)->xAccess(Real(v), name, flags, out);
-      };
-      vfs.xFullPathname = [](sqlite3_vfs* v, const char* name, int n, char* out) {
-        return Real(v)->xFullPathname(Real(v), name, n, out);
-      };
-      vfs.xDlOpen = [](sqlite3_vfs* v, const char* name) {
-        return Real(v)->xDlOpen(Real(v), name);
-      };
-      vfs.xDlError = [](sqlite3_vfs* v, int n, char* out) { Real(v)->xDlError(Real(v), n, out); };
-      vfs.xDlSym = [](sqlite3_vfs* v, void* handle, const char* symbol) {
-        return Real(v)->xDlSym(Real(v), handle, symbol);
-      };
-      vfs.xDlClose = [](sqlite3_vfs* v, void* handle) { Real(v)->xDlClose(Real(v), handle); };
-      vfs.xRandomness = [](sqlite3_vfs* v, int n, char* out) {
-        return Real(v)->xRandomness(Real(v), n, out);
-      };
-      vfs.xSleep = [](sqlite3_vfs* v, int us) { return Real(v)->xSleep(Real(v), us); };
-      vfs.xCurrentTime = [](sqlite3_vfs* v, double* out) {
-        return Real(v)->xCurrentTime(Real(v), out);
-      };
-      vfs.xGetLastError = [](sqlite3_vfs* v, int n, char* out) {
-        return Real(v)->xGetLastError(Real(v), n, out);
-      };
-      vfs.xCurrentTimeInt64 = [](sqlite3_vfs* v, sqlite3_int64* out) {
-        return Real(v)->xCurrentTimeInt64(Real(v), out);
-      };
-      return sqlite3_vfs_register(&vfs, /*makeDflt=*/0) == SQLITE_OK;
-    }();
-    ASSERT_TRUE(registered);
-  }
-
-  // Sets the codes returned from now on (0, 0, 0: no fault).
-  static void Set(int write_code, int sync_code = 0, int open_code = 0) {
-    write_code_ = write_code;
-    sync_code_ = sync_code;
-    open_code_ = open_code;
-  }
-  static void Clear() { Set(0, 0, 0); }
-  // Calls failed on purpose since the process started.
-  static int injected() { return injected_; }
-
- private:
-  // The file: our methods, then the default VFS's file in the same allocation.
-  struct File {
-    sqlite3_file base;
-    sqlite3_file* real;
-  };
-
-  static sqlite3_vfs* Real(sqlite3_vfs* vfs) { return static_cast<sqlite3_vfs*>(vfs->pAppData); }
-  static sqlite3_file* Real(sqlite3_file* file) { return reinterpret_cast<File*>(file)->real; }
-  static int Fail(int code) {
-    ++injected_;
-    return code;
-  }
-
-  static int Open(sqlite3_vfs* vfs, const char* name, sqlite3_file* file, int flags,
-                  int* out_flags) {
-    File* f = reinterpret_cast<File*>(file);
-    f->base.pMethods = nullptr;
-    f->real = reinterpret_cast<sqlite3_file*>(f + 1);
-    if (open_code_ != 0) return Fail(open_code_);
-    const int rc = Real(vfs)->xOpen(Real(vfs), name, f->real, flags, out_flags);
-    // SQLite calls xClose when pMethods is set, even after a failed open: mirror the real file.
-    if (f->real->pMethods != nullptr) f->base.pMethods = &kMethods;
-    return rc;
-  }
-
-  static int Close(sqlite3_file* f) { return Real(f)->pMethods->xClose(Real(f)); }
-  static int Read(sqlite3_file* f, void* buffer, int n, sqlite3_int64 offset) {
-    return Real(f)->pMethods->xRead(Real(f), buffer, n, offset);
-  }
-  static int Write(sqlite3_file* f, const void* buffer, int n, sqlite3_int64 offset) {
-    if (write_code_ != 0) return Fail(write_code_);
-    return Real(f)->pMethods->xWrite(Real(f), buffer, n, offset);
-  }
-  static int Truncate(sqlite3_file* f, sqlite3_int64 size) {
-    if (write_code_ != 0) return Fail(write_code_);
-    return Real(f)->pMethods->xTruncate(Real(f), size);
-  }
-  static int Sync(sqlite3_file* f, int flags) {
-    if (sync_code_ != 0) return Fail(sync_code_);
-    return Real(f)->pMethods->xSync(Real(f), flags);
-  }
-  static int FileSize(sqlite3_file* f, sqlite3_int64* size) {
-    return Real(f)->pMethods->xFileSize(Real(f), size);
-  }
-  static int Lock(sqlite3_file* f, int level) { return Real(f)->pMethods->xLock(Real(f), level); }
-  static int Unlock(sqlite3_file* f, int level) {
-    return Real(f)->pMethods->xUnlock(Real(f), level);
-  }
-  static int CheckReservedLock(sqlite3_file* f, int* out) {
-    return Real(f)->pMethods->xCheckReservedLock(Real(f), out);
-  }
-  static int FileControl(sqlite3_file* f, int op, void* arg) {
-    return Real(f)->pMethods->xFileControl(Real(f), op, arg);
-  }
-  static int SectorSize(sqlite3_file* f) { return Real(f)->pMethods->xSectorSize(Real(f)); }
-  static int DeviceCharacteristics(sqlite3_file* f) {
-    return Real(f)->pMethods->xDeviceCharacteristics(Real(f));
-  }
-  static int ShmMap(sqlite3_file* f, int region, int size, int extend, void volatile** out) {
-    return Real(f)->pMethods->xShmMap(Real(f), region, size, extend, out);
-  }
-  static int ShmLock(sqlite3_file* f, int offset, int n, int flags) {
-    return Real(f)->pMethods->xShmLock(Real(f), offset, n, flags);
-  }
-  static void ShmBarrier(sqlite3_file* f) { Real(f)->pMethods->xShmBarrier(Real(f)); }
-  static int ShmUnmap(sqlite3_file* f, int delete_flag) {
-    return Real(f)->pMethods->xShmUnmap(Real(f), delete_flag);
-  }
-
-  // Version 2: the WAL's shared memory, no memory-mapped I/O (so every write is an xWrite).
-  static constexpr sqlite3_io_methods kMethods = {2,
-                                                  Close,
-                                                  Read,
-                                                  Write,
-                                                  Truncate,
-                                                  Sync,
-                                                  FileSize,
-                                                  Lock,
-                                                  Unlock,
-                                                  CheckReservedLock,
-                                                  FileControl,
-                                                  SectorSize,
-                                                  DeviceCharacteristics,
-                                                  ShmMap,
-                                                  ShmLock,
-                                                  ShmBarrier,
-                                                  ShmUnmap,
-                                                  nullptr,
-                                                  nullptr};
-
-  static inline std::atomic<int> write_code_{0};
-  static inline std::atomic<int> sync_code_{0};
-  static inline std::atomic<int> open_code_{0};
-  static inline std::atomic<int> injected_{0};
-};
-
-// Clears the faults when a test ends, however it ends.
-struct FaultScope {
-  FaultScope() { FaultVfs::Register(); }
-  ~FaultScope() { FaultVfs::Clear(); }
-};
 
 fs::path Dir(const std::string& name) {
   return test::TempDir("store_fault_" + name + "_" + std::to_string(getpid()));
@@ -432,7 +270,7 @@ TEST(StoreRecorder, PastItsCapacityDropsNewRecordsAndSaysWhatShutdownCouldNotSav
   const auto dir = Dir("capacity");
   auto store = SessionStore::Open((dir / "s.db").string(), FaultVfs::kName);
   ASSERT_TRUE(store.ok()) << store.error().Message();
-  StoreRecorder recorder(&*store, /*capacity=*/3);
+  StoreRecorder recorder(&*store, StoreWriting::kInline, /*capacity=*/3);
   recorder.SessionStarted(MakeSession());
   testing::internal::CaptureStderr();
   FaultVfs::Set(SQLITE_IOERR_WRITE);
@@ -455,6 +293,103 @@ TEST(StoreRecorder, PastItsCapacityDropsNewRecordsAndSaysWhatShutdownCouldNotSav
   ASSERT_TRUE(events.ok());
   ASSERT_EQ(events->size(), 3u);
   EXPECT_EQ(events->back().record.detail, "start 2");
+}
+
+// Polls `done` every 5 ms for up to 10 s: how a test waits for the writer thread.
+template <typename Done>
+bool WaitFor(Done done) {
+  for (int i = 0; i < 2000; ++i) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return done();
+}
+
+// The real clock's recorder: a disk that takes its time to sync keeps no caller waiting, and
+// every record lands in order once it is done.
+TEST(StoreRecorder, InTheBackgroundASlowDiskKeepsNoCallerWaiting) {
+  const FaultScope faults;
+  const auto dir = Dir("background_slow");
+  auto store = SessionStore::Open((dir / "s.db").string(), FaultVfs::kName);
+  ASSERT_TRUE(store.ok()) << store.error().Message();
+  StoreRecorder recorder(&*store, StoreWriting::kBackground);
+  recorder.SessionStarted(MakeSession());
+  recorder.ExerciseStarted(0, MakeExercise());
+
+  FaultVfs::HoldSyncs();
+  // Run where a call stuck behind the disk shows (and is let go below, so nothing hangs).
+  auto calls = std::async(std::launch::async, [&] {
+    for (int i = 0; i < 5; ++i) recorder.RepetitionDone(MakeOutcome(i));
+    recorder.Event(3.0, "button", "stop");
+  });
+  const bool returned = calls.wait_for(std::chrono::seconds(10)) == std::future_status::ready;
+  const bool disk_busy = WaitFor([] { return FaultVfs::SyncWaiting(); });
+  const size_t waiting_while_busy = recorder.pending();
+  FaultVfs::LetSyncsGo();
+  calls.wait();
+  ASSERT_TRUE(returned) << "a record waited for the disk";
+  EXPECT_TRUE(disk_busy) << "no write reached the disk";
+  EXPECT_GE(waiting_while_busy, 1u);
+
+  EXPECT_EQ(recorder.FlushAtShutdown(), 0u);
+  EXPECT_EQ(recorder.fault(), StoreFault::kNone);
+  EXPECT_EQ(recorder.lost(), 0);
+  auto sessions = store->Sessions();
+  ASSERT_TRUE(sessions.ok());
+  ASSERT_EQ(sessions->size(), 1u);
+  auto exercises = store->Exercises(sessions->front().id);
+  ASSERT_TRUE(exercises.ok());
+  ASSERT_EQ(exercises->size(), 1u);
+  auto repetitions = store->Repetitions(exercises->front().id);
+  ASSERT_TRUE(repetitions.ok());
+  ASSERT_EQ(repetitions->size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ((*repetitions)[i].record.index, i);
+  auto events = store->Events(sessions->front().id);
+  ASSERT_TRUE(events.ok());
+  EXPECT_EQ(events->size(), 1u);
+  EXPECT_EQ(*store->IntegrityCheck(), "ok");
+}
+
+// The same retries as inline (above), made by the writer thread.
+TEST(StoreRecorder, InTheBackgroundAFullDiskIsRetriedAndNothingIsLost) {
+  const FaultScope faults;
+  const auto dir = Dir("background_full");
+  auto store = SessionStore::Open((dir / "s.db").string(), FaultVfs::kName);
+  ASSERT_TRUE(store.ok()) << store.error().Message();
+  StoreRecorder recorder(&*store, StoreWriting::kBackground);
+  testing::internal::CaptureStderr();
+  recorder.SessionStarted(MakeSession());
+  recorder.ExerciseStarted(0, MakeExercise());
+  ASSERT_TRUE(WaitFor([&] { return recorder.pending() == 0 && recorder.session_id() != 0; }));
+  FaultVfs::Set(SQLITE_FULL);
+  for (int i = 0; i < 3; ++i) recorder.RepetitionDone(MakeOutcome(i));
+  EXPECT_TRUE(WaitFor([&] { return recorder.fault() == StoreFault::kDiskFull; }));
+  EXPECT_EQ(recorder.pending(), 3u);
+  EXPECT_EQ(recorder.ScreenNotice(10.0), "Results not saved yet: disk full");
+
+  FaultVfs::Clear();
+  double now = 10.0;
+  EXPECT_TRUE(WaitFor([&] {
+    recorder.Retry(now += StoreRecorder::kRetryIntervalS);
+    return recorder.pending() == 0 && recorder.fault() == StoreFault::kNone;
+  }));
+  recorder.SessionEnded({"2024-05-01T10:00:00+02:00", SessionStatus::kCompleted, "3 of 3"});
+  EXPECT_EQ(recorder.FlushAtShutdown(), 0u);
+  const std::string journal = testing::internal::GetCapturedStderr();
+  EXPECT_NE(journal.find("results saved again: 3 record(s) written late"), std::string::npos)
+      << journal;
+  EXPECT_EQ(recorder.written_late(), 3);
+  EXPECT_EQ(recorder.lost(), 0);
+  auto sessions = store->Sessions();
+  ASSERT_TRUE(sessions.ok());
+  ASSERT_EQ(sessions->size(), 1u);
+  EXPECT_TRUE(sessions->front().end.has_value());
+  auto exercises = store->Exercises(sessions->front().id);
+  ASSERT_TRUE(exercises.ok());
+  ASSERT_EQ(exercises->size(), 1u);
+  auto repetitions = store->Repetitions(exercises->front().id);
+  ASSERT_TRUE(repetitions.ok());
+  EXPECT_EQ(repetitions->size(), 3u);
 }
 
 TEST(StoreRecorder, WaitsOutAnotherProgramsLock) {
