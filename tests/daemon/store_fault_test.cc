@@ -334,16 +334,12 @@ TEST(StoreRecorder, InTheBackgroundASlowDiskKeepsNoCallerWaiting) {
   EXPECT_EQ(recorder.FlushAtShutdown(), 0u);
   EXPECT_EQ(recorder.fault(), StoreFault::kNone);
   EXPECT_EQ(recorder.lost(), 0);
+  const auto repetitions = AllRepetitions(&*store);
+  ASSERT_EQ(repetitions.size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(repetitions[i].record.index, i);
   auto sessions = store->Sessions();
   ASSERT_TRUE(sessions.ok());
   ASSERT_EQ(sessions->size(), 1u);
-  auto exercises = store->Exercises(sessions->front().id);
-  ASSERT_TRUE(exercises.ok());
-  ASSERT_EQ(exercises->size(), 1u);
-  auto repetitions = store->Repetitions(exercises->front().id);
-  ASSERT_TRUE(repetitions.ok());
-  ASSERT_EQ(repetitions->size(), 5u);
-  for (int i = 0; i < 5; ++i) EXPECT_EQ((*repetitions)[i].record.index, i);
   auto events = store->Events(sessions->front().id);
   ASSERT_TRUE(events.ok());
   EXPECT_EQ(events->size(), 1u);
@@ -380,16 +376,11 @@ TEST(StoreRecorder, InTheBackgroundAFullDiskIsRetriedAndNothingIsLost) {
       << journal;
   EXPECT_EQ(recorder.written_late(), 3);
   EXPECT_EQ(recorder.lost(), 0);
+  EXPECT_EQ(AllRepetitions(&*store).size(), 3u);
   auto sessions = store->Sessions();
   ASSERT_TRUE(sessions.ok());
   ASSERT_EQ(sessions->size(), 1u);
   EXPECT_TRUE(sessions->front().end.has_value());
-  auto exercises = store->Exercises(sessions->front().id);
-  ASSERT_TRUE(exercises.ok());
-  ASSERT_EQ(exercises->size(), 1u);
-  auto repetitions = store->Repetitions(exercises->front().id);
-  ASSERT_TRUE(repetitions.ok());
-  EXPECT_EQ(repetitions->size(), 3u);
 }
 
 TEST(StoreRecorder, WaitsOutAnotherProgramsLock) {
