@@ -47,6 +47,8 @@ class OpenNiBodySource : public BodySource {
   std::string Describe() const override;
   // Why the last open or read failed, or "".
   const std::string& last_error() const { return last_error_; }
+  // A recording's frames the file driver dropped before they were read (OpenNiDepthReader).
+  int skipped_frames() const { return reader_ ? reader_->skipped_frames() : 0; }
 
  private:
   std::string uri_;

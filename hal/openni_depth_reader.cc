@@ -43,7 +43,9 @@ struct OpenNiDepthReader::Impl {
   std::string uri;
   bool recording = false;
   int frames = 0;
+  // Live: frames read. Recording: the number of the last frame read (frames are 1..frames).
   int delivered = 0;
+  int skipped = 0;
   bool started = false;
 
   ~Impl() {
@@ -107,7 +109,7 @@ motion::Result<std::unique_ptr<OpenNiDepthReader>> OpenNiDepthReader::Open(
     openni::PlaybackControl* playback = impl->device.getPlaybackControl();
     if (playback == nullptr) return motion::Error{name, 0, "no playback control"};
     playback->setRepeatEnabled(false);
-    playback->setSpeed(-1.0f);  // As fast as frames are read, each one delivered.
+    playback->setSpeed(-1.0f);  // A frame each time the reader waits for one.
     impl->frames = playback->getNumberOfFrames(impl->stream);
     if (impl->frames <= 0) return motion::Error{name, 0, "recording holds no depth frames"};
   } else {
@@ -182,9 +184,27 @@ DepthReadStatus OpenNiDepthReader::Read(int timeout_ms, motion::DepthImage* imag
         reinterpret_cast<const uint16_t*>(bytes + static_cast<size_t>(v) * f.getStrideInBytes());
     std::copy(row, row + w, image->depth_mm.begin() + static_cast<ptrdiff_t>(v) * w);
   }
-  ++impl_->delivered;
+  CountDelivered(f.getFrameIndex());
   return DepthReadStatus::kFrame;
 }
+
+void OpenNiDepthReader::CountDelivered(int frame_number) {
+  if (!impl_->recording) {
+    ++impl_->delivered;
+    return;
+  }
+  // A recording's frames carry their number in the file, 1..frames (CheckOniBytes checked
+  // them). The file driver can replace a frame not yet read with the next one when the reader
+  // falls behind (one frame waits per stream, and every wait pokes the player), so the number,
+  // not a count, says how far playback is and how many frames were skipped.
+  const int number = frame_number > impl_->delivered && frame_number <= impl_->frames
+                         ? frame_number
+                         : impl_->delivered + 1;
+  impl_->skipped += number - impl_->delivered - 1;
+  impl_->delivered = number;
+}
+
+int OpenNiDepthReader::skipped_frames() const { return impl_->skipped; }
 
 bool OpenNiDepthReader::is_recording() const { return impl_->recording; }
 int OpenNiDepthReader::recording_frames() const { return impl_->frames; }

@@ -26,7 +26,7 @@ struct OpenNiDepthOptions {
 enum class DepthReadStatus {
   kFrame,    // `image` holds a new frame.
   kTimeout,  // Nothing arrived within the timeout (a live sensor may still deliver later).
-  kEnded,    // A recording is over: every frame was delivered.
+  kEnded,    // A recording is over: its last frame was delivered (see skipped_frames()).
   kFailed,   // The device or file failed (unplugged, corrupt); reopen to go on.
 };
 
@@ -52,6 +52,9 @@ class OpenNiDepthReader {
   // Whether this plays a recording, and its frame count (0 for a live sensor).
   bool is_recording() const;
   int recording_frames() const;
+  // A recording's frames the file driver dropped before they were read (it keeps one frame
+  // waiting per stream; a reader that falls behind, on a loaded machine, loses the older one).
+  int skipped_frames() const;
   // The stream's field of view and size, as depth-to-world uses them.
   motion::DepthIntrinsics intrinsics() const;
   // The sensor-frame point (metres) at pixel (u, v) and depth `depth_mm`, computed by OpenNI2's
@@ -63,6 +66,8 @@ class OpenNiDepthReader {
  private:
   struct Impl;
   explicit OpenNiDepthReader(std::unique_ptr<Impl> impl);
+  // Advances the count of frames read by the one numbered `frame_number` (OpenNI2's index).
+  void CountDelivered(int frame_number);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -47,9 +47,12 @@ TEST(OpenNiBodySource, TracksARecordingThroughTheFileDriverThenEnds) {
     if (status == SourceStatus::kNoNewFrame)
       std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
-  std::printf("%d polls, %d frames\n", polls, new_frames);
+  std::printf("%d polls, %d frames, %d skipped\n", polls, new_frames, source.skipped_frames());
   EXPECT_EQ(status, SourceStatus::kEnded);
-  EXPECT_EQ(new_frames, placed.frame_count());
+  // On a loaded machine the file driver may drop a frame the reader was slow to take (CI once
+  // lost the 62nd of 63 and, counting frames instead of reading their numbers, never ended).
+  EXPECT_EQ(new_frames + source.skipped_frames(), placed.frame_count());
+  EXPECT_LE(source.skipped_frames(), placed.frame_count() / 10);
   EXPECT_LT(head_error / std::max(new_frames, 1), 0.25);
   EXPECT_EQ(source.joint_names().front(), "SpineBase");
 }

@@ -67,6 +67,7 @@ TEST(OpenNiDepthReader, PlaysWrittenRecordingFrameForFrame) {
   }
   motion::DepthImage image;
   EXPECT_EQ((*reader)->Read(100, &image), DepthReadStatus::kEnded);
+  EXPECT_EQ((*reader)->skipped_frames(), 0);
 }
 
 TEST(OpenNiDepthReader, PlaysVgaRecording) {
