@@ -48,7 +48,7 @@ void StoreRecorder::Record(PendingWrite write, bool now) {
   bool flush = now;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (queued_ + inbox_.size() < pending_.capacity()) {
+    if (WaitingLocked() < pending_.capacity()) {
       inbox_.push_back(std::move(write));
     } else {
       DropPastCapacity();
@@ -58,6 +58,8 @@ void StoreRecorder::Record(PendingWrite write, bool now) {
   }
   if (flush) RequestFlush();
 }
+
+size_t StoreRecorder::WaitingLocked() const { return queued_ + inbox_.size(); }
 
 void StoreRecorder::DropPastCapacity() {
   ++lost_;
@@ -171,8 +173,7 @@ void StoreRecorder::Retry(double now_s) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     now_s_ = now_s;
-    const bool waiting = queued_ > 0 || !inbox_.empty();
-    if (!waiting || now_s - last_try_s_ < kRetryIntervalS) return;
+    if (WaitingLocked() == 0 || now_s - last_try_s_ < kRetryIntervalS) return;
     // Due: counted from now, so a slow write is not asked for again while it runs.
     last_try_s_ = now_s;
   }
@@ -199,7 +200,7 @@ StoreFault StoreRecorder::fault() const {
 
 size_t StoreRecorder::pending() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return queued_ + inbox_.size();
+  return WaitingLocked();
 }
 
 int64_t StoreRecorder::written_late() const {
@@ -235,7 +236,7 @@ std::string StoreRecorder::StatusText() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   if (fault_ == StoreFault::kNone) return "";
   return "results not saved: " + std::string(StoreFaultText(fault_)) + " (" +
-         std::to_string(queued_ + inbox_.size()) + " waiting)";
+         std::to_string(WaitingLocked()) + " waiting)";
 }
 
 void StoreRecorder::SessionStarted(const SessionRecord& session) {

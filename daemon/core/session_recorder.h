@@ -120,6 +120,8 @@ class StoreRecorder : public SessionRecorder {
   // Called with mutex_ held.
   void Journal(const std::string& line);
   void DropPastCapacity();
+  // Records not in the store yet: those Flush holds and those since (what pending() says).
+  size_t WaitingLocked() const;
   void UpdateAfterFlush(const FlushResult& result, StoreFault before, size_t still_waiting);
 
   SessionStore* store_;
