@@ -24,13 +24,9 @@ constexpr int kCylinderSegments = 14;
 // their radius by this factor; a sphere of the full radius bulges out of every side where a bone
 // meets it, as a ring of beads, so it is drawn this much smaller.
 const float kJointSphereScale = static_cast<float>(std::cos(std::numbers::pi / kCylinderSegments));
-// Floor quad half size and the distances (from under the figures) over which it fades into the
-// background, metres: a calm horizon rather than a hard edge.
-constexpr float kFloorHalfSizeM = 8.0f;
-// Floor grid cells per side: 0.5 m cells carry the metres-wide fade smoothly.
-constexpr int kFloorGridCells = 32;
-// Shadows sit this far above the floor so they never fight it for depth, metres.
-constexpr float kShadowLiftM = 0.003f;
+// The distances (from under the figures) over which the floor fades into the background,
+// metres: a calm horizon rather than a hard edge. The floor is one square reaching the end of
+// the fade; past it the clear colour is the same background.
 constexpr float kFloorFadeStartM = 2.5f;
 constexpr float kFloorFadeEndM = 7.0f;
 // Arrow proportions, as fractions of its length (and a floor in metres so short ones still read).
@@ -101,12 +97,11 @@ struct Renderer::State {
         floor_background = -1, floor_fade_start = -1, floor_fade_end = -1;
   GLuint shadow_program = 0;
   GLint shadow_view_projection = -1, shadow_rect = -1, shadow_floor_y = -1;
-  GLsizei floor_vertex_count = 0;
   GLint text_viewport = -1, text_atlas = -1, text_colour = -1, text_solid = -1;
 
   GLuint sphere_vao = 0, sphere_vertices = 0, sphere_indices = 0, sphere_instances = 0;
   GLuint cylinder_vao = 0, cylinder_vertices = 0, cylinder_indices = 0, cylinder_instances = 0;
-  GLuint floor_vao = 0, floor_vertices = 0, quad_vao = 0, quad_vertices = 0;
+  GLuint quad_vao = 0, quad_vertices = 0;
   GLuint text_vao = 0, text_vertices = 0;
   GLsizei sphere_index_count = 0, cylinder_index_count = 0;
   size_t sphere_capacity = 0, cylinder_capacity = 0, text_capacity = 0;  // bytes
@@ -128,11 +123,11 @@ struct Renderer::State {
     for (GLuint program : {sphere.id, cylinder.id, floor_program, shadow_program, text_program}) {
       if (program != 0) gl.DeleteProgram(program);
     }
-    const std::array<GLuint, 5> vaos = {sphere_vao, cylinder_vao, floor_vao, quad_vao, text_vao};
+    const std::array<GLuint, 4> vaos = {sphere_vao, cylinder_vao, quad_vao, text_vao};
     gl.DeleteVertexArrays(static_cast<GLsizei>(vaos.size()), vaos.data());
-    const std::array<GLuint, 9> buffers = {sphere_vertices,   sphere_indices,   sphere_instances,
+    const std::array<GLuint, 8> buffers = {sphere_vertices,   sphere_indices,   sphere_instances,
                                            cylinder_vertices, cylinder_indices, cylinder_instances,
-                                           floor_vertices,    quad_vertices,    text_vertices};
+                                           quad_vertices,     text_vertices};
     gl.DeleteBuffers(static_cast<GLsizei>(buffers.size()), buffers.data());
     const std::array<GLuint, 2> fbos = {draw_fbo, resolve_fbo};
     gl.DeleteFramebuffers(static_cast<GLsizei>(fbos.size()), fbos.data());
@@ -319,26 +314,6 @@ struct Renderer::State {
     MakeInstancedVao(cylinder_mesh, 3, &cylinder_vao, &cylinder_vertices, &cylinder_indices,
                      &cylinder_instances);
 
-    g.GenVertexArrays(1, &floor_vao);
-    g.BindVertexArray(floor_vao);
-    g.GenBuffers(1, &floor_vertices);
-    g.BindBuffer(GL_ARRAY_BUFFER, floor_vertices);
-    std::vector<float> grid;
-    for (int i = 0; i < kFloorGridCells; ++i) {
-      for (int j = 0; j < kFloorGridCells; ++j) {
-        const float x0 = -1.0f + 2.0f * static_cast<float>(i) / kFloorGridCells;
-        const float x1 = -1.0f + 2.0f * static_cast<float>(i + 1) / kFloorGridCells;
-        const float z0 = -1.0f + 2.0f * static_cast<float>(j) / kFloorGridCells;
-        const float z1 = -1.0f + 2.0f * static_cast<float>(j + 1) / kFloorGridCells;
-        grid.insert(grid.end(), {x0, z0, x0, z1, x1, z1, x0, z0, x1, z1, x1, z0});
-      }
-    }
-    floor_vertex_count = static_cast<GLsizei>(grid.size() / 2);
-    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(grid.size() * sizeof(float)), grid.data(),
-                 GL_STATIC_DRAW);
-    g.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    g.EnableVertexAttribArray(0);
-
     g.GenVertexArrays(1, &quad_vao);
     g.BindVertexArray(quad_vao);
     g.GenBuffers(1, &quad_vertices);
@@ -404,14 +379,17 @@ struct Renderer::State {
     g.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     g.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, entry.atlas.width, entry.atlas.height, 0, GL_RED,
                  GL_UNSIGNED_BYTE, entry.atlas.coverage.data());
-    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    // The glyphs sit on whole pixels at their atlas size (LayoutText), so each fragment lands on
+    // a texel's centre: nearest gives what linear would, for less work in a software sampler.
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     atlases.push_back(std::move(entry));
     return &atlases.back();
   }
 
+  // The floor and the shadows on it, drawn first and with the depth test off (see Draw).
   void DrawFloor(const Scene& scene, const float* view_projection) {
     const GlApi& g = gl();
     const Eigen::AlignedBox3d bounds = FiguresBounds(scene.figures);
@@ -420,22 +398,22 @@ struct Renderer::State {
     g.UniformMatrix4fv(floor_view_projection, 1, GL_FALSE, view_projection);
     g.Uniform3f(floor_centre, static_cast<float>(centre.x()),
                 static_cast<float>(scene.floor_height_m), static_cast<float>(centre.z()));
-    g.Uniform1f(floor_half_size, kFloorHalfSizeM);
+    g.Uniform1f(floor_half_size, kFloorFadeEndM);
     g.Uniform4f(floor_colour, kFloorGrey.r, kFloorGrey.g, kFloorGrey.b, 1.0f);
     g.Uniform4f(floor_background, scene.background.r, scene.background.g, scene.background.b, 1.0f);
     g.Uniform1f(floor_fade_start, kFloorFadeStartM);
     g.Uniform1f(floor_fade_end, kFloorFadeEndM);
-    g.BindVertexArray(floor_vao);
-    g.DrawArrays(GL_TRIANGLES, 0, floor_vertex_count);
+    // One square, the fade per fragment: llvmpipe's cost per triangle (clipping, set-up,
+    // binning to tiles) made a finer grid carrying the fade in its vertices cost more.
+    g.BindVertexArray(quad_vao);
+    g.DrawArrays(GL_TRIANGLES, 0, 6);
 
     // Soft shadows under the figures ground them on the floor.
     g.Enable(GL_BLEND);
     g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    g.DepthMask(GL_FALSE);
     g.UseProgram(shadow_program);
     g.UniformMatrix4fv(shadow_view_projection, 1, GL_FALSE, view_projection);
-    g.Uniform1f(shadow_floor_y, static_cast<float>(scene.floor_height_m) + kShadowLiftM);
-    g.BindVertexArray(quad_vao);
+    g.Uniform1f(shadow_floor_y, static_cast<float>(scene.floor_height_m));
     int shadows = 0;
     for (const FigureDrawable& figure : scene.figures) {
       const Eigen::AlignedBox3d box = FigureBounds(figure);
@@ -447,7 +425,6 @@ struct Renderer::State {
                   static_cast<float>(std::max(0.2, half.z() + 0.1)));
       g.DrawArrays(GL_TRIANGLES, 0, 6);
     }
-    g.DepthMask(GL_TRUE);
     g.Disable(GL_BLEND);
   }
 
@@ -611,12 +588,16 @@ struct Renderer::State {
     // interpolated position.
     const LitView view{view_projection.data(), scene.camera.eye,
                        (scene.camera.eye - scene.camera.target).normalized()};
+    g.Disable(GL_BLEND);
+    g.Disable(GL_CULL_FACE);
+    // The floor lies under everything (at the figures' lowest point) and is drawn first, so it
+    // needs no depth: without the test and the write the software rasteriser skips a depth
+    // read and write for half the screen.
+    g.Disable(GL_DEPTH_TEST);
+    DrawFloor(scene, view_projection.data());
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LESS);
     g.DepthMask(GL_TRUE);
-    g.Disable(GL_BLEND);
-    g.Disable(GL_CULL_FACE);
-    DrawFloor(scene, view_projection.data());
 
     // Closed meshes: the back faces are hidden, so skip rasterising them.
     g.Enable(GL_CULL_FACE);

@@ -126,29 +126,29 @@ void main() {
 )";
 
 const std::string_view kFloorVertexShader = R"(
-layout(location = 0) in vec2 a_corner;  // a grid over [-1, 1]^2
+layout(location = 0) in vec2 a_corner;  // [-1, 1]^2
 uniform mat4 u_view_projection;
 uniform vec3 u_centre;  // floor point under the figures
 uniform float u_half_size;
-uniform vec4 u_floor_colour;
-uniform vec4 u_background;
-uniform float u_fade_start;
-uniform float u_fade_end;
-out vec3 v_colour;
+out vec2 v_from_centre;  // metres, on the floor
 void main() {
-  vec3 world = u_centre + vec3(a_corner.x, 0.0, a_corner.y) * u_half_size;
-  // The fade is smooth over metres, so the grid's vertices carry it and the fragments only
-  // interpolate: the floor covers half the screen and software rasterisers pay per fragment.
-  float far = smoothstep(u_fade_start, u_fade_end, length(world.xz - u_centre.xz));
-  v_colour = mix(u_floor_colour.rgb, u_background.rgb, far);
+  v_from_centre = a_corner * u_half_size;
+  vec3 world = u_centre + vec3(v_from_centre.x, 0.0, v_from_centre.y);
   gl_Position = u_view_projection * vec4(world, 1.0);
 }
 )";
 
 const std::string_view kFloorFragmentShader = R"(
-in vec3 v_colour;
+in vec2 v_from_centre;
+uniform vec4 u_floor_colour;
+uniform vec4 u_background;
+uniform float u_fade_start;
+uniform float u_fade_end;
 layout(location = 0) out vec4 frag_colour;
-void main() { frag_colour = vec4(v_colour, 1.0); }
+void main() {
+  float far = smoothstep(u_fade_start, u_fade_end, length(v_from_centre));
+  frag_colour = vec4(mix(u_floor_colour.rgb, u_background.rgb, far), 1.0);
+}
 )";
 
 const std::string_view kShadowVertexShader = R"(
