@@ -389,9 +389,12 @@ struct Renderer::State {
     return &atlases.back();
   }
 
-  // The floor and the shadows on it, drawn first and with the depth test off (see Draw).
+  // The floor and the shadows on it, drawn first. The floor lies under everything (at the
+  // figures' lowest point), so it needs no depth: without the test and the write the software
+  // rasteriser skips a depth read and write for half the screen. Leaves the depth test off.
   void DrawFloor(const Scene& scene, const float* view_projection) {
     const GlApi& g = gl();
+    g.Disable(GL_DEPTH_TEST);
     const Eigen::AlignedBox3d bounds = FiguresBounds(scene.figures);
     const Eigen::Vector3d centre = bounds.isEmpty() ? scene.camera.target : bounds.center();
     g.UseProgram(floor_program);
@@ -590,10 +593,6 @@ struct Renderer::State {
                        (scene.camera.eye - scene.camera.target).normalized()};
     g.Disable(GL_BLEND);
     g.Disable(GL_CULL_FACE);
-    // The floor lies under everything (at the figures' lowest point) and is drawn first, so it
-    // needs no depth: without the test and the write the software rasteriser skips a depth
-    // read and write for half the screen.
-    g.Disable(GL_DEPTH_TEST);
     DrawFloor(scene, view_projection.data());
     g.Enable(GL_DEPTH_TEST);
     g.DepthFunc(GL_LESS);
