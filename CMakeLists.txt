@@ -14,9 +14,31 @@ option(VT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(VT_BUILD_TESTS "Build the tests" ON)
 option(VT_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 option(VT_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; ASan and UBSan)" OFF)
+option(VT_CCACHE "Compile through ccache when it is installed (scripts/install-deps installs it)" ON)
 
+# ccache, set so that a new clone in another folder reuses the objects of an old one (CI builds a
+# fresh clone each time): base_dir makes the paths under the tree relative before they are hashed,
+# and hash_dir=false keeps the build folder out of the hash (it only names the debug info's
+# compilation folder).
+# No source's command line may hold an absolute path of the tree for this to work: the paths the
+# tests and the CLI need are compiled into one generated source each (tests/test_paths.h,
+# daemon/cli/shipped_config_dir.h). The cache is ccache's own (~/.cache/ccache), outside the tree.
+if(VT_CCACHE)
+  find_program(VT_CCACHE_PROGRAM ccache)
+  if(VT_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER
+        ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=true
+        ${VT_CCACHE_PROGRAM})
+  else()
+    message(STATUS "ccache not found: compiling without it")
+  endif()
+endif()
+
+# The sanitizer and fuzz builds carry line tables only (-g1): all that a report needs to name the
+# file and line of each frame, for a third less compile time than full debug information.
 if(VT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -27,7 +49,7 @@ if(VT_FUZZ)
     message(FATAL_ERROR "VT_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+                      -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

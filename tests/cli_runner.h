@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "test_paths.h"
+
 namespace vt::test {
 
 struct CliRun {
@@ -23,7 +25,7 @@ struct CliRun {
 inline CliRun RunCli(const std::string& args) {
   const auto err_path = std::filesystem::temp_directory_path() /
                         ("vt_cli_stderr_" + std::to_string(getpid()) + ".txt");
-  const std::string command = std::string(VT_CLI_BINARY) + " " + args + " 2>" + err_path.string();
+  const std::string command = vt::test::CliBinary() + " " + args + " 2>" + err_path.string();
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;

@@ -11,20 +11,22 @@
 #include <string>
 #include <vector>
 
+#include "test_paths.h"
+
 namespace vt::test {
 
 // A file in ../shared/data (the real recordings).
 inline std::string SharedData(const std::string& name) {
-  return std::string(VT_SHARED_DATA_DIR) + "/" + name;
+  return vt::test::SharedDataDir() + "/" + name;
 }
 // A file in tests/data (the project's own test inputs).
 inline std::string TestData(const std::string& name) {
-  return std::string(VT_TEST_DATA_DIR) + "/" + name;
+  return vt::test::TestDataDir() + "/" + name;
 }
 // Every Kinect skeleton-stream CSV in ../shared/data (all *.csv but labels.csv), sorted.
 inline std::vector<std::string> SharedKinectRecordings() {
   std::vector<std::string> out;
-  for (const auto& entry : std::filesystem::directory_iterator(VT_SHARED_DATA_DIR)) {
+  for (const auto& entry : std::filesystem::directory_iterator(vt::test::SharedDataDir())) {
     const auto& path = entry.path();
     if (path.extension() == ".csv" && path.filename() != "labels.csv") out.push_back(path.string());
   }

@@ -7,6 +7,7 @@
 #include "config/patient_profile_file.h"
 #include "daemon/cli/command.h"
 #include "daemon/cli/exercise_input.h"
+#include "daemon/cli/shipped_config_dir.h"
 #include "daemon/core/metrics_json.h"
 #include "motion/simulated_session.h"
 
@@ -28,7 +29,7 @@ std::string ProfilePath(const std::string& profile) {
   if (std::filesystem::exists(profile, ec) || profile.find('/') != std::string::npos) {
     return profile;
   }
-  return std::string(VT_CONFIG_DIR) + "/patients/" + profile + ".toml";
+  return ShippedConfigDir() + "/patients/" + profile + ".toml";
 }
 
 int RunSimulate(const SimulateArgs& args) {

@@ -29,7 +29,7 @@ struct Fixture {
 
 // Null when the shipped exercise cannot be loaded (the benchmark then reports the error).
 std::unique_ptr<Fixture> Load(benchmark::State& state) {
-  auto exercise = LoadExercise(std::string(VT_CONFIG_DIR) +
+  auto exercise = LoadExercise(vt::test::ConfigDir() +
                                "/exercises/shoulder-abduction-right/demonstration.csv");
   if (!exercise) {
     state.SkipWithError(exercise.error().Message().c_str());

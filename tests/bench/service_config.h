@@ -7,10 +7,12 @@
 #include <string>
 #include <unistd.h>
 
+#include "test_paths.h"
+
 namespace vt::bench {
 
 inline std::string WriteLongSessionConfig() {
-  const std::string config_dir = VT_CONFIG_DIR;
+  const std::string config_dir = vt::test::ConfigDir();
   const auto dir = std::filesystem::temp_directory_path() /
                    ("vt_bench_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);

@@ -3,10 +3,8 @@ file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 add_executable(cli_tests ${cli_test_sources})
 target_link_libraries(cli_tests PRIVATE motion render vt_test_support nlohmann_json::nlohmann_json
                                         GTest::gtest_main)
-target_compile_definitions(cli_tests PRIVATE VT_CLI_BINARY="$<TARGET_FILE:vtherapist>")
 add_dependencies(cli_tests vtherapist)
 # The report's tests report on the session the daemon's main job stores.
-target_compile_definitions(cli_tests PRIVATE VT_DAEMON_BINARY="$<TARGET_FILE:vtherapistd>")
 add_dependencies(cli_tests vtherapistd)
 # The report's browser test needs headless Chromium (scripts/install-deps installs it).
 find_program(VT_CHROMIUM NAMES chromium chromium-browser)

@@ -16,7 +16,7 @@ using nlohmann::json;
 using test::RunCli;
 
 const std::string kExercise =
-    std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv";
+    vt::test::ConfigDir() + "/exercises/shoulder-abduction-right/demonstration.csv";
 
 TEST(CliAnalyze, PrintsTheContractFields) {
   const auto run = RunCli("analyze " + kExercise + " --json");

@@ -14,7 +14,7 @@ using nlohmann::json;
 using test::RunCli;
 
 const std::string kExercise =
-    std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv";
+    vt::test::ConfigDir() + "/exercises/shoulder-abduction-right/demonstration.csv";
 
 TEST(CliScore, PrintsTheContractFields) {
   const auto run = RunCli("score --exercise " + test::SharedData("uiprmd_m07_s01_e01_correct.csv") +

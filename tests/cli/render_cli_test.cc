@@ -17,7 +17,7 @@ using nlohmann::json;
 using test::RunCli;
 
 const std::string kExercise =
-    std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv";
+    vt::test::ConfigDir() + "/exercises/shoulder-abduction-right/demonstration.csv";
 
 TEST(CliRender, WritesOneKioskFrameAtTheGivenTime) {
   const auto dir = test::TempDir("cli_render_one_frame");

@@ -35,7 +35,7 @@ class CliReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new fs::path(test::TempDir("cli_report_" + std::to_string(getpid())));
-    const std::string command = std::string(VT_DAEMON_BINARY) + " --config " + VT_CONFIG_DIR +
+    const std::string command = vt::test::DaemonBinary() + " --config " + vt::test::ConfigDir() +
                                 "/vtherapist.toml --clock virtual --max-ticks 3000 --db " + Db() +
                                 " >" + (*dir_ / "daemon.out").string() + " 2>" +
                                 (*dir_ / "daemon.err").string();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "config_files.h"
+#include "test_paths.h"
 
 namespace vt::config {
 namespace {
@@ -59,7 +60,7 @@ void ExpectDefaultAdaptation(const motion::AdaptationSettings& a) {
 // ---- The shipped configuration ----
 
 TEST(DaemonConfig, ShippedDefaultLoadsAndRunsWithoutHardware) {
-  const fs::path dir = VT_CONFIG_DIR;
+  const fs::path dir = vt::test::ConfigDir();
   const std::string path = (dir / "vtherapist.toml").string();
   const auto config = LoadDaemonConfig(path);
   ASSERT_TRUE(config.ok()) << config.error().Message();
@@ -87,7 +88,7 @@ TEST(DaemonConfig, ShippedDefaultLoadsAndRunsWithoutHardware) {
 
 // The shipped file writes out the defaults it documents; they must be the structs' own.
 TEST(DaemonConfig, ShippedDefaultStatesTheStructDefaults) {
-  const auto config = LoadDaemonConfig(std::string(VT_CONFIG_DIR) + "/vtherapist.toml");
+  const auto config = LoadDaemonConfig(vt::test::ConfigDir() + "/vtherapist.toml");
   ASSERT_TRUE(config.ok()) << config.error().Message();
   EXPECT_EQ(config->loop.rate_hz, LoopConfig{}.rate_hz);
   const SessionConfig session;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "config_files.h"
+#include "test_paths.h"
 
 namespace vt::config {
 namespace {
@@ -15,7 +16,7 @@ using test::ConfigTestDir;
 using test::FailsWith;
 using test::WriteFile;
 
-const std::string kLibrary = std::string(VT_CONFIG_DIR) + "/exercises";
+const std::string kLibrary = vt::test::ConfigDir() + "/exercises";
 
 TEST(ExerciseLibrary, ShippedShoulderAbductionLoads) {
   const auto entry = LoadExerciseEntry(kLibrary, "shoulder-abduction-right");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "config_files.h"
+#include "test_paths.h"
 
 namespace vt::config {
 namespace {
@@ -17,7 +18,7 @@ using test::FailsWith;
 using test::WriteFile;
 
 std::string ShippedProfile(const std::string& name) {
-  return std::string(VT_CONFIG_DIR) + "/patients/" + name + ".toml";
+  return vt::test::ConfigDir() + "/patients/" + name + ".toml";
 }
 
 // Every field equal, names and all.

@@ -8,6 +8,7 @@
 #include "config/daemon_config.h"
 #include "config/exercise_entry_writer.h"
 #include "config_files.h"
+#include "test_paths.h"
 
 namespace vt::config {
 namespace {
@@ -126,7 +127,7 @@ TEST(ProgramFile, AnExercisesDefaultPrescriptionFillsWhatTheProgramLeavesOut) {
 
 TEST(ProgramFile, TheShippedProgramsLoad) {
   for (const char* name : {"demo.toml"}) {
-    auto file = LoadProgramFile(std::string(VT_CONFIG_DIR) + "/programs/" + name);
+    auto file = LoadProgramFile(vt::test::ConfigDir() + "/programs/" + name);
     ASSERT_TRUE(file.ok()) << file.error().Message();
     EXPECT_FALSE(file->patient_id.empty());
     EXPECT_FALSE(file->program.exercises.empty());

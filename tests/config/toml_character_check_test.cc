@@ -9,6 +9,7 @@
 
 #include "config/exercise_library.h"
 #include "config_files.h"
+#include "test_paths.h"
 
 namespace vt::config {
 namespace {
@@ -103,7 +104,7 @@ TEST(TomlCharacterCheck, FollowsTheGrammarThatSeparatesStringsFromTheRest) {
 TEST(TomlCharacterCheck, PassesEveryShippedFileAndFuzzSeed) {
   int files = 0;
   for (const std::string& folder :
-       {std::string(VT_CONFIG_DIR), std::string(VT_CONFIG_DIR) + "/../tests/fuzz/corpus"}) {
+       {vt::test::ConfigDir(), vt::test::ConfigDir() + "/../tests/fuzz/corpus"}) {
     for (const auto& item : std::filesystem::recursive_directory_iterator(folder)) {
       if (item.path().extension() != ".toml") continue;
       std::ifstream in(item.path(), std::ios::binary);

@@ -80,7 +80,7 @@ FaultRun RunWithFaults(const std::string& name, std::vector<FaultWindow> schedul
       dir,
       "[session]\ncountdown_s = 1\nauto_start = true\n"
       "[body_source]\nkind = \"replay\"\nloop = true\nfile = \"" +
-          std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv\"\n" +
+          vt::test::ConfigDir() + "/exercises/shoulder-abduction-right/demonstration.csv\"\n" +
           test_fixture::ShippedProgram("hold_s = 1\nwait_s = 1\nrepetitions = " +
                                        std::to_string(kRepetitions) + "\n"),
       static_cast<int64_t>(seconds * 30));

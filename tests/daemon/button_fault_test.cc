@@ -182,7 +182,7 @@ TEST(ButtonFaults, AStopDuringTheRestBetweenExercisesDoesNotSkipTheNextExercise)
   // exercise, counted it done again and ended "completed" without the next one.
   const auto dir = test::TempDir("button_fault_rest");
   test::WriteText(dir / "buttons.txt", "20.0 stop tap\n22.0 start tap\n");
-  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  const std::string library = vt::test::ConfigDir() + "/exercises";
   const ServiceOptions options = test_fixture::VirtualService(
       dir,
       "[session]\ncountdown_s = 1\nrest_s = 40\nauto_start = true\n"

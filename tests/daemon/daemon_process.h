@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "test_paths.h"
+
 namespace vt::test {
 
 inline std::string ReadText(const std::filesystem::path& path) {
@@ -31,7 +33,7 @@ inline void WriteText(const std::filesystem::path& path, const std::string& text
 
 class DaemonProcess {
  public:
-  // Starts `VT_DAEMON_BINARY args...` with `env` ("NAME=value") added; output goes to
+  // Starts the built vtherapistd with `args` and `env` ("NAME=value") added; output goes to
   // dir/stdout and dir/stderr.
   DaemonProcess(const std::filesystem::path& dir, std::vector<std::string> args,
                 std::vector<std::string> env = {})
@@ -41,7 +43,7 @@ class DaemonProcess {
       if (!freopen(out_.c_str(), "w", stdout) || !freopen(err_.c_str(), "w", stderr)) _exit(127);
       for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
       std::vector<char*> argv;
-      std::string binary = VT_DAEMON_BINARY;
+      std::string binary = vt::test::DaemonBinary();
       argv.push_back(binary.data());
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);

@@ -139,7 +139,7 @@ namespace {
 // The shipped entries made by demonstration: each loads, and its saved analysis is still what
 // the analysis finds in its motion (a change to the analysis that moves them shows here).
 TEST(DemonstrationImport, ShippedEntriesMatchTheirSavedAnalysis) {
-  const std::string library = std::string(VT_CONFIG_DIR) + "/exercises";
+  const std::string library = vt::test::ConfigDir() + "/exercises";
   int checked = 0;
   for (const auto& folder : fs::directory_iterator(library)) {
     auto entry = config::LoadExerciseEntry(library, folder.path().filename().string());

@@ -28,7 +28,7 @@ using Clock = std::chrono::steady_clock;
 constexpr int kKills = 50;
 constexpr unsigned kSeed = 20261217;
 
-const std::string kConfigDir = VT_CONFIG_DIR;
+const std::string kConfigDir = vt::test::ConfigDir();
 
 // A session of kRepetitions repetitions on the shipped exercise. The virtual clock runs as fast
 // as the machine allows; rate_hz, the holds and the waits set how many ticks (and so how much

@@ -9,6 +9,7 @@
 
 #include "config/patient_profile_file.h"
 #include "session_fixture.h"
+#include "test_paths.h"
 
 namespace vt::daemon {
 namespace {
@@ -79,7 +80,7 @@ TEST_F(ScreenSceneTest, EachStateHasItsScreen) {
 }
 
 TEST_F(ScreenSceneTest, ABentElbowIsHighlightedWithItsReminder) {
-  auto profile = config::LoadPatientProfile(std::string(VT_CONFIG_DIR) + "/patients/bent-elbow.toml");
+  auto profile = config::LoadPatientProfile(vt::test::ConfigDir() + "/patients/bent-elbow.toml");
   ASSERT_TRUE(profile.ok()) << profile.error().Message();
   UsePatient(*profile);
   Tick({Press(hal::Button::kStart)});

@@ -18,7 +18,7 @@ namespace vt::daemon::test_fixture {
 // A [program] of the shipped abduction exercise with `exercise_keys` added to its table
 // ("hold_s = 1\nrepetitions = 2\n").
 inline std::string ShippedProgram(const std::string& exercise_keys = "") {
-  return "[program]\nname = \"test\"\nlibrary = \"" + std::string(VT_CONFIG_DIR) +
+  return "[program]\nname = \"test\"\nlibrary = \"" + vt::test::ConfigDir() +
          "/exercises\"\n[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n" +
          exercise_keys;
 }

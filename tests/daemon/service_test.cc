@@ -40,7 +40,7 @@ TEST(Service, ABodySourceThatFailsMidSessionPausesItAndNothingIsLost) {
       dir,
       "[session]\ncountdown_s = 1\nauto_start = true\n"
       "[body_source]\nkind = \"replay\"\nloop = true\nfile = \"" +
-          std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv\"\n" +
+          vt::test::ConfigDir() + "/exercises/shoulder-abduction-right/demonstration.csv\"\n" +
           test_fixture::ShippedProgram("hold_s = 1\nwait_s = 1\nrepetitions = 6\n"),
       30 * 90);
   Service service(options, nullptr);

@@ -14,6 +14,7 @@
 #include "daemon/core/session.h"
 #include "hal/simulated_body_source.h"
 #include "motion/body_points.h"
+#include "test_paths.h"
 
 namespace vt::daemon {
 
@@ -34,7 +35,7 @@ struct FakeRecorder : SessionRecorder {
 class SessionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto config = config::LoadDaemonConfig(std::string(VT_CONFIG_DIR) + "/vtherapist.toml");
+    auto config = config::LoadDaemonConfig(vt::test::ConfigDir() + "/vtherapist.toml");
     ASSERT_TRUE(config.ok()) << config.error().Message();
     config_ = *config;
     auto exercise = motion::LoadExercise(config_.program.exercises[0].entry.demonstration);

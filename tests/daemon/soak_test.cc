@@ -99,7 +99,7 @@ TEST(Soak, HoursOfSessionsKeepMemoryAndDescriptorsFlat) {
   }
   const auto dir = test::TempDir("soak");
   test::WriteText(dir / "buttons.txt", script);
-  const std::string config_dir = VT_CONFIG_DIR;
+  const std::string config_dir = vt::test::ConfigDir();
   const ServiceOptions options = test_fixture::VirtualService(
       dir,
       "[session]\ncountdown_s = 2\nrest_s = 3\ndone_s = 3\n"

@@ -434,7 +434,7 @@ std::string QuickSession() {
   return "[loop]\nrate_hz = 30\n"
          "[session]\ncountdown_s = 0\nrest_s = 1\ndone_s = 600\nauto_start = true\n"
          "[body_source]\nkind = \"simulated\"\npatient = \"" +
-         std::string(VT_CONFIG_DIR) + "/patients/healthy.toml\"\n" +
+         vt::test::ConfigDir() + "/patients/healthy.toml\"\n" +
          test_fixture::ShippedProgram(
              "amplitude = 0.9\nhold_s = 0.5\nwait_s = 0.5\nspeed = 2\nrepetitions = 8\n");
 }

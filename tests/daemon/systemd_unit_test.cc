@@ -55,7 +55,7 @@ class SystemdUnitTest : public ::testing::Test {
     if (RunCommand("systemd-analyze --version").exit_status != 0) {
       GTEST_SKIP() << "systemd-analyze is not installed (Debian package systemd)";
     }
-    shipped_ = fs::path(VT_SYSTEMD_DIR) / kUnitName;
+    shipped_ = fs::path(vt::test::SystemdDir()) / kUnitName;
     text_ = ReadFile(shipped_);
     ASSERT_FALSE(text_.empty()) << "cannot read " << shipped_;
     // `systemd-analyze verify` fails a unit whose ExecStart= program does not exist, and

@@ -17,7 +17,7 @@ namespace {
 using test::DaemonProcess;
 using test::RunDaemon;
 
-const std::string kConfigDir = VT_CONFIG_DIR;
+const std::string kConfigDir = vt::test::ConfigDir();
 const std::string kShippedConfig = kConfigDir + "/vtherapist.toml";
 
 std::filesystem::path Dir(const std::string& name) {

@@ -10,6 +10,7 @@
 
 #include "config/daemon_config.h"
 #include "fuzz_support.h"
+#include "test_paths.h"
 
 namespace vt::fuzz {
 
@@ -104,7 +105,7 @@ inline const std::filesystem::path& ConfigScratch() {
     std::filesystem::create_directories(path);
     for (const char* name : {"exercises", "patients", "buttons"}) {
       std::error_code ec;
-      std::filesystem::create_directory_symlink(std::filesystem::path(VT_CONFIG_DIR) / name,
+      std::filesystem::create_directory_symlink(std::filesystem::path(vt::test::ConfigDir()) / name,
                                                 path / name, ec);
     }
     return path;

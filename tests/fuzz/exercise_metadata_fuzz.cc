@@ -9,6 +9,7 @@
 
 #include "config/exercise_library.h"
 #include "config_fuzz_support.h"
+#include "test_paths.h"
 
 namespace {
 
@@ -18,7 +19,7 @@ const std::filesystem::path& Library() {
     const auto path = vt::fuzz::ScratchDir() / "library";
     std::filesystem::create_directories(path / "fuzz");
     std::error_code ec;
-    std::filesystem::create_symlink(std::filesystem::path(VT_CONFIG_DIR) /
+    std::filesystem::create_symlink(std::filesystem::path(vt::test::ConfigDir()) /
                                         "exercises/shoulder-abduction-right/demonstration.csv",
                                     path / "fuzz/demonstration.csv", ec);
     return path;

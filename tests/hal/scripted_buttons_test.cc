@@ -167,7 +167,7 @@ TEST(ScriptedButtons, RejectsAScriptBuiltInCodeThatBreaksTheRules) {
 }
 
 TEST(ScriptedButtons, TheShippedStartOnceScriptTapsStartOneSecondIn) {
-  const std::string path = std::string(VT_CONFIG_DIR) + "/buttons/start-once.txt";
+  const std::string path = vt::test::ConfigDir() + "/buttons/start-once.txt";
   auto opened = ScriptedButtons::Open(path);
   ASSERT_TRUE(opened.ok()) << opened.error().Message();
   ScriptedButtons& buttons = **opened;

@@ -12,7 +12,7 @@ namespace {
 
 const motion::Exercise& Exercise() {
   static const std::unique_ptr<motion::Exercise> exercise = [] {
-    auto e = motion::LoadExercise(std::string(VT_CONFIG_DIR) +
+    auto e = motion::LoadExercise(vt::test::ConfigDir() +
                                   "/exercises/shoulder-abduction-right/demonstration.csv");
     if (!e) ADD_FAILURE() << e.error().Message();
     return std::make_unique<motion::Exercise>(std::move(*e));

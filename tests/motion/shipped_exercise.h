@@ -8,12 +8,13 @@
 #include <string>
 
 #include "motion/exercise.h"
+#include "test_paths.h"
 
 namespace vt::test {
 
 inline const motion::Exercise& ShippedAbduction() {
   static const std::unique_ptr<motion::Exercise> exercise = [] {
-    auto loaded = motion::LoadExercise(std::string(VT_CONFIG_DIR) +
+    auto loaded = motion::LoadExercise(vt::test::ConfigDir() +
                                        "/exercises/shoulder-abduction-right/demonstration.csv");
     if (!loaded) ADD_FAILURE() << loaded.error().Message();
     return std::make_unique<motion::Exercise>(std::move(*loaded));

@@ -13,7 +13,7 @@ namespace vt::daemon::report::test {
 
 // The shipped demonstration the daemon's main job plays (config/vtherapist.toml).
 inline std::string ShippedDemonstration() {
-  return std::string(VT_CONFIG_DIR) + "/exercises/shoulder-abduction-right/demonstration.csv";
+  return vt::test::ConfigDir() + "/exercises/shoulder-abduction-right/demonstration.csv";
 }
 
 // A repetition `index` (0-based) played at `amplitude` with `score`; `warn` adds one violated
