@@ -19,7 +19,8 @@ option(VT_CCACHE "Compile through ccache when it is installed (scripts/install-d
 # ccache, set so that a new clone in another folder reuses the objects of an old one (CI builds a
 # fresh clone each time): base_dir makes the paths under the tree relative before they are hashed,
 # and hash_dir=false keeps the build folder out of the hash (it only names the debug info's
-# compilation folder).
+# compilation folder). Depend mode takes the headers from the compiler's -MD list instead of
+# running the preprocessor a second time, which a cold build would pay on every source.
 # No source's command line may hold an absolute path of the tree for this to work: the paths the
 # tests and the CLI need are compiled into one generated source each (tests/test_paths.h,
 # daemon/cli/shipped_config_dir.h). The cache is ccache's own (~/.cache/ccache), outside the tree.
@@ -28,17 +29,21 @@ if(VT_CCACHE)
   if(VT_CCACHE_PROGRAM)
     set(CMAKE_CXX_COMPILER_LAUNCHER
         ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=true
-        ${VT_CCACHE_PROGRAM})
+        CCACHE_DEPEND=true ${VT_CCACHE_PROGRAM})
   else()
     message(STATUS "ccache not found: compiling without it")
   endif()
 endif()
 
 # The sanitizer and fuzz builds carry line tables only (-g1): all that a report needs to name the
-# file and line of each frame, for a third less compile time than full debug information.
+# file and line of each frame, for a third less compile time than full debug information. The
+# sanitizer build is -O1, as AddressSanitizer's documentation advises: its job is to catch memory
+# and undefined-behaviour errors, the normal build covers -O2, and -O1 compiles a third faster
+# under the instrumentation (BENCHMARKS.md, "Build and CI"). The later option wins over
+# RelWithDebInfo's -O2 -g.
 if(VT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-                      -g1)
+                      -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
