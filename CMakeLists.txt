@@ -77,7 +77,9 @@ set(VT_CONFIG_DIR "${CMAKE_SOURCE_DIR}/config" CACHE PATH "Shipped configuration
 
 # Dependencies point one way: daemon -> {hal, render, config} -> motion.
 find_package(PkgConfig REQUIRED)
+add_subdirectory(base)
 add_subdirectory(motion)
+add_subdirectory(vision)
 foreach(module config hal render)
   file(GLOB module_sources ${CMAKE_SOURCE_DIR}/${module}/*.cc)
   if(module_sources)

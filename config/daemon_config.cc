@@ -45,8 +45,8 @@ void ReadSession(TableReader& t, SessionConfig* out) {
 
 void ReadSimulated(TableReader& t, BodySourceConfig* out) {
   if (t.Path("patient", PathKind::kExistingFile, &out->patient_path)) {
-    std::vector<motion::Error> errors;
-    motion::Result<motion::PatientProfile> profile = LoadPatientProfile(out->patient_path, &errors);
+    std::vector<Error> errors;
+    Result<motion::PatientProfile> profile = LoadPatientProfile(out->patient_path, &errors);
     if (profile) {
       out->patient = std::move(profile).value();
     } else {
@@ -164,10 +164,10 @@ void ReadRender(TableReader& t, RenderConfig* out) {
             {RenderBackendName(RenderBackend::kEglSurfaceless), RenderBackend::kEglSurfaceless},
             {RenderBackendName(RenderBackend::kOsMesa), RenderBackend::kOsMesa}},
            &out->backend);
-  t.Choice("layout",
-           {{"side-by-side", RenderLayout::kSideBySide},
-            {"superimposed", RenderLayout::kSuperimposed}},
-           &out->layout);
+  t.Choice(
+      "layout",
+      {{"side-by-side", RenderLayout::kSideBySide}, {"superimposed", RenderLayout::kSuperimposed}},
+      &out->layout);
   t.Integer("width", 16, 7680, &out->width);
   t.Integer("height", 16, 4320, &out->height);
   t.Integer("samples", 0, 16, &out->samples);
@@ -205,8 +205,8 @@ void ReadProgram(TableReader& t, ProgramConfig* out, std::string* patient_id) {
   }
   std::string path;
   if (!t.Path("file", PathKind::kExistingFile, &path)) return;
-  std::vector<motion::Error> errors;
-  motion::Result<ProgramFile> file = LoadProgramFile(path, &errors);
+  std::vector<Error> errors;
+  Result<ProgramFile> file = LoadProgramFile(path, &errors);
   if (!file) {
     t.log()->AddAll(errors, t.OrderLine("file"));
     return;
@@ -227,12 +227,11 @@ void ReadSection(TableReader& root, std::string_view key, void (*read)(TableRead
 
 }  // namespace
 
-motion::Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
-                                              std::vector<motion::Error>* all_errors) {
+Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Error>* all_errors) {
   ErrorLog log;
   DaemonConfig config;
   config.file = path;
-  motion::Result<TomlDocument> document = ParseTomlFile(path);
+  Result<TomlDocument> document = ParseTomlFile(path);
   if (!document) {
     log.Add(document.error(), document.error().line);
     return log.Conclude(std::move(config), all_errors);

@@ -63,13 +63,13 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.h"
 #include "config/exercise_library.h"
 #include "config/program_file.h"
 #include "motion/adaptation_settings.h"
 #include "motion/compliance_settings.h"
 #include "motion/parameterized_player.h"
 #include "motion/patient_profile.h"
-#include "motion/result.h"
 
 namespace vt::config {
 
@@ -241,8 +241,8 @@ struct DaemonConfig {
 // returned is the earliest in `path` (errors of a named file count at the key that names it);
 // `all_errors` (may be null) receives all of them in that order. Pure apart from reading files,
 // so a caller can load a new file and keep the old configuration when it fails (SIGHUP).
-motion::Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
-                                              std::vector<motion::Error>* all_errors = nullptr);
+Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
+                                      std::vector<Error>* all_errors = nullptr);
 
 // "simulated", "replay", "openni" and the like: the spellings the file uses.
 std::string_view BodySourceKindName(BodySourceKind kind);

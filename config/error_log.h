@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace vt::config {
 
@@ -14,19 +14,19 @@ class ErrorLog {
  public:
   // Records `error`. `order_line` is the line of the main file it was found from: error.line
   // itself for an error in the main file, the referencing key's line for one in a file it names.
-  void Add(motion::Error error, int order_line);
+  void Add(Error error, int order_line);
   // Records every error of a file loaded on behalf of the main file at `order_line`.
-  void AddAll(const std::vector<motion::Error>& errors, int order_line);
+  void AddAll(const std::vector<Error>& errors, int order_line);
 
   bool empty() const { return errors_.empty(); }
   // Every error, sorted by order line; errors with the same order line keep the order found.
-  std::vector<motion::Error> Sorted() const;
+  std::vector<Error> Sorted() const;
 
   // `value` when no error was recorded, else the first of Sorted(). Either way, `all_errors`
   // (may be null) receives Sorted().
   template <typename T>
-  motion::Result<T> Conclude(T value, std::vector<motion::Error>* all_errors) const {
-    std::vector<motion::Error> sorted = Sorted();
+  Result<T> Conclude(T value, std::vector<Error>* all_errors) const {
+    std::vector<Error> sorted = Sorted();
     if (all_errors != nullptr) *all_errors = sorted;
     if (sorted.empty()) return value;
     return sorted.front();
@@ -35,7 +35,7 @@ class ErrorLog {
  private:
   struct Entry {
     int order_line = 0;
-    motion::Error error;
+    Error error;
   };
   std::vector<Entry> errors_;
 };

@@ -39,7 +39,8 @@ std::string Number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
   std::string out = text;
-  if (out.find_first_of(".eE") == std::string::npos && out.find_first_of("ni") == std::string::npos) {
+  if (out.find_first_of(".eE") == std::string::npos &&
+      out.find_first_of("ni") == std::string::npos) {
     out += ".0";
   }
   return out;
@@ -91,7 +92,7 @@ std::string FormatExerciseEntry(const ExerciseEntry& entry, const std::string& m
   return out.str();
 }
 
-motion::Result<bool> WriteExerciseEntry(const ExerciseEntry& entry, const std::string& made_by) {
+Status WriteExerciseEntry(const ExerciseEntry& entry, const std::string& made_by) {
   const fs::path target = fs::path(entry.folder) / kExerciseFileName;
   const fs::path temporary = fs::path(entry.folder) / (std::string(kExerciseFileName) + ".new");
   {
@@ -99,14 +100,13 @@ motion::Result<bool> WriteExerciseEntry(const ExerciseEntry& entry, const std::s
     file << FormatExerciseEntry(entry, made_by);
     file.flush();
     if (!file) {
-      return motion::Error{temporary.string(), 0,
-                           std::string("cannot write: ") + std::strerror(errno)};
+      return Error{temporary.string(), 0, std::string("cannot write: ") + std::strerror(errno)};
     }
   }
   std::error_code ec;
   fs::rename(temporary, target, ec);
-  if (ec) return motion::Error{target.string(), 0, "cannot replace: " + ec.message()};
-  return true;
+  if (ec) return Error{target.string(), 0, "cannot replace: " + ec.message()};
+  return {};
 }
 
 }  // namespace vt::config

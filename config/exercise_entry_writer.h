@@ -5,8 +5,8 @@
 
 #include <string>
 
+#include "base/result.h"
 #include "config/exercise_library.h"
-#include "motion/result.h"
 
 namespace vt::config {
 
@@ -16,6 +16,6 @@ std::string FormatExerciseEntry(const ExerciseEntry& entry, const std::string& m
 
 // Writes FormatExerciseEntry to `entry.folder`/exercise.toml through a temporary file renamed
 // into place, so a crash leaves the old file or the new one, never half of one.
-motion::Result<bool> WriteExerciseEntry(const ExerciseEntry& entry, const std::string& made_by);
+Status WriteExerciseEntry(const ExerciseEntry& entry, const std::string& made_by);
 
 }  // namespace vt::config

@@ -33,19 +33,18 @@ bool IsValidExerciseName(const std::string& name, std::string* reason) {
   return true;
 }
 
-motion::Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir,
-                                                const std::string& name,
-                                                std::vector<motion::Error>* all_errors) {
+Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir, const std::string& name,
+                                        std::vector<Error>* all_errors) {
   const fs::path folder = fs::path(library_dir) / name;
   const std::string file = (folder / kExerciseFileName).string();
   ErrorLog log;
   ExerciseEntry entry;
   std::string reason;
   if (!IsValidExerciseName(name, &reason)) {
-    log.Add(motion::Error{file, 0, reason}, 0);
+    log.Add(Error{file, 0, reason}, 0);
     return log.Conclude(std::move(entry), all_errors);
   }
-  motion::Result<TomlDocument> document = ParseTomlFile(file);
+  Result<TomlDocument> document = ParseTomlFile(file);
   if (!document) {
     log.Add(document.error(), document.error().line);
     return log.Conclude(std::move(entry), all_errors);
@@ -58,15 +57,17 @@ motion::Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir,
   root.String("title", &entry.title, false, kMaxTitleBytes);
   if (root.Require("demonstration") &&
       root.Path("demonstration", PathKind::kExistingFile, &entry.demonstration)) {
-    motion::Result<motion::MotionFormat> format = motion::MotionFormatOf(entry.demonstration);
+    Result<motion::MotionFormat> format = motion::MotionFormatOf(entry.demonstration);
     if (!format) root.Fail("demonstration", "expected a .bvh or .csv file");
   }
   root.Number("correction_percent", Range::Closed(0, 100), &entry.correction_percent);
   root.String("note", &entry.note, true);
   root.String("source", &entry.source, true);
   root.Choice("arm",
-              {{"left", std::string("left")}, {"right", std::string("right")},
-               {"both", std::string("both")}, {"none", std::string("none")}},
+              {{"left", std::string("left")},
+               {"right", std::string("right")},
+               {"both", std::string("both")},
+               {"none", std::string("none")}},
               &entry.arm);
   root.Path("analysis", PathKind::kExistingFile, &entry.analysis);
   if (std::optional<TableReader> prescription = root.Table("prescription")) {

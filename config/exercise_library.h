@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/compliance_settings.h"
 #include "motion/parameterized_player.h"
-#include "motion/result.h"
 
 namespace vt::config {
 
@@ -77,8 +77,7 @@ bool IsValidExerciseName(const std::string& name, std::string* reason);
 // error, an unknown key, a bad value, a missing demonstration file. A missing folder or
 // exercise.toml is "no such file" on the path of exercise.toml. The first error (in file order)
 // is returned; `all_errors` (may be null) receives every error found.
-motion::Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir,
-                                                const std::string& name,
-                                                std::vector<motion::Error>* all_errors = nullptr);
+Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir, const std::string& name,
+                                        std::vector<Error>* all_errors = nullptr);
 
 }  // namespace vt::config

@@ -9,13 +9,13 @@
 
 namespace vt::config {
 
-motion::Result<motion::PatientProfile> LoadPatientProfile(const std::string& path,
-                                                          std::vector<motion::Error>* all_errors) {
+Result<motion::PatientProfile> LoadPatientProfile(const std::string& path,
+                                                  std::vector<Error>* all_errors) {
   using motion::SimulatedArm;
   using motion::SimulatedConstraintError;
   ErrorLog log;
   motion::PatientProfile profile;
-  motion::Result<TomlDocument> document = ParseTomlFile(path);
+  Result<TomlDocument> document = ParseTomlFile(path);
   if (!document) {
     log.Add(document.error(), document.error().line);
     return log.Conclude(std::move(profile), all_errors);

@@ -22,15 +22,15 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/patient_profile.h"
-#include "motion/result.h"
 
 namespace vt::config {
 
 // Reads the profile at `path`. Errors carry the file, the key's line and a reason starting with
 // the key. The first error (in file order) is returned; `all_errors` (may be null) receives
 // every error found.
-motion::Result<motion::PatientProfile> LoadPatientProfile(
-    const std::string& path, std::vector<motion::Error>* all_errors = nullptr);
+Result<motion::PatientProfile> LoadPatientProfile(const std::string& path,
+                                                  std::vector<Error>* all_errors = nullptr);
 
 }  // namespace vt::config

@@ -8,11 +8,10 @@
 
 namespace vt::config {
 
-motion::Result<ProgramFile> LoadProgramFile(const std::string& path,
-                                            std::vector<motion::Error>* all_errors) {
+Result<ProgramFile> LoadProgramFile(const std::string& path, std::vector<Error>* all_errors) {
   ErrorLog log;
   ProgramFile file;
-  motion::Result<TomlDocument> document = ParseTomlFile(path);
+  Result<TomlDocument> document = ParseTomlFile(path);
   if (!document) {
     log.Add(document.error(), document.error().line);
     return log.Conclude(std::move(file), all_errors);

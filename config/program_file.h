@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "config/exercise_library.h"
 #include "motion/adaptation_settings.h"
 #include "motion/compliance_settings.h"
 #include "motion/parameterized_player.h"
-#include "motion/result.h"
 
 namespace vt::config {
 
@@ -56,7 +56,7 @@ struct ProgramFile {
 // Reads and validates the program file at `path` with the library entries it names. Errors
 // carry the file (or the exercise.toml) and the key's line; the earliest is returned and
 // `all_errors` (may be null) receives all of them in file order.
-motion::Result<ProgramFile> LoadProgramFile(const std::string& path,
-                                            std::vector<motion::Error>* all_errors = nullptr);
+Result<ProgramFile> LoadProgramFile(const std::string& path,
+                                    std::vector<Error>* all_errors = nullptr);
 
 }  // namespace vt::config

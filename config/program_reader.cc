@@ -35,8 +35,8 @@ void ReadExerciseEntry(TableReader& t, const std::string& library, ExerciseEntry
                            kExerciseFileName);
     return;
   }
-  std::vector<motion::Error> errors;
-  motion::Result<ExerciseEntry> entry = LoadExerciseEntry(library, name, &errors);
+  std::vector<Error> errors;
+  Result<ExerciseEntry> entry = LoadExerciseEntry(library, name, &errors);
   if (entry) {
     *out = std::move(entry).value();
   } else {
@@ -77,7 +77,8 @@ void ReadProgramTable(TableReader& t, ProgramConfig* out) {
   std::vector<TableReader> exercises = t.TableArray("exercise", &present);
   const toml::node* node = t.Node("exercise");
   if (!present || (node->is_array() && node->as_array()->empty())) {
-    t.Fail("exercise", "the program has no exercises (add a [[" + t.KeyPath("exercise") + "]] table)");
+    t.Fail("exercise",
+           "the program has no exercises (add a [[" + t.KeyPath("exercise") + "]] table)");
   }
   for (TableReader& exercise : exercises) {
     ProgramExercise entry;

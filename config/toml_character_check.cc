@@ -39,7 +39,7 @@ class CharacterScan {
  public:
   CharacterScan(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
-  std::optional<motion::Error> Run() {
+  std::optional<Error> Run() {
     if (text_.starts_with("\xEF\xBB\xBF")) at_ = 3;
     while (at_ < text_.size()) {
       const char c = text_[at_];
@@ -69,7 +69,7 @@ class CharacterScan {
   }
 
   // Reads the character at `at_` in the current region and moves past it (and what it implies).
-  std::optional<motion::Error> Step(char c) {
+  std::optional<Error> Step(char c) {
     if (region_ != Region::kBare) {
       // In a comment or string only a few characters matter: skip to the next one. Run() reads
       // the line breaks.
@@ -80,8 +80,9 @@ class CharacterScan {
     switch (region_) {
       case Region::kBare:
         if (!IsAscii(c)) {
-          return Refuse("a non-ASCII character outside a string or comment (TOML allows them only "
-                        "inside quotes or after #)");
+          return Refuse(
+              "a non-ASCII character outside a string or comment (TOML allows them only "
+              "inside quotes or after #)");
         }
         Bare(c);
         return std::nullopt;
@@ -215,11 +216,12 @@ class CharacterScan {
 
   // A backslash in a multi-line basic string: toml++ classifies the next character as
   // whitespace or not, and after a line-ending backslash the first character it does not skip.
-  std::optional<motion::Error> Escape() {
+  std::optional<Error> Escape() {
     std::size_t next = at_ + 1;
     if (next < text_.size() && !IsAscii(text_[next])) {
-      return Refuse("a backslash before a non-ASCII character in a multi-line string (not a TOML "
-                    "escape; write the character without the backslash)");
+      return Refuse(
+          "a backslash before a non-ASCII character in a multi-line string (not a TOML "
+          "escape; write the character without the backslash)");
     }
     if (next < text_.size() && IsSkippedAfterLineEndingBackslash(text_[next])) {
       while (next < text_.size() && IsSkippedAfterLineEndingBackslash(text_[next])) {
@@ -227,9 +229,10 @@ class CharacterScan {
         ++next;
       }
       if (next < text_.size() && !IsAscii(text_[next])) {
-        return Refuse("a non-ASCII character right after a line-ending backslash in a multi-line "
-                      "string, which the TOML library here misreads; put it on the line before "
-                      "the backslash or write it as \\uXXXX");
+        return Refuse(
+            "a non-ASCII character right after a line-ending backslash in a multi-line "
+            "string, which the TOML library here misreads; put it on the line before "
+            "the backslash or write it as \\uXXXX");
       }
       at_ = next;
       return std::nullopt;
@@ -240,7 +243,7 @@ class CharacterScan {
 
   // The closing delimiter of a multi-line string, with the up to two quotes before it that TOML
   // counts as content ("""a"""" holds a").
-  std::optional<motion::Error> CloseMultiLine(char quote) {
+  std::optional<Error> CloseMultiLine(char quote) {
     at_ += 3;
     for (int extra = 0; extra < 2 && at_ < text_.size() && text_[at_] == quote; ++extra) {
       ++at_;
@@ -255,9 +258,7 @@ class CharacterScan {
            text_[at_ + 2] == quote;
   }
 
-  motion::Error Refuse(std::string reason) const {
-    return motion::Error{file_, line_, std::move(reason)};
-  }
+  Error Refuse(std::string reason) const { return Error{file_, line_, std::move(reason)}; }
 
   std::string_view text_;
   const std::string& file_;
@@ -272,7 +273,7 @@ class CharacterScan {
 
 }  // namespace
 
-std::optional<motion::Error> CheckTomlCharacters(std::string_view text, const std::string& file) {
+std::optional<Error> CheckTomlCharacters(std::string_view text, const std::string& file) {
   return CharacterScan(text, file).Run();
 }
 

@@ -15,12 +15,12 @@
 #include <string>
 #include <string_view>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace vt::config {
 
 // The first such character in `text`, as an error naming `file` and its line; nullopt when
 // there is none. A UTF-8 byte-order mark at the start is allowed (toml++ skips it).
-std::optional<motion::Error> CheckTomlCharacters(std::string_view text, const std::string& file);
+std::optional<Error> CheckTomlCharacters(std::string_view text, const std::string& file);
 
 }  // namespace vt::config

@@ -48,31 +48,30 @@ int LineOf(const toml::source_region& region) { return static_cast<int>(region.b
 
 }  // namespace
 
-motion::Result<TomlDocument> ParseTomlFile(const std::string& path) {
+Result<TomlDocument> ParseTomlFile(const std::string& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) return motion::Error{path, 0, "no such file"};
-  if (fs::is_directory(status)) return motion::Error{path, 0, "is a directory, not a file"};
+  if (!fs::exists(status)) return Error{path, 0, "no such file"};
+  if (fs::is_directory(status)) return Error{path, 0, "is a directory, not a file"};
   // Not a device or a pipe: reading one could block start-up or never end.
-  if (!fs::is_regular_file(status)) return motion::Error{path, 0, "is not a regular file"};
+  if (!fs::is_regular_file(status)) return Error{path, 0, "is not a regular file"};
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > kMaxFileBytes) {
-    return motion::Error{path, 0,
-                         "is " + std::to_string(size) +
-                             " bytes, more than a configuration file's " +
-                             std::to_string(kMaxFileBytes)};
+    return Error{path, 0,
+                 "is " + std::to_string(size) + " bytes, more than a configuration file's " +
+                     std::to_string(kMaxFileBytes)};
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return motion::Error{path, 0, std::string("cannot read: ") + std::strerror(errno)};
+  if (!in) return Error{path, 0, std::string("cannot read: ") + std::strerror(errno)};
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return motion::Error{path, 0, "cannot read: input error"};
+  if (in.bad()) return Error{path, 0, "cannot read: input error"};
 
   if (auto refused = CheckTomlCharacters(text, path)) return *refused;
   TomlDocument document;
   try {
     document.root = toml::parse(std::string_view(text), std::string_view(path));
   } catch (const toml::parse_error& error) {
-    return motion::Error{path, LineOf(error.source()), std::string(error.description())};
+    return Error{path, LineOf(error.source()), std::string(error.description())};
   }
   document.file = path;
   fs::path absolute = fs::absolute(fs::path(path), ec);
@@ -298,8 +297,7 @@ int TableReader::OrderLine(std::string_view key) const {
 std::string TableReader::Quote(std::string_view text) { return "\"" + std::string(text) + "\""; }
 
 void TableReader::LogAt(int line, std::string reason) {
-  log_->Add(motion::Error{document_->file, line, std::move(reason)},
-            order_line_ >= 0 ? order_line_ : line);
+  log_->Add(Error{document_->file, line, std::move(reason)}, order_line_ >= 0 ? order_line_ : line);
 }
 
 void TableReader::FailWrongType(std::string_view key, const toml::node& node,

@@ -1,6 +1,6 @@
 // The schema layer: typed, range-checked reads of one TOML table that record every key they read,
 // so that whatever is left unread afterwards is an unknown key (a typo must not silently fall
-// back to a default). Every problem becomes a motion::Error with the file, the key's line and a
+// back to a default). Every problem becomes a Error with the file, the key's line and a
 // reason that starts with the dotted key: "loop.rate_hz: 500 is outside [1, 240]".
 //
 // Internal to config/: only config/*.cc include this header, because it includes toml++ and the
@@ -19,9 +19,9 @@
 #include <utility>
 #include <vector>
 
+#include "base/result.h"
 #include "config/error_log.h"
 #include "config/number_range.h"
-#include "motion/result.h"
 
 namespace vt::config {
 
@@ -37,7 +37,7 @@ struct TomlDocument {
 // Reads and parses `path`. Errors: no such file, not a regular file, larger than 1 MiB, not
 // readable (line 0); a character the TOML library cannot take (config/toml_character_check.h);
 // a TOML syntax error (the parser's line and description).
-motion::Result<TomlDocument> ParseTomlFile(const std::string& path);
+Result<TomlDocument> ParseTomlFile(const std::string& path);
 
 // What a path read from a file must be.
 enum class PathKind {

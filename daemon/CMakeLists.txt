@@ -39,7 +39,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc)
 std::string vt::cli::ShippedConfigDir() { return \"@VT_CONFIG_DIR@\"; }
 ")
   add_executable(vtherapist ${cli_sources} ${CMAKE_CURRENT_BINARY_DIR}/cli/shipped_config_dir.cc)
-  target_link_libraries(vtherapist PRIVATE motion CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_link_libraries(vtherapist PRIVATE motion vision CLI11::CLI11 nlohmann_json::nlohmann_json)
   foreach(module config hal render daemon_core daemon_report)
     if(TARGET ${module})
       target_link_libraries(vtherapist PRIVATE ${module})

@@ -18,7 +18,7 @@ file(GLOB hal_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(hal ${hal_sources})
 # The vendor libraries are private: only gpiod_buttons.cc includes <gpiod.h>, only openni_*.cc
 # include <OpenNI.h>, only usb_*.cc include <libusb.h>.
-target_link_libraries(hal PUBLIC motion PRIVATE PkgConfig::LIBGPIOD PkgConfig::LIBUSB
+target_link_libraries(hal PUBLIC motion vision PRIVATE PkgConfig::LIBGPIOD PkgConfig::LIBUSB
                                                 ${VT_OPENNI2_TARGET})
 # OpenNI2's headers are not -Wpedantic/-Wshadow clean: include them as system headers.
 get_target_property(vt_openni2_includes ${VT_OPENNI2_TARGET} INTERFACE_INCLUDE_DIRECTORIES)

@@ -12,6 +12,9 @@
 #include <limits>
 #include <utility>
 
+#include "base/c_handle.h"
+#include "base/errno_text.h"
+
 namespace vt::hal {
 namespace {
 
@@ -26,16 +29,8 @@ constexpr int kMaxReadsPerPoll = 8;
 constexpr unsigned kMaxOffset = 65535;
 constexpr double kMaxRetryIntervalS = 3600.0;
 
-struct ChipCloser {
-  void operator()(gpiod_chip* chip) const { gpiod_chip_close(chip); }
-};
-struct LineReleaser {
-  void operator()(gpiod_line* line) const { gpiod_line_release(line); }
-};
-using ChipPtr = std::unique_ptr<gpiod_chip, ChipCloser>;
-using LinePtr = std::unique_ptr<gpiod_line, LineReleaser>;
-
-std::string ErrnoText(int error) { return std::strerror(error); }
+using ChipPtr = CHandle<gpiod_chip, gpiod_chip_close>;
+using LinePtr = CHandle<gpiod_line, gpiod_line_release>;
 
 std::string Quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
 
@@ -95,14 +90,14 @@ size_t Index(Button button) { return button == Button::kStart ? kStart : kStop; 
 class LibgpiodLines : public GpioButtonLines {
  public:
   // Opens the chip and requests both lines; errors name the chip and line.
-  static motion::Result<std::unique_ptr<GpioButtonLines>> Open(const GpiodButtonsOptions& options) {
+  static Result<std::unique_ptr<GpioButtonLines>> Open(const GpiodButtonsOptions& options) {
     auto lines = std::make_unique<LibgpiodLines>();
     errno = 0;
     lines->chip_.reset(gpiod_chip_open_lookup(options.chip.c_str()));
     if (lines->chip_ == nullptr) {
       // open_lookup leaves errno at 0 when nothing matched by name, path, label or number.
       const int error = errno != 0 ? errno : ENOENT;
-      return motion::Error{"", 0, ChipLabel(options) + ": cannot open: " + ErrnoText(error)};
+      return Error{"", 0, ChipLabel(options) + ": cannot open: " + ErrnoText(error)};
     }
     const int flags = RequestFlags(options);
     for (size_t i : {kStart, kStop}) {
@@ -114,21 +109,21 @@ class LibgpiodLines : public GpioButtonLines {
         line = gpiod_chip_get_line(lines->chip_.get(), *offset);
         if (line == nullptr) {
           const int error = errno != 0 ? errno : EINVAL;
-          return motion::Error{"", 0,
-                               context + ": no such line (the chip has " +
-                                   std::to_string(gpiod_chip_num_lines(lines->chip_.get())) +
-                                   "): " + ErrnoText(error)};
+          return Error{"", 0,
+                       context + ": no such line (the chip has " +
+                           std::to_string(gpiod_chip_num_lines(lines->chip_.get())) +
+                           "): " + ErrnoText(error)};
         }
       } else {
         line = gpiod_chip_find_line(lines->chip_.get(), spec.c_str());
         if (line == nullptr) {
           const int error = errno != 0 ? errno : ENOENT;
-          return motion::Error{"", 0, context + ": no line of that name: " + ErrnoText(error)};
+          return Error{"", 0, context + ": no line of that name: " + ErrnoText(error)};
         }
       }
       if (gpiod_line_request_both_edges_events_flags(line, options.consumer.c_str(), flags) != 0) {
         const int error = errno;  // EBUSY: another program holds the line.
-        return motion::Error{"", 0, context + ": cannot request edge events: " + ErrnoText(error)};
+        return Error{"", 0, context + ": cannot request edge events: " + ErrnoText(error)};
       }
       lines->lines_[i].reset(line);
     }
@@ -331,24 +326,24 @@ GpiodButtons::~GpiodButtons() = default;
 GpiodButtons::GpiodButtons(GpiodButtons&& other) noexcept = default;
 GpiodButtons& GpiodButtons::operator=(GpiodButtons&& other) noexcept = default;
 
-motion::Result<std::unique_ptr<GpiodButtons>> GpiodButtons::OpenWith(
-    const GpiodButtonsOptions& options, GpioLinesOpener opener, bool retry_when_missing) {
+Result<std::unique_ptr<GpiodButtons>> GpiodButtons::OpenWith(const GpiodButtonsOptions& options,
+                                                             GpioLinesOpener opener,
+                                                             bool retry_when_missing) {
   std::string reason;
-  if (!options.Validate(&reason)) return motion::Error{"", 0, "GPIO buttons: " + reason};
+  if (!options.Validate(&reason)) return Error{"", 0, "GPIO buttons: " + reason};
   auto state = std::make_unique<State>(options, std::move(opener));
   if (!state->Connect()) {
-    if (!retry_when_missing) return motion::Error{"", 0, state->last_error()};
+    if (!retry_when_missing) return Error{"", 0, state->last_error()};
     state->RetryAtFirstPoll();
   }
   return std::unique_ptr<GpiodButtons>(new GpiodButtons(std::move(state)));
 }
 
-motion::Result<std::unique_ptr<GpiodButtons>> GpiodButtons::Open(
-    const GpiodButtonsOptions& options) {
+Result<std::unique_ptr<GpiodButtons>> GpiodButtons::Open(const GpiodButtonsOptions& options) {
   return OpenWith(options, LibgpiodLines::Open, false);
 }
 
-motion::Result<std::unique_ptr<GpiodButtons>> GpiodButtons::OpenOrRetry(
+Result<std::unique_ptr<GpiodButtons>> GpiodButtons::OpenOrRetry(
     const GpiodButtonsOptions& options) {
   return OpenWith(options, LibgpiodLines::Open, true);
 }

@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.h"
 #include "hal/button_debouncer.h"
 #include "hal/buttons.h"
-#include "motion/result.h"
 
 namespace vt::hal {
 
@@ -85,8 +85,8 @@ class GpioButtonLines {
 };
 
 // Opens the lines `options` name; errors name the chip, the line and the cause.
-using GpioLinesOpener = std::function<motion::Result<std::unique_ptr<GpioButtonLines>>(
-    const GpiodButtonsOptions& options)>;
+using GpioLinesOpener =
+    std::function<Result<std::unique_ptr<GpioButtonLines>>(const GpiodButtonsOptions& options)>;
 
 // Where an edge stamped `stamp_s` falls on the caller's clock, given that the caller's `now_s`
 // is `monotonic_now_s` on the stamp's clock and that the edge came after `earliest_monotonic_s`:
@@ -114,19 +114,18 @@ class GpiodButtons : public Buttons {
  public:
   // Opens the chip and requests both lines for edge events now. Errors name the chip, the
   // line and the button, with the system's reason (errno text); invalid options are errors too.
-  static motion::Result<std::unique_ptr<GpiodButtons>> Open(const GpiodButtonsOptions& options);
+  static Result<std::unique_ptr<GpiodButtons>> Open(const GpiodButtonsOptions& options);
 
   // Like Open, but a device that cannot be opened is not an error: the buttons start out
   // disconnected (LastError() says why) and Poll tries again from its first call, so a unit booted
   // with the buttons unplugged works once they are plugged in. Only invalid options fail.
-  static motion::Result<std::unique_ptr<GpiodButtons>> OpenOrRetry(
-      const GpiodButtonsOptions& options);
+  static Result<std::unique_ptr<GpiodButtons>> OpenOrRetry(const GpiodButtonsOptions& options);
 
   // Open (or, with `retry_when_missing`, OpenOrRetry) with lines from `opener` instead of
   // libgpiod's; for tests and other line drivers.
-  static motion::Result<std::unique_ptr<GpiodButtons>> OpenWith(const GpiodButtonsOptions& options,
-                                                                GpioLinesOpener opener,
-                                                                bool retry_when_missing);
+  static Result<std::unique_ptr<GpiodButtons>> OpenWith(const GpiodButtonsOptions& options,
+                                                        GpioLinesOpener opener,
+                                                        bool retry_when_missing);
 
   ~GpiodButtons() override;
   GpiodButtons(GpiodButtons&& other) noexcept;

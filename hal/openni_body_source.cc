@@ -8,7 +8,7 @@ namespace vt::hal {
 OpenNiBodySource::OpenNiBodySource(std::string uri_or_path, OpenNiBodySourceOptions options)
     : uri_(std::move(uri_or_path)),
       options_(options),
-      joint_names_(motion::DepthTracker::JointNames()),
+      joint_names_(vision::DepthTracker::JointNames()),
       tracker_(options.tracker) {}
 
 OpenNiBodySource::~OpenNiBodySource() = default;
@@ -54,7 +54,7 @@ SourceStatus OpenNiBodySource::Poll(double now_s, BodyFrame* frame) {
     case DepthReadStatus::kFrame:
       break;
   }
-  const motion::DepthTrackedBody body = tracker_.Track(image_);
+  const vision::DepthTrackedBody body = tracker_.Track(image_);
   frame->time_s = static_cast<double>(image_.timestamp_us) / 1e6;
   frame->positions.resize(joint_names_.size());
   frame->tracked.resize(joint_names_.size());

@@ -1,5 +1,5 @@
 // The depth-sensor body source: OpenNI2 depth frames (hal/openni_depth_reader.h) through the
-// project's own tracker (motion/depth_tracker.h), for the daemon's loop. Survives the sensor
+// project's own tracker (vision/depth_tracker.h), for the daemon's loop. Survives the sensor
 // being unplugged: Poll says kDisconnected and the source reopens it by itself.
 #pragma once
 
@@ -9,13 +9,13 @@
 
 #include "hal/body_source.h"
 #include "hal/openni_depth_reader.h"
-#include "motion/depth_tracker.h"
+#include "vision/depth_tracker.h"
 
 namespace vt::hal {
 
 struct OpenNiBodySourceOptions {
   OpenNiDepthOptions depth;
-  motion::DepthTrackerOptions tracker;
+  vision::DepthTrackerOptions tracker;
   // Seconds between attempts to reopen a missing or failed sensor (> 0).
   double reopen_interval_s = 1.0;
 };
@@ -29,7 +29,7 @@ class OpenNiBodySource : public BodySource {
   explicit OpenNiBodySource(std::string uri_or_path, OpenNiBodySourceOptions options = {});
   ~OpenNiBodySource() override;
 
-  // motion::DepthTracker::JointNames().
+  // vision::DepthTracker::JointNames().
   const std::vector<std::string>& joint_names() const override { return joint_names_; }
 
   // kNewFrame / kNoPerson for a newly tracked depth frame; kNoNewFrame when none is waiting;
@@ -55,8 +55,8 @@ class OpenNiBodySource : public BodySource {
   OpenNiBodySourceOptions options_;
   std::vector<std::string> joint_names_;
   std::unique_ptr<OpenNiDepthReader> reader_;
-  motion::DepthTracker tracker_;
-  motion::DepthImage image_;
+  vision::DepthTracker tracker_;
+  vision::DepthImage image_;
   bool ended_ = false;
   bool attempted_ = false;
   double last_attempt_s_ = 0.0;

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "hal/oni_file_check.h"
+#include "vision/oni_file_check.h"
 
 namespace vt::hal {
 namespace {
@@ -64,10 +64,10 @@ struct OpenNiDepthReader::Impl {
 OpenNiDepthReader::OpenNiDepthReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 OpenNiDepthReader::~OpenNiDepthReader() = default;
 
-motion::Result<std::unique_ptr<OpenNiDepthReader>> OpenNiDepthReader::Open(
+Result<std::unique_ptr<OpenNiDepthReader>> OpenNiDepthReader::Open(
     const std::string& uri_or_path, const OpenNiDepthOptions& options) {
   std::string why;
-  if (!InitializeOpenNi(&why)) return motion::Error{uri_or_path, 0, why};
+  if (!InitializeOpenNi(&why)) return Error{uri_or_path, 0, why};
   auto impl = std::make_unique<Impl>();
   std::error_code ec;
   impl->recording = !uri_or_path.empty() && std::filesystem::is_regular_file(uri_or_path, ec);
@@ -76,11 +76,11 @@ motion::Result<std::unique_ptr<OpenNiDepthReader>> OpenNiDepthReader::Open(
   if (impl->recording) {
     // The driver trusts the file's sizes and offsets: a bad recording is refused by our own
     // check before OpenNI2 sees it.
-    auto checked = CheckOniFile(uri_or_path);
+    auto checked = vision::CheckOniFile(uri_or_path);
     if (!checked.ok()) return checked.error();
   } else if (!uri_or_path.empty() && std::filesystem::path(uri_or_path).has_extension() &&
              std::filesystem::path(uri_or_path).extension() == ".oni") {
-    return motion::Error{uri_or_path, 0, "recording not found"};
+    return Error{uri_or_path, 0, "recording not found"};
   }
   std::string chosen = uri_or_path;
   if (chosen.empty()) {
@@ -88,30 +88,30 @@ motion::Result<std::unique_ptr<OpenNiDepthReader>> OpenNiDepthReader::Open(
     std::vector<std::string> sensors;
     ListOpenNiDevices(&sensors);
     if (sensors.empty()) {
-      return motion::Error{name, 0,
-                           "no OpenNI2 depth sensor found (Debian's OpenNI2 drives PrimeSense "
-                           "and Asus Xtion sensors; it has no Microsoft Kinect v1 driver)"};
+      return Error{name, 0,
+                   "no OpenNI2 depth sensor found (Debian's OpenNI2 drives PrimeSense "
+                   "and Asus Xtion sensors; it has no Microsoft Kinect v1 driver)"};
     }
     chosen = sensors.front();
   }
   if (impl->device.open(chosen.c_str()) != openni::STATUS_OK) {
-    return motion::Error{name, 0,
-                         OpenNiError(impl->recording ? "OpenNI2 cannot play this recording"
-                                                     : "no OpenNI2 depth sensor could be opened")};
+    return Error{name, 0,
+                 OpenNiError(impl->recording ? "OpenNI2 cannot play this recording"
+                                             : "no OpenNI2 depth sensor could be opened")};
   }
   if (!impl->device.hasSensor(openni::SENSOR_DEPTH)) {
-    return motion::Error{name, 0, "has no depth stream"};
+    return Error{name, 0, "has no depth stream"};
   }
   if (impl->stream.create(impl->device, openni::SENSOR_DEPTH) != openni::STATUS_OK) {
-    return motion::Error{name, 0, OpenNiError("cannot create the depth stream")};
+    return Error{name, 0, OpenNiError("cannot create the depth stream")};
   }
   if (impl->recording) {
     openni::PlaybackControl* playback = impl->device.getPlaybackControl();
-    if (playback == nullptr) return motion::Error{name, 0, "no playback control"};
+    if (playback == nullptr) return Error{name, 0, "no playback control"};
     playback->setRepeatEnabled(false);
     playback->setSpeed(-1.0f);  // A frame each time the reader waits for one.
     impl->frames = playback->getNumberOfFrames(impl->stream);
-    if (impl->frames <= 0) return motion::Error{name, 0, "recording holds no depth frames"};
+    if (impl->frames <= 0) return Error{name, 0, "recording holds no depth frames"};
   } else {
     const openni::SensorInfo& info = impl->stream.getSensorInfo();
     const auto& modes = info.getSupportedVideoModes();
@@ -127,27 +127,27 @@ motion::Result<std::unique_ptr<OpenNiDepthReader>> OpenNiDepthReader::Open(
       }
     }
     if (!found) {
-      return motion::Error{name, 0,
-                           "offers no " + std::to_string(options.width) + "x" +
-                               std::to_string(options.height) + " depth mode in mm at " +
-                               std::to_string(options.fps) + " fps"};
+      return Error{name, 0,
+                   "offers no " + std::to_string(options.width) + "x" +
+                       std::to_string(options.height) + " depth mode in mm at " +
+                       std::to_string(options.fps) + " fps"};
     }
   }
   const openni::VideoMode mode = impl->stream.getVideoMode();
   if (mode.getPixelFormat() != openni::PIXEL_FORMAT_DEPTH_1_MM) {
-    return motion::Error{name, 0, "depth pixel format is not millimetres"};
+    return Error{name, 0, "depth pixel format is not millimetres"};
   }
   if (mode.getResolutionX() <= 0 || mode.getResolutionY() <= 0) {
-    return motion::Error{name, 0, "depth stream has no size"};
+    return Error{name, 0, "depth stream has no size"};
   }
   if (impl->stream.start() != openni::STATUS_OK) {
-    return motion::Error{name, 0, OpenNiError("cannot start the depth stream")};
+    return Error{name, 0, OpenNiError("cannot start the depth stream")};
   }
   impl->started = true;
   return std::unique_ptr<OpenNiDepthReader>(new OpenNiDepthReader(std::move(impl)));
 }
 
-DepthReadStatus OpenNiDepthReader::Read(int timeout_ms, motion::DepthImage* image,
+DepthReadStatus OpenNiDepthReader::Read(int timeout_ms, vision::DepthImage* image,
                                         std::string* why) {
   if (impl_->recording && impl_->delivered >= impl_->frames) return DepthReadStatus::kEnded;
   openni::VideoStream* streams[] = {&impl_->stream};
@@ -209,8 +209,8 @@ int OpenNiDepthReader::skipped_frames() const { return impl_->skipped; }
 bool OpenNiDepthReader::is_recording() const { return impl_->recording; }
 int OpenNiDepthReader::recording_frames() const { return impl_->frames; }
 
-motion::DepthIntrinsics OpenNiDepthReader::intrinsics() const {
-  motion::DepthIntrinsics k;
+vision::DepthIntrinsics OpenNiDepthReader::intrinsics() const {
+  vision::DepthIntrinsics k;
   const openni::VideoMode mode = impl_->stream.getVideoMode();
   k.width = mode.getResolutionX();
   k.height = mode.getResolutionY();
@@ -226,7 +226,7 @@ Eigen::Vector3d OpenNiDepthReader::DepthToWorld(int u, int v, uint16_t depth_mm)
 }
 
 std::string OpenNiDepthReader::Describe() const {
-  const motion::DepthIntrinsics k = intrinsics();
+  const vision::DepthIntrinsics k = intrinsics();
   const std::string size = std::to_string(k.width) + "x" + std::to_string(k.height);
   if (impl_->recording) {
     return "recording " + impl_->uri + " (" + std::to_string(impl_->frames) + " frames, " + size +

@@ -10,8 +10,8 @@
 #include <memory>
 #include <string>
 
-#include "motion/depth_image.h"
-#include "motion/result.h"
+#include "base/result.h"
+#include "vision/depth_image.h"
 
 namespace vt::hal {
 
@@ -37,8 +37,8 @@ class OpenNiDepthReader {
   // read); "" opens the first sensor found; anything else is a device URI. The error says what
   // failed and OpenNI2's own reason (a missing, garbage or truncated file, no device, no depth
   // stream, a pixel format other than millimetres).
-  static motion::Result<std::unique_ptr<OpenNiDepthReader>> Open(
-      const std::string& uri_or_path, const OpenNiDepthOptions& options = {});
+  static Result<std::unique_ptr<OpenNiDepthReader>> Open(const std::string& uri_or_path,
+                                                         const OpenNiDepthOptions& options = {});
 
   ~OpenNiDepthReader();
   OpenNiDepthReader(const OpenNiDepthReader&) = delete;
@@ -47,7 +47,7 @@ class OpenNiDepthReader {
   // Waits up to `timeout_ms` (>= 0) for the next frame and copies it into `image` (size,
   // field of view from the stream, timestamp in microseconds). On kFailed, `why` (if not null)
   // says why.
-  DepthReadStatus Read(int timeout_ms, motion::DepthImage* image, std::string* why = nullptr);
+  DepthReadStatus Read(int timeout_ms, vision::DepthImage* image, std::string* why = nullptr);
 
   // Whether this plays a recording, and its frame count (0 for a live sensor).
   bool is_recording() const;
@@ -56,7 +56,7 @@ class OpenNiDepthReader {
   // waiting per stream; a reader that falls behind, on a loaded machine, loses the older one).
   int skipped_frames() const;
   // The stream's field of view and size, as depth-to-world uses them.
-  motion::DepthIntrinsics intrinsics() const;
+  vision::DepthIntrinsics intrinsics() const;
   // The sensor-frame point (metres) at pixel (u, v) and depth `depth_mm`, computed by OpenNI2's
   // own CoordinateConverter from the device's field of view.
   Eigen::Vector3d DepthToWorld(int u, int v, uint16_t depth_mm) const;

@@ -48,8 +48,8 @@ ReplayBodySource::ReplayBodySource(motion::SkeletonStream stream, ReplayOptions 
   max_passes_ = std::floor(kMaxSequence / std::max(stream_.frame_count(), 1));
 }
 
-motion::Result<std::unique_ptr<ReplayBodySource>> ReplayBodySource::Open(
-    const std::string& csv_path, ReplayOptions options) {
+Result<std::unique_ptr<ReplayBodySource>> ReplayBodySource::Open(const std::string& csv_path,
+                                                                 ReplayOptions options) {
   auto stream = motion::ReadSkeletonStreamCsvFile(csv_path);
   if (!stream.ok()) return stream.error();
   return std::make_unique<ReplayBodySource>(std::move(stream).value(), options, csv_path);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "hal/body_source.h"
-#include "motion/result.h"
 #include "motion/skeleton_stream.h"
 
 namespace vt::hal {
@@ -41,8 +41,8 @@ class ReplayBodySource : public BodySource {
 
   // Reads the skeleton-stream CSV at `csv_path` and replays it; a read or parse error is
   // returned unchanged (file, line, reason).
-  static motion::Result<std::unique_ptr<ReplayBodySource>> Open(const std::string& csv_path,
-                                                                ReplayOptions options = {});
+  static Result<std::unique_ptr<ReplayBodySource>> Open(const std::string& csv_path,
+                                                        ReplayOptions options = {});
 
   // The stream's joint names, in its column order.
   const std::vector<std::string>& joint_names() const override { return stream_.joint_names; }

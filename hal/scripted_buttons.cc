@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/c_handle.h"
+
 namespace vt::hal {
 namespace {
 
@@ -103,14 +105,10 @@ std::string ParseEntry(std::string_view line, ButtonScriptEntry& entry) {
   return {};
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 }  // namespace
 
-motion::Result<std::vector<ButtonScriptEntry>> ParseButtonScript(std::string_view text,
-                                                                 std::string_view file) {
+Result<std::vector<ButtonScriptEntry>> ParseButtonScript(std::string_view text,
+                                                         std::string_view file) {
   std::vector<ButtonScriptEntry> script;
   ScriptChecker checker;
   int number = 0;
@@ -126,23 +124,23 @@ motion::Result<std::vector<ButtonScriptEntry>> ParseButtonScript(std::string_vie
     entry.line = number;
     std::string reason = ParseEntry(line, entry);
     if (reason.empty()) reason = checker.Check(entry);
-    if (!reason.empty()) return motion::Error{std::string(file), number, std::move(reason)};
+    if (!reason.empty()) return Error{std::string(file), number, std::move(reason)};
     script.push_back(entry);
   }
   return script;
 }
 
-motion::Result<std::vector<ButtonScriptEntry>> ReadButtonScriptFile(const std::string& path) {
-  std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
+Result<std::vector<ButtonScriptEntry>> ReadButtonScriptFile(const std::string& path) {
+  UniqueFile f(std::fopen(path.c_str(), "rb"));
   if (f == nullptr) {
-    return motion::Error{path, 0, std::string("cannot open: ") + std::strerror(errno)};
+    return Error{path, 0, std::string("cannot open: ") + std::strerror(errno)};
   }
   std::string text;
   std::array<char, 4096> chunk;
   size_t n = 0;
   while ((n = std::fread(chunk.data(), 1, chunk.size(), f.get())) > 0) text.append(chunk.data(), n);
   if (std::ferror(f.get())) {
-    return motion::Error{path, 0, std::string("cannot read: ") + std::strerror(errno)};
+    return Error{path, 0, std::string("cannot read: ") + std::strerror(errno)};
   }
   return ParseButtonScript(text, path);
 }
@@ -162,10 +160,10 @@ ScriptedButtons::ScriptedButtons(std::vector<ButtonScriptEntry> script, Debounce
   }
 }
 
-motion::Result<std::unique_ptr<ScriptedButtons>> ScriptedButtons::Open(const std::string& path,
-                                                                       DebounceOptions options) {
+Result<std::unique_ptr<ScriptedButtons>> ScriptedButtons::Open(const std::string& path,
+                                                               DebounceOptions options) {
   std::string reason;
-  if (!options.Validate(&reason)) return motion::Error{path, 0, reason};
+  if (!options.Validate(&reason)) return Error{path, 0, reason};
   auto script = ReadButtonScriptFile(path);
   if (!script.ok()) return script.error();
   return std::make_unique<ScriptedButtons>(std::move(script).value(), options, path);

@@ -18,9 +18,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.h"
 #include "hal/button_debouncer.h"
 #include "hal/buttons.h"
-#include "motion/result.h"
 
 namespace vt::hal {
 
@@ -36,11 +36,11 @@ struct ButtonScriptEntry {
 };
 
 // Parses a script; `file` names it in errors. The entries come in file order.
-motion::Result<std::vector<ButtonScriptEntry>> ParseButtonScript(std::string_view text,
-                                                                 std::string_view file);
+Result<std::vector<ButtonScriptEntry>> ParseButtonScript(std::string_view text,
+                                                         std::string_view file);
 
 // Reads and parses the script at `path`; a missing or unreadable file is an error naming it.
-motion::Result<std::vector<ButtonScriptEntry>> ReadButtonScriptFile(const std::string& path);
+Result<std::vector<ButtonScriptEntry>> ReadButtonScriptFile(const std::string& path);
 
 // Plays a button script against the caller's clock. The first Poll fixes the start: script time 0
 // is that `now_s`; each Poll reports what is due by then. Taps and long presses are reported as
@@ -55,8 +55,8 @@ class ScriptedButtons : public Buttons {
 
   // Reads the script at `path` and plays it; read, parse and option errors are returned (file,
   // line, reason).
-  static motion::Result<std::unique_ptr<ScriptedButtons>> Open(const std::string& path,
-                                                               DebounceOptions options = {});
+  static Result<std::unique_ptr<ScriptedButtons>> Open(const std::string& path,
+                                                       DebounceOptions options = {});
 
   // Always kOk: a script does not vanish. Appends the events due by `now_s`, in time order.
   ButtonsStatus Poll(double now_s, std::vector<ButtonEvent>* events) override;

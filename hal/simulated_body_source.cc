@@ -4,7 +4,7 @@
 
 namespace vt::hal {
 
-motion::Result<std::unique_ptr<SimulatedBodySource>> SimulatedBodySource::Create(
+Result<std::unique_ptr<SimulatedBodySource>> SimulatedBodySource::Create(
     const motion::Exercise& exercise, const motion::PatientProfile& profile) {
   auto patient = motion::SimulatedPatient::Create(exercise.skeleton(), exercise.clip,
                                                   exercise.analysis, profile);
@@ -30,8 +30,8 @@ std::string SimulatedBodySource::Describe() const {
   return "simulated patient '" + patient_.profile().name + "'";
 }
 
-motion::Result<bool> SimulatedBodySource::ShowRepetition(int index, double start_s,
-                                                         const motion::Prescription& prescription) {
+Status SimulatedBodySource::ShowRepetition(int index, double start_s,
+                                           const motion::Prescription& prescription) {
   return patient_.BeginRepetition(index, start_s, prescription);
 }
 

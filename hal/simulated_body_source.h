@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "hal/body_source.h"
 #include "motion/exercise.h"
 #include "motion/parameterized_player.h"
 #include "motion/patient_profile.h"
-#include "motion/result.h"
 #include "motion/simulated_patient.h"
 
 namespace vt::hal {
@@ -24,12 +24,10 @@ class SimulatedBodySource : public BodySource {
 
   // A patient with `profile` copying `exercise` (which must outlive the source and stay where
   // it is). Errors as motion::SimulatedPatient::Create.
-  static motion::Result<std::unique_ptr<SimulatedBodySource>> Create(
-      const motion::Exercise& exercise, const motion::PatientProfile& profile);
+  static Result<std::unique_ptr<SimulatedBodySource>> Create(const motion::Exercise& exercise,
+                                                             const motion::PatientProfile& profile);
 
-  const std::vector<std::string>& joint_names() const override {
-    return patient_.joint_names();
-  }
+  const std::vector<std::string>& joint_names() const override { return patient_.joint_names(); }
 
   // A new frame once per 1 / kFrameRateHz of `now_s` (the newest due; frames skipped by a jump
   // of the clock are not made up), else kNoNewFrame. Never kNoPerson or kDisconnected.
@@ -40,14 +38,12 @@ class SimulatedBodySource : public BodySource {
 
   // The therapist starts repetition `index` (0-based) at `start_s` (the Poll clock) with
   // `prescription`. An error (an unplayable prescription) leaves the patient at rest.
-  motion::Result<bool> ShowRepetition(int index, double start_s,
-                                      const motion::Prescription& prescription);
+  Status ShowRepetition(int index, double start_s, const motion::Prescription& prescription);
 
   motion::SimulatedPatient& patient() { return patient_; }
 
  private:
-  explicit SimulatedBodySource(motion::SimulatedPatient patient)
-      : patient_(std::move(patient)) {}
+  explicit SimulatedBodySource(motion::SimulatedPatient patient) : patient_(std::move(patient)) {}
 
   motion::SimulatedPatient patient_;
   bool started_ = false;

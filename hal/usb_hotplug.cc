@@ -51,15 +51,15 @@ struct UsbHotplugWatch::Impl {
 UsbHotplugWatch::UsbHotplugWatch(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 UsbHotplugWatch::~UsbHotplugWatch() = default;
 
-motion::Result<std::unique_ptr<UsbHotplugWatch>> UsbHotplugWatch::Create() {
+Result<std::unique_ptr<UsbHotplugWatch>> UsbHotplugWatch::Create() {
   auto impl = std::make_unique<Impl>();
   const int status = libusb_init(&impl->context);
   if (status != 0) {
     impl->context = nullptr;
-    return motion::Error{"libusb", 0, std::string("cannot start: ") + libusb_strerror(status)};
+    return Error{"libusb", 0, std::string("cannot start: ") + libusb_strerror(status)};
   }
   if (libusb_has_capability(LIBUSB_CAP_HAS_HOTPLUG) == 0) {
-    return motion::Error{"libusb", 0, "no hotplug support on this system"};
+    return Error{"libusb", 0, "no hotplug support on this system"};
   }
   for (const UsbId& id : kDepthSensorIds) {
     libusb_hotplug_callback_handle handle = 0;
@@ -71,8 +71,8 @@ motion::Result<std::unique_ptr<UsbHotplugWatch>> UsbHotplugWatch::Create() {
         LIBUSB_HOTPLUG_ENUMERATE, id.vendor, id.product, LIBUSB_HOTPLUG_MATCH_ANY, &Impl::OnHotplug,
         impl.get(), &handle);
     if (rc != LIBUSB_SUCCESS) {
-      return motion::Error{"libusb", 0,
-                           std::string("cannot watch ") + id.name + ": " + libusb_strerror(rc)};
+      return Error{"libusb", 0,
+                   std::string("cannot watch ") + id.name + ": " + libusb_strerror(rc)};
     }
     impl->handles.push_back(handle);
   }

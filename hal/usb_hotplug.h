@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace vt::hal {
 
@@ -38,7 +38,7 @@ class UsbHotplugWatch {
  public:
   // Starts libusb and registers the hotplug callbacks; the error says why when libusb cannot
   // start or has no hotplug support here.
-  static motion::Result<std::unique_ptr<UsbHotplugWatch>> Create();
+  static Result<std::unique_ptr<UsbHotplugWatch>> Create();
   ~UsbHotplugWatch();
   UsbHotplugWatch(const UsbHotplugWatch&) = delete;
   UsbHotplugWatch& operator=(const UsbHotplugWatch&) = delete;

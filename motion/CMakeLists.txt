@@ -3,5 +3,5 @@
 file(GLOB motion_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(motion ${motion_sources})
 target_include_directories(motion PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(motion PUBLIC Eigen3::Eigen)
+target_link_libraries(motion PUBLIC base Eigen3::Eigen)
 vt_warnings(motion)

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/clip.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 
 namespace vt::motion {
@@ -63,6 +63,6 @@ std::vector<BvhJointLayout> DefaultBvhLayout(const Skeleton& skeleton);
 std::string FormatBvh(const BvhDocument& doc);
 // Writes FormatBvh(doc) to `path` (through a temporary file renamed over it); the error names the
 // path. Refuses a clip that does not match the skeleton or holds non-finite values.
-Result<bool> WriteBvhFile(const std::string& path, const BvhDocument& doc);
+Status WriteBvhFile(const std::string& path, const BvhDocument& doc);
 
 }  // namespace vt::motion

@@ -18,8 +18,8 @@
 #include <unordered_set>
 #include <vector>
 
+#include "base/decimal.h"
 #include "motion/bvh.h"
-#include "motion/decimal.h"
 #include "motion/euler.h"
 
 namespace vt::motion {

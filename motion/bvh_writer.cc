@@ -231,7 +231,7 @@ std::string FormatBvh(const BvhDocument& doc) {
   return out;
 }
 
-Result<bool> WriteBvhFile(const std::string& path, const BvhDocument& doc) {
+Status WriteBvhFile(const std::string& path, const BvhDocument& doc) {
   const int n = doc.skeleton.joint_count();
   if (doc.clip.joint_count() != n) {
     return Error{path, 0,
@@ -271,7 +271,7 @@ Result<bool> WriteBvhFile(const std::string& path, const BvhDocument& doc) {
     std::filesystem::remove(temporary, ignored);
     return Error{path, 0, "cannot write: " + ec.message()};
   }
-  return true;
+  return {};
 }
 
 }  // namespace vt::motion

@@ -5,10 +5,10 @@
 
 #include <string>
 
+#include "base/result.h"
 #include "motion/clip.h"
 #include "motion/exercise_analysis.h"
 #include "motion/motion_file.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 
 namespace vt::motion {

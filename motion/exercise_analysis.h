@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/apex_detection.h"
 #include "motion/arm_detection.h"
 #include "motion/clip.h"
 #include "motion/constraints.h"
 #include "motion/joint_roles.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 
 namespace vt::motion {

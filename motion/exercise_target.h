@@ -8,13 +8,13 @@
 #include <optional>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/arm_pose.h"
 #include "motion/body_points.h"
 #include "motion/clip.h"
 #include "motion/constraint_check.h"
 #include "motion/exercise_analysis.h"
 #include "motion/pose.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 
 namespace vt::motion {

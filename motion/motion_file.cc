@@ -57,8 +57,8 @@ Result<MotionFile> ReadMotionFile(const std::string& path) {
   return out;
 }
 
-Result<bool> WriteMotionFile(const std::string& path, const BvhDocument& document,
-                             const std::string& source) {
+Status WriteMotionFile(const std::string& path, const BvhDocument& document,
+                       const std::string& source) {
   auto format = MotionFormatOf(path);
   if (!format.ok()) return format.error();
   if (*format == MotionFormat::kBvh) return WriteBvhFile(path, document);

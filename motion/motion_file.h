@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/bvh.h"
-#include "motion/result.h"
 #include "motion/skeleton_stream.h"
 #include "motion/stream_fitting.h"
 
@@ -40,7 +40,7 @@ Result<MotionFile> ReadMotionFile(const std::string& path);
 // (write a clip resampled with ResampleAtTimes where the frames were irregular); a CSV gets the
 // Kinect-named joints by forward kinematics, with `source` (if not empty) as its `# source:`
 // line.
-Result<bool> WriteMotionFile(const std::string& path, const BvhDocument& document,
-                             const std::string& source = "");
+Status WriteMotionFile(const std::string& path, const BvhDocument& document,
+                       const std::string& source = "");
 
 }  // namespace vt::motion

@@ -40,13 +40,13 @@ double FrameWhere(const std::vector<double>& cum, int first, int last, double ta
 
 }  // namespace
 
-Result<bool> ValidatePrescription(const Prescription& p) {
+Status ValidatePrescription(const Prescription& p) {
   if (!(p.amplitude > 0 && p.amplitude <= 1)) return Error{"", 0, "amplitude must be in (0, 1]"};
   if (!std::isfinite(p.hold_s) || p.hold_s < 0) return Error{"", 0, "hold must be >= 0 seconds"};
   if (!std::isfinite(p.wait_s) || p.wait_s < 0) return Error{"", 0, "wait must be >= 0 seconds"};
   if (!std::isfinite(p.speed) || p.speed <= 0) return Error{"", 0, "speed must be > 0"};
   if (p.repetitions < 1) return Error{"", 0, "repetitions must be >= 1"};
-  return true;
+  return {};
 }
 
 std::string_view PlaybackPhaseName(PlaybackPhase phase) {

@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/clip.h"
 #include "motion/exercise_analysis.h"
 #include "motion/pose.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 
 namespace vt::motion {
@@ -33,7 +33,7 @@ struct Prescription {
 
 // Rules: amplitude in (0, 1], hold and wait finite and >= 0, speed finite and > 0,
 // repetitions >= 1. The error names the offending parameter.
-Result<bool> ValidatePrescription(const Prescription& p);
+Status ValidatePrescription(const Prescription& p);
 
 enum class PlaybackPhase { kInit, kHold, kReturn, kWait, kDone };
 std::string_view PlaybackPhaseName(PlaybackPhase phase);

@@ -3,10 +3,10 @@
 // demonstration phase by phase instead of by the clock, since nobody was following a playback.
 #pragma once
 
+#include "base/result.h"
 #include "motion/compliance.h"
 #include "motion/compliance_settings.h"
 #include "motion/exercise.h"
-#include "motion/result.h"
 
 namespace vt::motion {
 

@@ -14,7 +14,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-Result<bool> ValidateProfile(const PatientProfile& p) {
+Status ValidateProfile(const PatientProfile& p) {
   auto bad = [&](const std::string& what) {
     return Error{"", 0, "patient profile '" + p.name + "': " + what};
   };
@@ -29,7 +29,7 @@ Result<bool> ValidateProfile(const PatientProfile& p) {
     if (!(v >= 0)) return bad("times, distances and angles must be >= 0");
   }
   if (!(p.sag_fraction >= 0 && p.sag_fraction < 1)) return bad("sag_fraction must be in [0, 1)");
-  return true;
+  return {};
 }
 
 // "WristLeft" <-> "WristRight"; other names unchanged.
@@ -76,7 +76,8 @@ Result<SimulatedPatient> SimulatedPatient::Create(const Skeleton& skeleton, cons
   }
   const bool left = roles.RoleOf(analysis.effector) == JointRole::kWristLeft;
   patient.elbow_ = roles.joint(left ? JointRole::kElbowLeft : JointRole::kElbowRight);
-  patient.effector_shoulder_ = roles.joint(left ? JointRole::kShoulderLeft : JointRole::kShoulderRight);
+  patient.effector_shoulder_ =
+      roles.joint(left ? JointRole::kShoulderLeft : JointRole::kShoulderRight);
   patient.shoulder_left_ = roles.joint(JointRole::kShoulderLeft);
   patient.shoulder_right_ = roles.joint(JointRole::kShoulderRight);
   patient.pelvis_ = roles.joint(JointRole::kPelvis);
@@ -101,14 +102,14 @@ Result<SimulatedPatient> SimulatedPatient::Create(const Skeleton& skeleton, cons
   return patient;
 }
 
-Result<bool> SimulatedPatient::SetProfile(const PatientProfile& profile) {
+Status SimulatedPatient::SetProfile(const PatientProfile& profile) {
   if (auto ok = ValidateProfile(profile); !ok) return ok.error();
   next_profile_ = profile;
-  return true;
+  return {};
 }
 
-Result<bool> SimulatedPatient::BeginRepetition(int index, double start_s,
-                                               const Prescription& prescription) {
+Status SimulatedPatient::BeginRepetition(int index, double start_s,
+                                         const Prescription& prescription) {
   profile_ = next_profile_;
   const bool exercise_left = analysis_->roles.RoleOf(analysis_->effector) == JointRole::kWristLeft;
   switch (profile_.arm) {
@@ -153,7 +154,7 @@ Result<bool> SimulatedPatient::BeginRepetition(int index, double start_s,
     sag_pose_.Resize(skeleton_->joint_count());
     sag->Sample(sag->init_duration(), &sag_pose_);
   }
-  return true;
+  return {};
 }
 
 void SimulatedPatient::FrameAt(double time_s, std::vector<Eigen::Vector3d>* positions,
@@ -184,7 +185,8 @@ void SimulatedPatient::FrameAt(double time_s, std::vector<Eigen::Vector3d>* posi
   positions->resize(columns);
   tracked->assign(columns, 1);
   for (size_t c = 0; c < columns; ++c) {
-    const int joint = moves_other_arm_ && mirror_columns_[c] >= 0 ? mirror_columns_[c] : columns_[c];
+    const int joint =
+        moves_other_arm_ && mirror_columns_[c] >= 0 ? mirror_columns_[c] : columns_[c];
     Vector3d p = model_[joint];
     (*positions)[c] = placement_.Apply(p);
   }

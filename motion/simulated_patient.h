@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/clip.h"
 #include "motion/exercise_analysis.h"
 #include "motion/parameterized_player.h"
 #include "motion/patient_profile.h"
 #include "motion/pose.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 #include "motion/stream_export.h"
 
@@ -40,11 +40,11 @@ class SimulatedPatient {
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   const PatientProfile& profile() const { return profile_; }
   // A new profile (a limit lifted, say) from the next BeginRepetition on. Errors as Create.
-  Result<bool> SetProfile(const PatientProfile& profile);
+  Status SetProfile(const PatientProfile& profile);
 
   // The therapist starts repetition `index` (0-based) at `start_s` with `prescription` (its
   // repetitions are ignored): what the patient sees on the screen and copies.
-  Result<bool> BeginRepetition(int index, double start_s, const Prescription& prescription);
+  Status BeginRepetition(int index, double start_s, const Prescription& prescription);
 
   // The patient's joints at `time_s` (sensor frame, metres; one per joint_names(), all tracked):
   // at rest before the first repetition. Allocates only when the vectors have the wrong size.

@@ -7,13 +7,13 @@
 #include <functional>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/adaptation.h"
 #include "motion/clip.h"
 #include "motion/compliance.h"
 #include "motion/exercise_analysis.h"
 #include "motion/parameterized_player.h"
 #include "motion/patient_profile.h"
-#include "motion/result.h"
 #include "motion/simulated_patient.h"
 #include "motion/skeleton.h"
 

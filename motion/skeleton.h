@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace vt::motion {
 

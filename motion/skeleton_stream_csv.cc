@@ -20,7 +20,9 @@
 #include <utility>
 #include <vector>
 
-#include "motion/decimal.h"
+#include "base/c_handle.h"
+#include "base/decimal.h"
+#include "base/errno_text.h"
 #include "motion/kinect_joints.h"
 
 namespace vt::motion {
@@ -350,13 +352,6 @@ std::string OneLine(std::string_view text) {
   return out;
 }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
-
-std::string ErrnoText(int error) { return std::strerror(error); }
-
 }  // namespace
 
 Result<SkeletonStream> ParseSkeletonStreamCsv(std::string_view text, std::string_view file) {
@@ -430,7 +425,7 @@ Result<SkeletonStream> ParseSkeletonStreamCsv(std::string_view text, std::string
 }
 
 Result<SkeletonStream> ReadSkeletonStreamCsvFile(const std::string& path) {
-  FilePtr f(std::fopen(path.c_str(), "rb"));
+  UniqueFile f(std::fopen(path.c_str(), "rb"));
   if (f == nullptr) return Error{path, 0, "cannot open: " + ErrnoText(errno)};
   std::string text;
   // The size is a hint only: a directory or a special file has none, and a file may grow.
@@ -498,16 +493,16 @@ std::string FormatSkeletonStreamCsv(const SkeletonStream& stream) {
   return out;
 }
 
-Result<bool> WriteSkeletonStreamCsvFile(const std::string& path, const SkeletonStream& stream) {
+Status WriteSkeletonStreamCsvFile(const std::string& path, const SkeletonStream& stream) {
   const std::string text = FormatSkeletonStreamCsv(stream);
-  FilePtr f(std::fopen(path.c_str(), "wb"));
+  UniqueFile f(std::fopen(path.c_str(), "wb"));
   if (f == nullptr) return Error{path, 0, "cannot open for writing: " + ErrnoText(errno)};
   if (std::fwrite(text.data(), 1, text.size(), f.get()) != text.size()) {
     return Error{path, 0, "cannot write: " + ErrnoText(errno)};
   }
   std::FILE* raw = f.release();
   if (std::fclose(raw) != 0) return Error{path, 0, "cannot write: " + ErrnoText(errno)};
-  return true;
+  return {};
 }
 
 }  // namespace vt::motion

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "motion/skeleton_stream.h"
 
 namespace vt::motion {
@@ -26,6 +26,6 @@ Result<SkeletonStream> ReadSkeletonStreamCsvFile(const std::string& path);
 // joints as three empty fields).
 std::string FormatSkeletonStreamCsv(const SkeletonStream& stream);
 // Writes FormatSkeletonStreamCsv(stream) to `path`; the error names the path.
-Result<bool> WriteSkeletonStreamCsvFile(const std::string& path, const SkeletonStream& stream);
+Status WriteSkeletonStreamCsvFile(const std::string& path, const SkeletonStream& stream);
 
 }  // namespace vt::motion

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/clip.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 #include "motion/skeleton_stream.h"
 

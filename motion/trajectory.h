@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "base/result.h"
 #include "motion/clip.h"
-#include "motion/result.h"
 #include "motion/skeleton.h"
 
 namespace vt::motion {

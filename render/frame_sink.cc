@@ -2,9 +2,9 @@
 
 namespace vt::render {
 
-motion::Result<bool> NullSink::Show(const Image&, int64_t) {
+Status NullSink::Show(const Image&, int64_t) {
   ++frames_;
-  return true;
+  return {};
 }
 
 }  // namespace vt::render

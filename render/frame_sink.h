@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "render/image.h"
 
 namespace vt::render {
@@ -16,7 +16,7 @@ class FrameSink {
   virtual ~FrameSink() = default;
   // Takes frame number `index` (>= 0, increasing). The sink does not keep `frame`. Fails naming
   // the file or device call; the caller decides whether to go on.
-  virtual motion::Result<bool> Show(const Image& frame, int64_t index) = 0;
+  virtual Status Show(const Image& frame, int64_t index) = 0;
   // "png", "kms", "none".
   virtual std::string_view name() const = 0;
 };
@@ -24,7 +24,7 @@ class FrameSink {
 // Drops every frame (the daemon without a display, benchmarks); counts them.
 class NullSink final : public FrameSink {
  public:
-  motion::Result<bool> Show(const Image& frame, int64_t index) override;
+  Status Show(const Image& frame, int64_t index) override;
   std::string_view name() const override { return "none"; }
   // Frames shown so far.
   int64_t frames() const { return frames_; }

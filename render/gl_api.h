@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace vt::render {
 
@@ -100,6 +100,6 @@ using GlProc = void (*)();
 using GlProcLoader = GlProc (*)(const char* name);
 
 // Fills `api` through `loader`. Fails naming the first function that could not be resolved.
-motion::Result<bool> LoadGlApi(GlProcLoader loader, GlApi* api);
+Status LoadGlApi(GlProcLoader loader, GlApi* api);
 
 }  // namespace vt::render

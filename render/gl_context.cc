@@ -14,9 +14,6 @@
 namespace vt::render {
 namespace {
 
-using motion::Error;
-using motion::Result;
-
 // OSMesa's ABI, declared here because libOSMesa is loaded at run time (dlopen) and osmesa.h
 // drags in <GL/gl.h>, which clashes with <GL/glcorearb.h>. Values are those of GL/osmesa.h.
 using OsMesaContextHandle = struct osmesa_context*;
@@ -161,7 +158,7 @@ struct GlContext::State {
 namespace {
 
 // A context on an initialised `display` (which `state` now co-owns), current, GL loaded.
-Result<bool> CreateEglContext(EGLDisplay display, GlProfile profile, GlContext::State* state) {
+Status CreateEglContext(EGLDisplay display, GlProfile profile, GlContext::State* state) {
   EGLint major = 0;
   EGLint minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) return EglFailure("eglInitialize");
@@ -346,7 +343,7 @@ std::string_view GlBackendName(GlBackend backend) {
   return "unknown";
 }
 
-motion::Result<GlBackend> ParseGlBackend(std::string_view name) {
+Result<GlBackend> ParseGlBackend(std::string_view name) {
   for (const GlBackend each :
        {GlBackend::kAuto, GlBackend::kEglDevice, GlBackend::kEglSurfaceless, GlBackend::kOsMesa}) {
     if (name == GlBackendName(each)) return each;
@@ -361,7 +358,7 @@ GlContext::GlContext(GlContext&& other) noexcept = default;
 GlContext& GlContext::operator=(GlContext&& other) noexcept = default;
 GlContext::~GlContext() = default;
 
-motion::Result<GlContext> GlContext::TryCreate(const GlContextOptions& options) {
+Result<GlContext> GlContext::TryCreate(const GlContextOptions& options) {
   auto state = CreateState(options.backend, options.profile);
   if (!state.ok()) return state.error();
   return GlContext(std::move(state.value()));
@@ -383,20 +380,20 @@ std::string GlContext::description() const {
   return std::string(renderer ? renderer : "?") + "; " + (version ? version : "?");
 }
 
-motion::Result<bool> GlContext::MakeCurrent() const {
+Status GlContext::MakeCurrent() const {
   if (state_->egl_context != EGL_NO_CONTEXT) {
     if (eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state_->egl_context) !=
         EGL_TRUE) {
       return EglFailure("eglMakeCurrent");
     }
-    return true;
+    return {};
   }
   constexpr unsigned kGlUnsignedByte = 0x1401;
   if (state_->osmesa->make_current(state_->osmesa_context, state_->osmesa_buffer.data(),
                                    kGlUnsignedByte, kOsMesaBufferSide, kOsMesaBufferSide) == 0) {
     return Error{"", 0, "OSMesaMakeCurrent failed"};
   }
-  return true;
+  return {};
 }
 
 }  // namespace vt::render

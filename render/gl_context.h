@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "render/gl_api.h"
 
 namespace vt::render {
@@ -33,7 +33,7 @@ enum class GlProfile {
 // "auto", "egl-device", "egl-surfaceless", "osmesa".
 std::string_view GlBackendName(GlBackend backend);
 // The inverse of GlBackendName; an error names the unknown word and the known ones.
-motion::Result<GlBackend> ParseGlBackend(std::string_view name);
+Result<GlBackend> ParseGlBackend(std::string_view name);
 
 struct GlContextOptions {
   GlBackend backend = GlBackend::kAuto;
@@ -46,7 +46,7 @@ class GlContext {
  public:
   // Creates the context and makes it current on the calling thread. The error names the EGL or
   // OSMesa call that failed and its error (for kAuto, every back end tried).
-  static motion::Result<GlContext> TryCreate(const GlContextOptions& options = {});
+  static Result<GlContext> TryCreate(const GlContextOptions& options = {});
   // As TryCreate, throwing std::runtime_error with the same message (for start-up).
   static GlContext Create(const GlContextOptions& options = {});
 
@@ -66,7 +66,7 @@ class GlContext {
   // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile)".
   std::string description() const;
   // Makes this context current on the calling thread (needed when several exist in one thread).
-  motion::Result<bool> MakeCurrent() const;
+  Status MakeCurrent() const;
 
   // The handles behind the context; defined in gl_context.cc, public only so that its helpers
   // there can fill one in.

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <memory>
 
+#include "base/c_handle.h"
+
 namespace vt::render {
 namespace {
 
@@ -38,13 +40,6 @@ uint32_t NextCodePoint(const std::string& text, size_t* i) {
   return code;
 }
 
-struct LibraryDeleter {
-  void operator()(FT_Library library) const { FT_Done_FreeType(library); }
-};
-struct FaceDeleter {
-  void operator()(FT_Face face) const { FT_Done_Face(face); }
-};
-
 }  // namespace
 
 const Glyph& GlyphAtlas::Find(uint32_t code_point) const {
@@ -61,25 +56,25 @@ const Glyph& GlyphAtlas::Find(uint32_t code_point) const {
   return glyphs['?' - kFirst];
 }
 
-motion::Result<GlyphAtlas> BuildGlyphAtlas(const std::string& font_path, int line_height_px) {
-  if (line_height_px <= 0) return motion::Error{font_path, 0, "line height must be > 0 pixels"};
+Result<GlyphAtlas> BuildGlyphAtlas(const std::string& font_path, int line_height_px) {
+  if (line_height_px <= 0) return Error{font_path, 0, "line height must be > 0 pixels"};
   FT_Library raw_library = nullptr;
   if (FT_Error error = FT_Init_FreeType(&raw_library); error != 0) {
-    return motion::Error{font_path, 0, "FT_Init_FreeType failed: error " + std::to_string(error)};
+    return Error{font_path, 0, "FT_Init_FreeType failed: error " + std::to_string(error)};
   }
-  std::unique_ptr<FT_LibraryRec_, LibraryDeleter> library(raw_library);
+  CHandle<FT_LibraryRec_, FT_Done_FreeType> library(raw_library);
   FT_Face raw_face = nullptr;
   if (FT_Error error = FT_New_Face(library.get(), font_path.c_str(), 0, &raw_face); error != 0) {
-    return motion::Error{font_path, 0, "FT_New_Face failed: error " + std::to_string(error)};
+    return Error{font_path, 0, "FT_New_Face failed: error " + std::to_string(error)};
   }
-  std::unique_ptr<FT_FaceRec_, FaceDeleter> face(raw_face);
+  CHandle<FT_FaceRec_, FT_Done_Face> face(raw_face);
   // The line is the font's own line spacing (face->height), scaled to the asked height.
   const double em_px = line_height_px * static_cast<double>(face->units_per_EM) / face->height;
   GlyphAtlas atlas;
   atlas.pixel_size = std::max(1, static_cast<int>(std::lround(em_px)));
   if (FT_Error error = FT_Set_Pixel_Sizes(face.get(), 0, static_cast<FT_UInt>(atlas.pixel_size));
       error != 0) {
-    return motion::Error{font_path, 0, "FT_Set_Pixel_Sizes failed: error " + std::to_string(error)};
+    return Error{font_path, 0, "FT_Set_Pixel_Sizes failed: error " + std::to_string(error)};
   }
   atlas.ascender = static_cast<int>(face->size->metrics.ascender >> 6);
   atlas.line_height = line_height_px;
@@ -134,7 +129,7 @@ motion::Result<GlyphAtlas> BuildGlyphAtlas(const std::string& font_path, int lin
     }
   }
   if (!atlas.glyphs['?' - GlyphAtlas::kFirst].present) {
-    return motion::Error{font_path, 0, "the font has no '?' glyph"};
+    return Error{font_path, 0, "the font has no '?' glyph"};
   }
   return atlas;
 }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "render/scene.h"
 
 namespace vt::render {
@@ -48,7 +48,7 @@ struct GlyphAtlas {
 
 // Rasterises `font_path` so that one line is `line_height_px` (> 0) pixels high. The error names
 // the FreeType call and the font file.
-motion::Result<GlyphAtlas> BuildGlyphAtlas(const std::string& font_path, int line_height_px);
+Result<GlyphAtlas> BuildGlyphAtlas(const std::string& font_path, int line_height_px);
 
 // One textured quad: screen pixels (x right, y down) and atlas texture coordinates [0, 1].
 struct GlyphQuad {

@@ -14,16 +14,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "base/errno_text.h"
+
 namespace vt::render {
 namespace {
-
-using motion::Error;
 
 // How long Show waits for the previous flip before giving up on the frame, milliseconds (a
 // 60 Hz display flips within 17 ms; more means the display is gone).
 constexpr int kFlipTimeoutMs = 100;
-
-std::string ErrnoText() { return std::strerror(errno); }
 
 struct DumbBuffer {
   uint32_t handle = 0;
@@ -73,7 +71,7 @@ struct KmsSink::State {
 
   Error Fail(const std::string& what) const { return Error{device, 0, what}; }
 
-  motion::Result<bool> WaitForFlip() {
+  Status WaitForFlip() {
     drmEventContext events{};
     events.version = 2;
     events.page_flip_handler = &OnPageFlip;
@@ -91,10 +89,10 @@ struct KmsSink::State {
         return Fail("drmHandleEvent failed: " + ErrnoText());
       }
     }
-    return true;
+    return {};
   }
 
-  motion::Result<bool> MakeBuffer(DumbBuffer* buffer) {
+  Status MakeBuffer(DumbBuffer* buffer) {
     drm_mode_create_dumb create{};
     create.width = mode.hdisplay;
     create.height = mode.vdisplay;
@@ -119,11 +117,11 @@ struct KmsSink::State {
     if (pixels == MAP_FAILED) return Fail("mmap of the dumb buffer failed: " + ErrnoText());
     buffer->pixels = static_cast<uint8_t*>(pixels);
     std::memset(buffer->pixels, 0, buffer->size);
-    return true;
+    return {};
   }
 
   // Picks a connected connector, a mode and a CRTC that can drive it.
-  motion::Result<bool> PickOutput(const KmsOptions& options) {
+  Status PickOutput(const KmsOptions& options) {
     drmModeRes* resources = drmModeGetResources(fd);
     if (resources == nullptr) {
       return Fail("drmModeGetResources failed (not a KMS device?): " + ErrnoText());
@@ -173,14 +171,14 @@ struct KmsSink::State {
     }
     drmModeFreeResources(resources);
     if (crtc == 0) return Fail(why);
-    return true;
+    return {};
   }
 };
 
 KmsSink::KmsSink(std::unique_ptr<State> state) : state_(std::move(state)) {}
 KmsSink::~KmsSink() = default;
 
-motion::Result<std::unique_ptr<KmsSink>> KmsSink::TryOpen(const KmsOptions& options) {
+Result<std::unique_ptr<KmsSink>> KmsSink::TryOpen(const KmsOptions& options) {
   auto state = std::make_unique<State>();
   std::string tried;
   if (!options.device.empty()) {
@@ -230,7 +228,7 @@ std::unique_ptr<KmsSink> KmsSink::Open(const KmsOptions& options) {
 int KmsSink::mode_width() const { return state_->mode.hdisplay; }
 int KmsSink::mode_height() const { return state_->mode.vdisplay; }
 
-motion::Result<bool> KmsSink::Show(const Image& frame, int64_t) {
+Status KmsSink::Show(const Image& frame, int64_t) {
   State& s = *state_;
   if (s.flip_pending) {
     auto waited = s.WaitForFlip();
@@ -261,7 +259,7 @@ motion::Result<bool> KmsSink::Show(const Image& frame, int64_t) {
   }
   s.flip_pending = true;
   s.front = 1 - s.front;
-  return true;
+  return {};
 }
 
 }  // namespace vt::render

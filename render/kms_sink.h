@@ -26,7 +26,7 @@ class KmsSink final : public FrameSink {
   // Opens the card, picks a connected connector, its CRTC and mode, makes two dumb buffers and
   // shows the first. The error names the device and the DRM call that failed (e.g. "no DRM
   // device: /dev/dri/card0: No such file or directory").
-  static motion::Result<std::unique_ptr<KmsSink>> TryOpen(const KmsOptions& options = {});
+  static Result<std::unique_ptr<KmsSink>> TryOpen(const KmsOptions& options = {});
   // As TryOpen, throwing std::runtime_error (for start-up).
   static std::unique_ptr<KmsSink> Open(const KmsOptions& options = {});
 
@@ -35,7 +35,7 @@ class KmsSink final : public FrameSink {
   KmsSink& operator=(const KmsSink&) = delete;
 
   // Copies `frame` into the back buffer and flips to it (waiting for the previous flip first).
-  motion::Result<bool> Show(const Image& frame, int64_t index) override;
+  Status Show(const Image& frame, int64_t index) override;
   std::string_view name() const override { return "kms"; }
   // The display mode in use, pixels.
   int mode_width() const;

@@ -8,13 +8,10 @@
 #include <memory>
 #include <vector>
 
+#include "base/c_handle.h"
+
 namespace vt::render {
 namespace {
-
-struct FileCloser {
-  void operator()(std::FILE* file) const { std::fclose(file); }
-};
-using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 
 // libpng reports errors by longjmp; the message is kept here so the Error can carry it.
 struct PngErrorState {
@@ -30,20 +27,20 @@ void OnPngWarning(png_structp, png_const_charp) {}
 
 }  // namespace
 
-motion::Result<bool> WritePng(const Image& image, const std::string& path) {
+Status WritePng(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
-    return motion::Error{path, 0, "cannot write an empty or inconsistent image"};
+    return Error{path, 0, "cannot write an empty or inconsistent image"};
   }
-  FilePtr file(std::fopen(path.c_str(), "wb"));
-  if (!file) return motion::Error{path, 0, std::string("cannot create: ") + std::strerror(errno)};
+  UniqueFile file(std::fopen(path.c_str(), "wb"));
+  if (!file) return Error{path, 0, std::string("cannot create: ") + std::strerror(errno)};
   PngErrorState error_state;
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, &error_state, OnPngError, OnPngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (png == nullptr || info == nullptr) {
     png_destroy_write_struct(&png, &info);
-    return motion::Error{path, 0, "png_create_write_struct failed"};
+    return Error{path, 0, "png_create_write_struct failed"};
   }
   // Nothing with a destructor may be created between setjmp and the libpng calls below.
   std::vector<png_bytep> rows(static_cast<size_t>(image.height));
@@ -52,7 +49,7 @@ motion::Result<bool> WritePng(const Image& image, const std::string& path) {
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    return motion::Error{path, 0, std::string("libpng: ") + error_state.message};
+    return Error{path, 0, std::string("libpng: ") + error_state.message};
   }
   png_init_io(png, file.get());
   // Fast zlib settings: a 1280x720 frame is written in a few milliseconds rather than tens.
@@ -65,27 +62,27 @@ motion::Result<bool> WritePng(const Image& image, const std::string& path) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fflush(file.get()) != 0) {
-    return motion::Error{path, 0, std::string("write failed: ") + std::strerror(errno)};
+    return Error{path, 0, std::string("write failed: ") + std::strerror(errno)};
   }
-  return true;
+  return {};
 }
 
-motion::Result<Image> ReadPng(const std::string& path) {
-  FilePtr file(std::fopen(path.c_str(), "rb"));
-  if (!file) return motion::Error{path, 0, std::string("cannot open: ") + std::strerror(errno)};
+Result<Image> ReadPng(const std::string& path) {
+  UniqueFile file(std::fopen(path.c_str(), "rb"));
+  if (!file) return Error{path, 0, std::string("cannot open: ") + std::strerror(errno)};
   PngErrorState error_state;
   png_structp png =
       png_create_read_struct(PNG_LIBPNG_VER_STRING, &error_state, OnPngError, OnPngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (png == nullptr || info == nullptr) {
     png_destroy_read_struct(&png, &info, nullptr);
-    return motion::Error{path, 0, "png_create_read_struct failed"};
+    return Error{path, 0, "png_create_read_struct failed"};
   }
   Image image;
   std::vector<png_bytep> rows;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    return motion::Error{path, 0, std::string("not a readable PNG: ") + error_state.message};
+    return Error{path, 0, std::string("not a readable PNG: ") + error_state.message};
   }
   png_init_io(png, file.get());
   png_read_info(png, info);

@@ -3,16 +3,16 @@
 
 #include <string>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "render/image.h"
 
 namespace vt::render {
 
 // Writes `image` to `path` as an 8-bit RGBA PNG. The error names the file and the cause.
-motion::Result<bool> WritePng(const Image& image, const std::string& path);
+Status WritePng(const Image& image, const std::string& path);
 
 // Reads any 8-bit or 16-bit PNG at `path` as 8-bit RGBA (palette, grey and missing alpha are
 // expanded). The error names the file and the cause.
-motion::Result<Image> ReadPng(const std::string& path);
+Result<Image> ReadPng(const std::string& path);
 
 }  // namespace vt::render

@@ -23,8 +23,6 @@ std::string PngSink::PathFor(int64_t index) const {
   return path_ + "/" + prefix_ + number + ".png";
 }
 
-motion::Result<bool> PngSink::Show(const Image& frame, int64_t index) {
-  return WritePng(frame, PathFor(index));
-}
+Status PngSink::Show(const Image& frame, int64_t index) { return WritePng(frame, PathFor(index)); }
 
 }  // namespace vt::render

@@ -16,7 +16,7 @@ class PngSink final : public FrameSink {
   // must exist.
   static PngSink Sequence(std::string folder, std::string prefix = "frame_");
 
-  motion::Result<bool> Show(const Image& frame, int64_t index) override;
+  Status Show(const Image& frame, int64_t index) override;
   std::string_view name() const override { return "png"; }
   // The file frame `index` goes to.
   std::string PathFor(int64_t index) const;

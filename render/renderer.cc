@@ -15,9 +15,6 @@
 namespace vt::render {
 namespace {
 
-using motion::Error;
-using motion::Result;
-
 // Bone mesh resolution: smooth outlines of 0.1 m wide limbs on a 720-line screen.
 constexpr int kCylinderSegments = 14;
 // The joint spheres are exact (ray cast) while the bones are prisms whose flat sides lie inside
@@ -228,7 +225,7 @@ struct Renderer::State {
     g.BindVertexArray(0);
   }
 
-  Result<bool> MakeFramebuffers() {
+  Status MakeFramebuffers() {
     const GlApi& g = gl();
     GLint max_samples = 0;
     g.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -268,10 +265,10 @@ struct Renderer::State {
       }
     }
     if (draw_fbo == resolve_fbo) draw_fbo = 0;  // marks "no MSAA" for the destructor and Draw
-    return true;
+    return {};
   }
 
-  Result<bool> Init() {
+  Status Init() {
     const GlApi& g = gl();
     auto sphere_program =
         LitProgram(kSphereImpostorVertexShader, kSphereImpostorFragmentShader, "sphere impostor");
@@ -343,9 +340,9 @@ struct Renderer::State {
     return CheckGl("renderer set-up");
   }
 
-  Result<bool> CheckGl(const char* where) const {
+  Status CheckGl(const char* where) const {
     const GLenum error = gl().GetError();
-    if (error == GL_NO_ERROR) return true;
+    if (error == GL_NO_ERROR) return {};
     while (gl().GetError() != GL_NO_ERROR) {
     }
     return Error{"", 0, std::string(where) + ": " + GlErrorName(error)};
@@ -526,8 +523,8 @@ struct Renderer::State {
                                        x0, y0, u0, v0, x1, y1, u1, v1, x1, y0, u1, v0});
   }
 
-  Result<bool> DrawTexts(const Scene& scene) {
-    if (scene.texts.empty()) return true;
+  Status DrawTexts(const Scene& scene) {
+    if (scene.texts.empty()) return {};
     const GlApi& g = gl();
     g.UseProgram(text_program);
     g.Uniform2f(text_viewport, static_cast<float>(width), static_cast<float>(height));
@@ -570,10 +567,10 @@ struct Renderer::State {
       g.Uniform4f(text_colour, text.colour.r, text.colour.g, text.colour.b, text.colour.a);
       g.DrawArrays(GL_TRIANGLES, first, static_cast<GLsizei>(text_data.size() / 4) - first);
     }
-    return true;
+    return {};
   }
 
-  Result<bool> Draw(const Scene& scene, Image* image) {
+  Status Draw(const Scene& scene, Image* image) {
     const GlApi& g = gl();
     g.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo != 0 ? draw_fbo : resolve_fbo);
     g.Viewport(0, 0, width, height);
@@ -635,8 +632,7 @@ struct Renderer::State {
       g.DepthMask(GL_FALSE);
       // The sphere instance buffer is reused: the opaque spheres are drawn already.
       Upload(sphere_instances, highlight_data, &sphere_capacity);
-      DrawSpheres(static_cast<GLsizei>(highlight_data.size() / 8), view, kHighlightEmissive,
-                  true);
+      DrawSpheres(static_cast<GLsizei>(highlight_data.size() / 8), view, kHighlightEmissive, true);
       g.DepthMask(GL_TRUE);
     }
 
@@ -664,7 +660,7 @@ Renderer::Renderer(Renderer&& other) noexcept = default;
 Renderer& Renderer::operator=(Renderer&& other) noexcept = default;
 Renderer::~Renderer() = default;
 
-motion::Result<Renderer> Renderer::TryCreate(const RendererOptions& options) {
+Result<Renderer> Renderer::TryCreate(const RendererOptions& options) {
   constexpr int kMinSide = 16;
   constexpr int kMaxSide = 8192;
   if (options.width < kMinSide || options.width > kMaxSide || options.height < kMinSide ||
@@ -695,9 +691,7 @@ Renderer Renderer::Create(const RendererOptions& options) {
   return std::move(renderer.value());
 }
 
-motion::Result<bool> Renderer::Draw(const Scene& scene, Image* image) {
-  return state_->Draw(scene, image);
-}
+Status Renderer::Draw(const Scene& scene, Image* image) { return state_->Draw(scene, image); }
 
 int Renderer::width() const { return state_->width; }
 int Renderer::height() const { return state_->height; }

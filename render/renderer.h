@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "render/gl_context.h"
 #include "render/glyph_atlas.h"
 #include "render/image.h"
@@ -36,7 +36,7 @@ class Renderer {
  public:
   // Makes the context and every GL resource. The error names the EGL/OSMesa/GL step that
   // failed (a shader's compile log, an incomplete framebuffer, a missing font).
-  static motion::Result<Renderer> TryCreate(const RendererOptions& options = {});
+  static Result<Renderer> TryCreate(const RendererOptions& options = {});
   // As TryCreate, throwing std::runtime_error with the same message (for start-up).
   static Renderer Create(const RendererOptions& options = {});
 
@@ -49,7 +49,7 @@ class Renderer {
   // Draws `scene` and reads it back into `image` (resized to width() x height(), rows top
   // first). The context must be current on this thread (it is after creation; see
   // context().MakeCurrent()). Fails on a GL error or a font that cannot be rasterised.
-  motion::Result<bool> Draw(const Scene& scene, Image* image);
+  Status Draw(const Scene& scene, Image* image);
 
   int width() const;
   int height() const;

@@ -40,7 +40,7 @@ gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 
 # tests/<folder> tests the library target of the same name (daemon/core is `daemon_core`,
 # daemon/report is `daemon_report`).
-foreach(folder config hal render daemon report)
+foreach(folder vision config hal render daemon report)
   set(library ${folder})
   if(folder STREQUAL "daemon")
     set(library daemon_core)
@@ -58,11 +58,21 @@ foreach(folder config hal render daemon report)
   endif()
 endforeach()
 
+# The .oni writer's tests read their files back through OpenNI2 (hal's reader).
+if(TARGET vision_tests AND TARGET hal)
+  target_link_libraries(vision_tests PRIVATE hal)
+endif()
+
 # The service's end-to-end tests run the real vtherapistd.
 if(TARGET daemon_tests AND TARGET vtherapistd)
   target_link_libraries(daemon_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(daemon_tests vtherapistd)
 endif()
+
+# The modules include one way only (README, "Layout"); this fails on an upward include.
+add_test(NAME module_layers
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/module_layers.cmake)
 
 add_subdirectory(cli)
 add_subdirectory(fuzz)

@@ -5,9 +5,9 @@
 
 #include "daemon/cli/command.h"
 #include "daemon/cli/depth_commands.h"
-#include "motion/depth_synthesis.h"
-#include "motion/oni_writer.h"
 #include "motion/skeleton_stream_csv.h"
+#include "vision/depth_synthesis.h"
+#include "vision/oni_writer.h"
 
 namespace vt::cli {
 namespace {
@@ -22,7 +22,7 @@ struct SynthDepthArgs {
 };
 
 int RunSynthDepth(const SynthDepthArgs& args) {
-  motion::DepthSynthesisOptions options;
+  vision::DepthSynthesisOptions options;
   if (args.resolution == "320x240") {
     options.intrinsics.width = 320;
     options.intrinsics.height = 240;
@@ -46,10 +46,10 @@ int RunSynthDepth(const SynthDepthArgs& args) {
     return Fail(missing ? kExitNoInput : kExitDataErr, stream.error().Message());
   }
   if (stream->frame_count() == 0) return Fail(kExitDataErr, args.input + ": no frames");
-  const motion::SkeletonStream placed = motion::PlaceBeforeSensor(*stream, args.distance_m);
-  const auto frames = motion::SynthesizeDepth(placed, options);
+  const motion::SkeletonStream placed = vision::PlaceBeforeSensor(*stream, args.distance_m);
+  const auto frames = vision::SynthesizeDepth(placed, options);
   const int fps = static_cast<int>(std::lround(std::clamp(stream->NominalFps(), 1.0, 120.0)));
-  auto written = motion::WriteOniFile(args.output, frames, fps);
+  auto written = vision::WriteOniFile(args.output, frames, fps);
   if (!written.ok()) return Fail(kExitCantCreat, written.error().Message());
   std::cerr << "vtherapist: wrote " << args.output << " (" << frames.size() << " depth frames, "
             << args.resolution << ", noise " << args.noise << ")\n";

@@ -6,8 +6,8 @@
 #include "daemon/cli/command.h"
 #include "daemon/cli/depth_commands.h"
 #include "hal/openni_depth_reader.h"
-#include "motion/depth_tracker.h"
 #include "motion/skeleton_stream_csv.h"
+#include "vision/depth_tracker.h"
 
 namespace vt::cli {
 namespace {
@@ -24,16 +24,16 @@ int RunTrack(const TrackArgs& args) {
   }
   auto reader = hal::OpenNiDepthReader::Open(args.input);
   if (!reader.ok()) return Fail(kExitDataErr, reader.error().Message());
-  motion::DepthTracker tracker;
+  vision::DepthTracker tracker;
   motion::SkeletonStream out;
-  out.joint_names = motion::DepthTracker::JointNames();
+  out.joint_names = vision::DepthTracker::JointNames();
   out.metadata = {{"source", "vtherapist track " + args.input},
                   {"units", "m"},
                   {"frame", "camera (x: sensor's left, y: up, z: from sensor toward the person)"}};
   const size_t joints = out.joint_names.size();
   std::vector<Eigen::Vector3d> positions(joints);
   std::vector<uint8_t> tracked(joints);
-  motion::DepthImage image;
+  vision::DepthImage image;
   int frames = 0, with_person = 0;
   double last_t = -1.0;
   for (;;) {
@@ -44,7 +44,7 @@ int RunTrack(const TrackArgs& args) {
       return Fail(kExitDataErr, args.input + ": frame " + std::to_string(frames + 1) + ": " + why);
     }
     ++frames;
-    const motion::DepthTrackedBody body = tracker.Track(image);
+    const vision::DepthTrackedBody body = tracker.Track(image);
     double t = static_cast<double>(image.timestamp_us) / 1e6;
     // The format needs strictly increasing times; a repeated stamp moves on by a millisecond.
     if (t <= last_t) t = last_t + 1e-3;

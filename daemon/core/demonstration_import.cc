@@ -23,9 +23,8 @@ constexpr int kDefaultRepetitions = 10;
 motion::Prescription DefaultPrescription(const motion::ExerciseAnalysis& analysis) {
   motion::Prescription p;
   p.amplitude = 1.0;
-  const double hold_s = analysis.apex.has_hold()
-                            ? (analysis.apex.apex2 - analysis.apex.apex1) / analysis.fps
-                            : 0.0;
+  const double hold_s =
+      analysis.apex.has_hold() ? (analysis.apex.apex2 - analysis.apex.apex1) / analysis.fps : 0.0;
   p.hold_s = std::min(60.0, std::round(hold_s * 2.0) / 2.0);
   p.wait_s = kDefaultWaitS;
   p.speed = 1.0;
@@ -39,36 +38,36 @@ std::string DefaultTitle(const motion::ExerciseAnalysis& analysis) {
                        : "Follow the therapist with your " + arm + " arm";
 }
 
-motion::Error FolderError(const fs::path& path, const std::string& what,
-                          const std::error_code& ec) {
-  return motion::Error{path.string(), 0, what + ": " + ec.message()};
+Error FolderError(const fs::path& path, const std::string& what, const std::error_code& ec) {
+  return Error{path.string(), 0, what + ": " + ec.message()};
 }
 
-motion::Result<bool> WriteText(const fs::path& path, const std::string& text) {
+Status WriteText(const fs::path& path, const std::string& text) {
   std::ofstream file(path, std::ios::binary | std::ios::trunc);
   file << text;
   file.flush();
-  if (!file) return motion::Error{path.string(), 0, "cannot write"};
-  return true;
+  if (!file) return Error{path.string(), 0, "cannot write"};
+  return {};
 }
 
 }  // namespace
 
-motion::Result<SavedDemonstration> SaveDemonstration(const motion::MotionFile& motion,
-                                                      const DemonstrationOptions& options) {
+Result<SavedDemonstration> SaveDemonstration(const motion::MotionFile& motion,
+                                             const DemonstrationOptions& options) {
   std::string reason;
   if (!config::IsValidExerciseName(options.name, &reason)) {
-    return motion::Error{options.name, 0, reason};
+    return Error{options.name, 0, reason};
   }
   const fs::path library(options.library);
   const fs::path folder = library / options.name;
   std::error_code ec;
   if (!fs::is_directory(library, ec)) {
-    return motion::Error{options.library, 0, "the exercise library is not a folder"};
+    return Error{options.library, 0, "the exercise library is not a folder"};
   }
   if (fs::exists(folder, ec) && !options.replace) {
-    return motion::Error{folder.string(), 0, "an exercise of that name exists (replace it or "
-                                             "choose another name)"};
+    return Error{folder.string(), 0,
+                 "an exercise of that name exists (replace it or "
+                 "choose another name)"};
   }
 
   // Trim on the input's own analysis, then analyse what is kept.
@@ -76,12 +75,12 @@ motion::Result<SavedDemonstration> SaveDemonstration(const motion::MotionFile& m
   const motion::Clip clip = motion::ConstantRateClip(motion);
   auto whole = motion::AnalyzeExercise(skeleton, clip);
   if (!whole) return whole.error();
-  if (whole->effector < 0) return motion::Error{"", 0, "no arm moves in the demonstration"};
+  if (whole->effector < 0) return Error{"", 0, "no arm moves in the demonstration"};
   SavedDemonstration saved;
   saved.input_frames = clip.frame_count();
-  saved.kept = options.trim ? motion::FindActiveRange(whole->effector_path, clip.fps(),
-                                                      options.trim_options)
-                            : motion::FrameRange{0, clip.frame_count() - 1};
+  saved.kept = options.trim
+                   ? motion::FindActiveRange(whole->effector_path, clip.fps(), options.trim_options)
+                   : motion::FrameRange{0, clip.frame_count() - 1};
   const motion::Clip kept = clip.Slice(saved.kept.first, saved.kept.last);
 
   // Staged in a hidden folder next to the entry, renamed into place at the end.
@@ -104,8 +103,9 @@ motion::Result<SavedDemonstration> SaveDemonstration(const motion::MotionFile& m
   saved.analysis = std::move(reread->analysis);
   if (!saved.analysis.parameterizable) {
     fs::remove_all(staging, ec);
-    return motion::Error{"", 0, "the demonstration cannot be parameterized (" +
-                                    saved.analysis.reason + "); nothing was saved"};
+    return Error{"", 0,
+                 "the demonstration cannot be parameterized (" + saved.analysis.reason +
+                     "); nothing was saved"};
   }
   saved.analysis_json = AnalysisJson(reread->skeleton(), saved.analysis);
   saved.analysis_json["file"] = kDemonstrationFileName;

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "base/result.h"
 #include "config/exercise_library.h"
 #include "motion/exercise_analysis.h"
 #include "motion/motion_file.h"
 #include "motion/rest_trim.h"
-#include "motion/result.h"
 
 namespace vt::daemon {
 
@@ -53,7 +53,7 @@ struct SavedDemonstration {
 // the name is not a valid folder name, the entry exists (without `replace`), no arm moves, or
 // the motion cannot be parameterized (the reason is the analysis's). The entry appears whole or
 // not at all: it is written in a hidden folder and renamed into place.
-motion::Result<SavedDemonstration> SaveDemonstration(const motion::MotionFile& motion,
-                                                      const DemonstrationOptions& options);
+Result<SavedDemonstration> SaveDemonstration(const motion::MotionFile& motion,
+                                             const DemonstrationOptions& options);
 
 }  // namespace vt::daemon

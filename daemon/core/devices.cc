@@ -32,11 +32,11 @@ std::string LineText(const config::GpioLine& line) {
 
 }  // namespace
 
-motion::Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
-    const config::BodySourceConfig& config, const motion::Exercise* exercise) {
+Result<std::unique_ptr<hal::BodySource>> OpenBodySource(const config::BodySourceConfig& config,
+                                                        const motion::Exercise* exercise) {
   switch (config.kind) {
     case config::BodySourceKind::kSimulated: {
-      if (exercise == nullptr) return motion::Error{"", 0, "no exercise for the simulated patient"};
+      if (exercise == nullptr) return Error{"", 0, "no exercise for the simulated patient"};
       motion::PatientProfile profile = config.patient;
       profile.seed = config.seed;
       auto source = hal::SimulatedBodySource::Create(*exercise, profile);
@@ -55,7 +55,7 @@ motion::Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
       // "Sensor disconnected" on the screen, not a service that will not start.
       return std::unique_ptr<hal::BodySource>(std::make_unique<hal::OpenNiBodySource>(config.uri));
   }
-  return motion::Error{"", 0, "unknown body source"};
+  return Error{"", 0, "unknown body source"};
 }
 
 std::unique_ptr<hal::UsbHotplugWatch> OpenSensorHotplug(const config::BodySourceConfig& config) {
@@ -64,15 +64,16 @@ std::unique_ptr<hal::UsbHotplugWatch> OpenSensorHotplug(const config::BodySource
   if (uri.size() >= 4 && uri.compare(uri.size() - 4, 4, ".oni") == 0) return nullptr;
   auto watch = hal::UsbHotplugWatch::Create();
   if (!watch) {
-    std::fprintf(stderr, "vtherapistd: no USB hotplug (%s): a replugged sensor is found by "
-                         "retrying every second\n", watch.error().Message().c_str());
+    std::fprintf(stderr,
+                 "vtherapistd: no USB hotplug (%s): a replugged sensor is found by "
+                 "retrying every second\n",
+                 watch.error().Message().c_str());
     return nullptr;
   }
   return std::move(*watch);
 }
 
-void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events,
-                          hal::OpenNiBodySource* source) {
+void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events, hal::OpenNiBodySource* source) {
   for (const hal::UsbEvent& event : events) {
     std::fprintf(stderr, "vtherapistd: USB: %s %s\n", event.id.name,
                  event.arrived ? "plugged in" : "unplugged");
@@ -85,7 +86,7 @@ void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events,
   }
 }
 
-motion::Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsConfig& config) {
+Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsConfig& config) {
   hal::DebounceOptions debounce;
   debounce.debounce_s = config.debounce_ms / 1000.0;
   debounce.long_press_s = config.long_press_ms / 1000.0;
@@ -110,7 +111,7 @@ motion::Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsC
       return std::unique_ptr<hal::Buttons>(std::move(*buttons));
     }
   }
-  return motion::Error{"", 0, "unknown buttons kind"};
+  return Error{"", 0, "unknown buttons kind"};
 }
 
 }  // namespace vt::daemon

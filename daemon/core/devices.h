@@ -6,20 +6,20 @@
 #include <memory>
 #include <vector>
 
+#include "base/result.h"
 #include "config/daemon_config.h"
 #include "hal/body_source.h"
 #include "hal/buttons.h"
 #include "hal/openni_body_source.h"
 #include "hal/usb_hotplug.h"
 #include "motion/exercise.h"
-#include "motion/result.h"
 
 namespace vt::daemon {
 
 // The body source of `config`. A simulated patient copies `exercise` (required for it, and it
 // must outlive the source; unused by the other kinds).
-motion::Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
-    const config::BodySourceConfig& config, const motion::Exercise* exercise);
+Result<std::unique_ptr<hal::BodySource>> OpenBodySource(const config::BodySourceConfig& config,
+                                                        const motion::Exercise* exercise);
 
 // The USB hotplug watch for a live OpenNI2 sensor (`config` kind "openni" with a device, not an
 // .oni recording); null otherwise, or when libusb cannot watch here (logged: the source then
@@ -28,11 +28,10 @@ std::unique_ptr<hal::UsbHotplugWatch> OpenSensorHotplug(const config::BodySource
 
 // Tells `source` what `events` say of its sensor: unplugged (it reports kDisconnected at once)
 // or plugged in (it reopens at the next Poll).
-void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events,
-                          hal::OpenNiBodySource* source);
+void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events, hal::OpenNiBodySource* source);
 
 // The buttons of `config`; null for kind "none". A GPIO chip that is missing at start is not an
 // error: the buttons start disconnected and are retried (hal::GpiodButtons::OpenOrRetry).
-motion::Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsConfig& config);
+Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsConfig& config);
 
 }  // namespace vt::daemon

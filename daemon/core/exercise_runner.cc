@@ -13,7 +13,7 @@ motion::Prescription Once(motion::Prescription p) {
 
 }  // namespace
 
-motion::Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(
+Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(
     const config::ProgramExercise& program) {
   const std::string& path = program.entry.demonstration;
   auto loaded = motion::LoadExercise(path);
@@ -21,22 +21,21 @@ motion::Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(
   auto exercise = std::make_unique<motion::Exercise>(std::move(*loaded));
   if (program.entry.correction_percent > 0 && exercise->analysis.parameterizable) {
     // §3.2: the clinician's correction of the demonstration, then its analysis again.
-    exercise->clip = motion::AlignConstraints(
-        exercise->clip, motion::WholeMotionConstraints(exercise->analysis),
-        program.entry.correction_percent);
+    exercise->clip =
+        motion::AlignConstraints(exercise->clip, motion::WholeMotionConstraints(exercise->analysis),
+                                 program.entry.correction_percent);
     auto analysis = motion::AnalyzeExercise(exercise->skeleton(), exercise->clip);
-    if (!analysis) return motion::Error{path, 0, analysis.error().reason};
+    if (!analysis) return Error{path, 0, analysis.error().reason};
     exercise->analysis = std::move(*analysis);
   }
   auto target =
       motion::ExerciseTarget::Build(exercise->skeleton(), exercise->clip, exercise->analysis);
-  if (!target) return motion::Error{path, 0, target.error().reason};
-  auto player = motion::ParameterizedPlayer::Prepare(exercise->skeleton(), exercise->clip,
-                                                     exercise->analysis,
-                                                     Once(program.prescription));
-  if (!player) return motion::Error{path, 0, player.error().reason};
-  return std::unique_ptr<ExerciseRunner>(new ExerciseRunner(
-      program, std::move(exercise), std::move(*target), std::move(*player)));
+  if (!target) return Error{path, 0, target.error().reason};
+  auto player = motion::ParameterizedPlayer::Prepare(
+      exercise->skeleton(), exercise->clip, exercise->analysis, Once(program.prescription));
+  if (!player) return Error{path, 0, player.error().reason};
+  return std::unique_ptr<ExerciseRunner>(
+      new ExerciseRunner(program, std::move(exercise), std::move(*target), std::move(*player)));
 }
 
 ExerciseRunner::ExerciseRunner(config::ProgramExercise program,
@@ -58,8 +57,8 @@ void ExerciseRunner::StartRepetition(double now_s) {
   const motion::Prescription parameters = Once(adapter_.current());
   // The adapted parameters were validated by the policies' bounds; a failure here would be a
   // bug, and the previous repetition's player is kept rather than stopping the session.
-  if (auto player = motion::ParameterizedPlayer::Prepare(
-          exercise_->skeleton(), exercise_->clip, exercise_->analysis, parameters)) {
+  if (auto player = motion::ParameterizedPlayer::Prepare(exercise_->skeleton(), exercise_->clip,
+                                                         exercise_->analysis, parameters)) {
     player_ = std::move(*player);
   }
   const auto apex = sampler_.Sample(player_, player_.init_duration());

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "base/result.h"
 #include "config/daemon_config.h"
 #include "motion/adaptation.h"
 #include "motion/body_points.h"
@@ -15,7 +16,6 @@
 #include "motion/exercise.h"
 #include "motion/exercise_target.h"
 #include "motion/parameterized_player.h"
-#include "motion/result.h"
 #include "motion/therapist_arm.h"
 
 namespace vt::daemon {
@@ -41,7 +41,7 @@ class ExerciseRunner {
 
   // Loads the exercise's demonstration, applies its constraint correction (§3.2) and prepares
   // the first repetition. Errors name the demonstration file.
-  static motion::Result<std::unique_ptr<ExerciseRunner>> Load(const config::ProgramExercise& exercise);
+  static Result<std::unique_ptr<ExerciseRunner>> Load(const config::ProgramExercise& exercise);
 
   // Called when a repetition starts: index, start time, parameters (what the screen shows; the
   // simulated patient watches it).

@@ -30,15 +30,15 @@ render::FigureLayout ToFigureLayout(config::RenderLayout layout) {
                                                        : render::FigureLayout::kSideBySide;
 }
 
-motion::Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& config,
-                                                            std::string* description) {
+Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& config,
+                                                    std::string* description) {
   if (config.sink == config::RenderSinkKind::kPng) {
     std::error_code ec;
     std::filesystem::create_directories(config.png_dir, ec);
     if (ec || !std::filesystem::is_directory(config.png_dir)) {
-      return motion::Error{config.png_dir, 0,
-                           "cannot create the PNG folder: " +
-                               (ec ? ec.message() : std::string("not a folder"))};
+      return Error{
+          config.png_dir, 0,
+          "cannot create the PNG folder: " + (ec ? ec.message() : std::string("not a folder"))};
     }
     *description = "png " + config.png_dir;
     return std::unique_ptr<render::FrameSink>(
@@ -50,15 +50,14 @@ motion::Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::Render
   options.height = config.height;
   auto kms = render::KmsSink::TryOpen(options);
   if (!kms) return kms.error();
-  *description = "kms " + std::to_string((*kms)->mode_width()) + "x" +
-                 std::to_string((*kms)->mode_height());
+  *description =
+      "kms " + std::to_string((*kms)->mode_width()) + "x" + std::to_string((*kms)->mode_height());
   return std::unique_ptr<render::FrameSink>(std::move(*kms));
 }
 
 }  // namespace
 
-motion::Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(
-    const config::RenderConfig& config) {
+Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderConfig& config) {
   if (config.sink == config::RenderSinkKind::kNone) return std::unique_ptr<KioskDisplay>();
   std::string sink_description;
   auto sink = OpenSink(config, &sink_description);
@@ -69,7 +68,7 @@ motion::Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(
   options.samples = config.samples;
   options.context.backend = ToGlBackend(config.backend);
   auto renderer = render::Renderer::TryCreate(options);
-  if (!renderer) return motion::Error{"", 0, "renderer: " + renderer.error().Message()};
+  if (!renderer) return Error{"", 0, "renderer: " + renderer.error().Message()};
   return std::unique_ptr<KioskDisplay>(new KioskDisplay(std::move(*renderer), std::move(*sink),
                                                         ToFigureLayout(config.layout),
                                                         std::move(sink_description)));
@@ -82,7 +81,7 @@ KioskDisplay::KioskDisplay(render::Renderer renderer, std::unique_ptr<render::Fr
       layout_(layout),
       sink_description_(std::move(sink_description)) {}
 
-motion::Result<bool> KioskDisplay::Show(const render::Scene& scene) {
+Status KioskDisplay::Show(const render::Scene& scene) {
   auto drawn = renderer_.Draw(scene, &image_);
   if (!drawn) return drawn.error();
   // The index advances even when the sink fails, so a PNG sequence's gaps show the lost frames.

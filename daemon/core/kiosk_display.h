@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
+#include "base/result.h"
 #include "config/daemon_config.h"
-#include "motion/result.h"
 #include "render/frame_sink.h"
 #include "render/image.h"
 #include "render/layout.h"
@@ -22,10 +22,10 @@ class KioskDisplay {
  public:
   // The renderer and sink of `config`; null for sink "none". The error names the GL back end,
   // the DRM device or the PNG folder that failed.
-  static motion::Result<std::unique_ptr<KioskDisplay>> Open(const config::RenderConfig& config);
+  static Result<std::unique_ptr<KioskDisplay>> Open(const config::RenderConfig& config);
 
   // Draws `scene` and hands it to the sink as the next frame.
-  motion::Result<bool> Show(const render::Scene& scene);
+  Status Show(const render::Scene& scene);
 
   double aspect() const;
   render::FigureLayout layout() const { return layout_; }

@@ -16,10 +16,10 @@ int64_t PendingWrites::RowId(int64_t key) const {
   return found == row_ids_.end() ? 0 : found->second;
 }
 
-motion::Result<int64_t> PendingWrites::WriteOne(SessionStore* store, const PendingWrite& write,
-                                                int64_t parent_id) {
+Result<int64_t> PendingWrites::WriteOne(SessionStore* store, const PendingWrite& write,
+                                        int64_t parent_id) {
   return std::visit(
-      [&](const auto& record) -> motion::Result<int64_t> {
+      [&](const auto& record) -> Result<int64_t> {
         using Record = std::decay_t<decltype(record)>;
         if constexpr (std::is_same_v<Record, SessionRecord>) {
           return store->BeginSession(record);

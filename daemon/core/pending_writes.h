@@ -14,10 +14,10 @@
 #include <variant>
 #include <vector>
 
+#include "base/result.h"
 #include "daemon/core/session_records.h"
 #include "daemon/core/session_store.h"
 #include "daemon/core/store_fault.h"
-#include "motion/result.h"
 
 namespace vt::daemon {
 
@@ -39,10 +39,10 @@ struct FlushResult {
   // Writes dropped: refused by the store for good (their errors in `refused`), or referring to a
   // row that was itself dropped.
   int dropped = 0;
-  std::vector<motion::Error> refused;
+  std::vector<Error> refused;
   // Why writing stopped with writes still waiting (kNone when none waits), and the store's error.
   StoreFault fault = StoreFault::kNone;
-  std::optional<motion::Error> error;
+  std::optional<Error> error;
 };
 
 // A bounded FIFO of writes. Not thread-safe: the service's loop owns it.
@@ -77,8 +77,7 @@ class PendingWrites {
  private:
   // Writes `write` with its parent resolved to `parent_id`; the new row's id (or the session's
   // for an end).
-  motion::Result<int64_t> WriteOne(SessionStore* store, const PendingWrite& write,
-                                   int64_t parent_id);
+  Result<int64_t> WriteOne(SessionStore* store, const PendingWrite& write, int64_t parent_id);
 
   std::deque<PendingWrite> writes_;
   std::unordered_map<int64_t, int64_t> row_ids_;  // key -> row id, of written sessions, exercises

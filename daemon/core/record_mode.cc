@@ -117,11 +117,10 @@ void RecordMode::Finish(double now_s, bool cancelled) {
     return;
   }
   // Through a CSV, so the capture is fitted exactly as an imported one is.
-  const std::filesystem::path csv =
-      std::filesystem::temp_directory_path() /
-      ("vtherapistd-record-" + std::to_string(getpid()) + ".csv");
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
+                                    ("vtherapistd-record-" + std::to_string(getpid()) + ".csv");
   auto written = motion::WriteSkeletonStreamCsvFile(csv.string(), capture.stream());
-  std::optional<motion::Result<motion::MotionFile>> motion;
+  std::optional<Result<motion::MotionFile>> motion;
   if (written) motion = motion::ReadMotionFile(csv.string());
   std::error_code ec;
   std::filesystem::remove(csv, ec);

@@ -27,7 +27,7 @@ motion::Exercise LoadOrThrow(const std::string& path) {
 
 Service::Service(const ServiceOptions& options, SignalWatch* signals)
     : options_(options), signals_(signals) {
-  std::vector<motion::Error> errors;
+  std::vector<Error> errors;
   auto config = config::LoadDaemonConfig(options.config_path, &errors);
   if (!config) {
     std::string message = config.error().Message();
@@ -46,7 +46,8 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   store_.emplace(std::move(*store));
   if (auto interrupted = store_->EndOpenSessionsAsInterrupted(Timestamp(ClockKind::kMonotonic, 0));
       interrupted && *interrupted > 0) {
-    std::fprintf(stderr, "vtherapistd: %d session(s) left open by an earlier run marked interrupted\n",
+    std::fprintf(stderr,
+                 "vtherapistd: %d session(s) left open by an earlier run marked interrupted\n",
                  *interrupted);
   }
   // On the real clock a commit waiting for the disk must not stall the loop; on the virtual
@@ -61,8 +62,7 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
   session_ = std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_);
   record_ = std::make_unique<RecordMode>(config_.record, options_.clock);
-  session_->on_repetition_start = [this](int index, double start_s,
-                                         const motion::Prescription& p) {
+  session_->on_repetition_start = [this](int index, double start_s, const motion::Prescription& p) {
     OnRepetitionStart(index, start_s, p);
   };
 }
@@ -79,10 +79,9 @@ void Service::OpenDevices(const config::DaemonConfig& config) {
   }
   auto body = OpenBodySource(config.body_source, patient_exercise.get());
   if (!body) {
-    throw StartupError(config.body_source.kind == config::BodySourceKind::kOpenNi
-                           ? kExitUnavailable
-                           : kExitConfig,
-                       body.error().Message());
+    throw StartupError(
+        config.body_source.kind == config::BodySourceKind::kOpenNi ? kExitUnavailable : kExitConfig,
+        body.error().Message());
   }
   auto buttons = OpenButtons(config.buttons);
   if (!buttons) throw StartupError(kExitConfig, buttons.error().Message());
@@ -179,13 +178,12 @@ void Service::Capture(double now_s) {
 
 void Service::Reload(double now_s) {
   notifier_.Reloading();
-  std::vector<motion::Error> errors;
+  std::vector<Error> errors;
   auto config = config::LoadDaemonConfig(options_.config_path, &errors);
   if (!config) {
     std::string message = config.error().Message();
     for (size_t i = 1; i < errors.size(); ++i) message += "\n  " + errors[i].Message();
-    std::fprintf(stderr,
-                 "vtherapistd: reload rejected, keeping the running configuration: %s\n",
+    std::fprintf(stderr, "vtherapistd: reload rejected, keeping the running configuration: %s\n",
                  message.c_str());
   } else {
     pending_config_ = std::move(*config);
@@ -201,8 +199,10 @@ void Service::ApplyPendingConfig(double now_s) {
   try {
     OpenDevices(*pending_config_);
   } catch (const StartupError& e) {
-    std::fprintf(stderr, "vtherapistd: the reloaded configuration's devices failed, keeping the "
-                         "running ones: %s\n", e.what());
+    std::fprintf(stderr,
+                 "vtherapistd: the reloaded configuration's devices failed, keeping the "
+                 "running ones: %s\n",
+                 e.what());
     pending_config_.reset();
     return;
   }
@@ -221,7 +221,8 @@ void Service::ReopenDisplay(const config::RenderConfig& config) {
   display_.reset();
   auto display = KioskDisplay::Open(config);
   if (!display) {
-    std::fprintf(stderr, "vtherapistd: the reloaded [render] failed, reopening the running one: %s\n",
+    std::fprintf(stderr,
+                 "vtherapistd: the reloaded [render] failed, reopening the running one: %s\n",
                  display.error().Message().c_str());
     display = KioskDisplay::Open(config_.render);
     if (!display) {
@@ -278,7 +279,8 @@ void Service::ReportStatus(double now_s) {
   if (now_s - last_status_s_ < 1.0) return;
   last_status_s_ = now_s;
   char text[240];
-  const std::string state = record_->active() ? "record" : std::string(SessionStateName(session_->state()));
+  const std::string state =
+      record_->active() ? "record" : std::string(SessionStateName(session_->state()));
   const std::string message =
       record_->active() ? record_->title() + ": " + record_->detail() : session_->message();
   std::snprintf(text, sizeof text, "%s: %s; overruns %lld; frames failed %lld", state.c_str(),
@@ -335,7 +337,7 @@ void Service::Tick() {
   inputs.patient = body_status_ == hal::SourceStatus::kNewFrame ? &points_ : nullptr;
   if (frame_fault_ != FrameFault::kNone) inputs.discarded_why = FrameFaultName(frame_fault_);
   session_->Tick(inputs);  // metrics, adaptation and playback, timed inside
-  recorder_->Retry(now);  // results the store could not take yet
+  recorder_->Retry(now);   // results the store could not take yet
   if (display_ && ticks_ % config_.render.every_n_ticks == 0) Render();
 
   notifier_.MaybeKickWatchdog(now);
@@ -355,7 +357,8 @@ bool Service::Step() {
   ++ticks_;
   const int64_t skipped = AdvanceSchedule(&schedule_, clock_->Now());
   if (skipped > 0 && clock_->Now() - last_overrun_log_s_ >= kOverrunLogIntervalS) {
-    std::fprintf(stderr, "vtherapistd: loop overran: %lld period(s) skipped in all (%lld overruns)\n",
+    std::fprintf(stderr,
+                 "vtherapistd: loop overran: %lld period(s) skipped in all (%lld overruns)\n",
                  static_cast<long long>(schedule_.skipped_periods),
                  static_cast<long long>(schedule_.overruns));
     last_overrun_log_s_ = clock_->Now();

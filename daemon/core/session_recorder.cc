@@ -137,7 +137,7 @@ void StoreRecorder::UpdateAfterFlush(const FlushResult& result, StoreFault befor
     late_this_fault_ += result.written;
   }
   lost_ += result.dropped;
-  for (const motion::Error& error : result.refused) Journal(error.Message() + " (not kept)");
+  for (const Error& error : result.refused) Journal(error.Message() + " (not kept)");
   if (result.fault != StoreFault::kNone) {
     ++failed_tries_;
     fault_ = result.fault;

@@ -15,9 +15,6 @@
 namespace vt::daemon {
 namespace {
 
-using motion::Error;
-using motion::Result;
-
 // Statements, kept as constants: the statement cache keys on their text without copying it.
 constexpr std::string_view kBegin = "BEGIN IMMEDIATE";
 constexpr std::string_view kCommit = "COMMIT";
@@ -158,9 +155,9 @@ Result<int64_t> QueryInt(sqlite3* db, const std::string& path, const char* sql) 
 
 // Creates the missing directories above `path` with mode 0700 (an existing one is left as it
 // is: the service's StateDirectory= already made it).
-Result<bool> CreateParentDirectories(const std::string& path) {
+Status CreateParentDirectories(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (parent.empty()) return true;
+  if (parent.empty()) return {};
   std::filesystem::path partial;
   for (const auto& part : parent) {
     partial /= part;
@@ -174,12 +171,12 @@ Result<bool> CreateParentDirectories(const std::string& path) {
   if (!std::filesystem::is_directory(parent, error)) {
     return Error{path, 0, parent.string() + " is not a directory"};
   }
-  return true;
+  return {};
 }
 
 // Makes the database and its -wal and -shm files (those that exist) mode 0600. SQLite gives a
 // -wal or -shm it creates later the database file's mode, so they stay private.
-Result<bool> MakeFilesPrivate(const std::string& path) {
+Status MakeFilesPrivate(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm"}) {
     const std::string file = path + suffix;
     if (chmod(file.c_str(), 0600) != 0 && errno != ENOENT) {
@@ -187,12 +184,12 @@ Result<bool> MakeFilesPrivate(const std::string& path) {
                    "cannot make " + file + " private (mode 0600): " + std::strerror(errno)};
     }
   }
-  return true;
+  return {};
 }
 
 // Checks, inside the migration's transaction, that the database is one this program may
 // migrate: ours (or empty) and not newer than this program.
-Result<bool> CheckMigratable(sqlite3* db, const std::string& path, int64_t version) {
+Status CheckMigratable(sqlite3* db, const std::string& path, int64_t version) {
   auto application_id = QueryInt(db, path, "PRAGMA application_id");
   if (!application_id) return application_id.error();
   if (*application_id != 0 && *application_id != kSessionDbApplicationId) {
@@ -219,7 +216,7 @@ Result<bool> CheckMigratable(sqlite3* db, const std::string& path, int64_t versi
                  "an SQLite database with schema version " + std::to_string(version) +
                      " but no vtherapist application_id, not a vtherapist session database"};
   }
-  return true;
+  return {};
 }
 
 // Applies the missing migrations, each in its own IMMEDIATE transaction that re-reads the
@@ -329,10 +326,10 @@ Result<sqlite3_stmt*> SessionStore::Statement(std::string_view sql) {
   return statement;
 }
 
-Result<bool> SessionStore::StepDone(sqlite3_stmt* statement, std::string_view what) {
+Status SessionStore::StepDone(sqlite3_stmt* statement, std::string_view what) {
   const StatementUse use(statement);
   if (sqlite3_step(statement) != SQLITE_DONE) return DbError("cannot " + std::string(what));
-  return true;
+  return {};
 }
 
 Result<int64_t> SessionStore::InTransaction(std::string_view what,
@@ -458,7 +455,7 @@ Result<int64_t> SessionStore::AddEvent(const EventRecord& event) {
   });
 }
 
-Result<bool> SessionStore::EndSession(int64_t session_id, const SessionEnd& end) {
+Status SessionStore::EndSession(int64_t session_id, const SessionEnd& end) {
   auto ended = InTransaction("end a session", [&]() -> Result<int64_t> {
     auto statement = Statement(kEndSession);
     if (!statement) return statement.error();
@@ -476,7 +473,7 @@ Result<bool> SessionStore::EndSession(int64_t session_id, const SessionEnd& end)
     return session_id;
   });
   if (!ended) return ended.error();
-  return true;
+  return {};
 }
 
 Result<int> SessionStore::EndOpenSessionsAsInterrupted(const std::string& found_at) {

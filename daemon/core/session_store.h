@@ -15,9 +15,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "base/result.h"
 #include "daemon/core/session_records.h"
 #include "daemon/core/sqlite_handle.h"
-#include "motion/result.h"
 
 namespace vt::daemon {
 
@@ -35,7 +35,7 @@ class SessionStore {
   // schema newer than this program's. The umask is 077 while it runs (process-wide). `vfs` names
   // the SQLite VFS the connection uses (empty: the default; the fault tests register one that
   // fails writes on demand).
-  static motion::Result<SessionStore> Open(const std::string& path, const std::string& vfs = "");
+  static Result<SessionStore> Open(const std::string& path, const std::string& vfs = "");
 
   SessionStore(SessionStore&&) noexcept = default;
   SessionStore& operator=(SessionStore&&) noexcept = default;
@@ -45,24 +45,24 @@ class SessionStore {
 
   // Writes. Each is one transaction, committed (synced to disk) when it returns; the id is the
   // new row's, > 0. A record that refers to a missing parent (session, exercise) is refused.
-  motion::Result<int64_t> BeginSession(const SessionRecord& session);
-  motion::Result<int64_t> BeginExercise(const ExerciseRecord& exercise);
-  motion::Result<int64_t> AddRepetition(const RepetitionRecord& repetition);
-  motion::Result<int64_t> AddEvent(const EventRecord& event);
+  Result<int64_t> BeginSession(const SessionRecord& session);
+  Result<int64_t> BeginExercise(const ExerciseRecord& exercise);
+  Result<int64_t> AddRepetition(const RepetitionRecord& repetition);
+  Result<int64_t> AddEvent(const EventRecord& event);
   // Records how session `session_id` ended; refused when it is missing or already ended.
-  motion::Result<bool> EndSession(int64_t session_id, const SessionEnd& end);
+  Status EndSession(int64_t session_id, const SessionEnd& end);
   // Ends every session that never ended (the service died during it) as kInterrupted at
   // `found_at` (ISO-8601 wall clock); returns how many. Meant for start-up.
-  motion::Result<int> EndOpenSessionsAsInterrupted(const std::string& found_at);
+  Result<int> EndOpenSessionsAsInterrupted(const std::string& found_at);
 
   // Reads, in id order (the order they were written).
-  motion::Result<std::vector<StoredSession>> Sessions();
-  motion::Result<std::vector<Stored<ExerciseRecord>>> Exercises(int64_t session_id);
-  motion::Result<std::vector<Stored<RepetitionRecord>>> Repetitions(int64_t exercise_id);
-  motion::Result<std::vector<Stored<EventRecord>>> Events(int64_t session_id);
+  Result<std::vector<StoredSession>> Sessions();
+  Result<std::vector<Stored<ExerciseRecord>>> Exercises(int64_t session_id);
+  Result<std::vector<Stored<RepetitionRecord>>> Repetitions(int64_t exercise_id);
+  Result<std::vector<Stored<EventRecord>>> Events(int64_t session_id);
 
   // PRAGMA integrity_check's answer, its lines joined with '\n': "ok" for a sound database.
-  motion::Result<std::string> IntegrityCheck();
+  Result<std::string> IntegrityCheck();
 
   // SQLite's extended result code for the last call that failed with an SQLite error
   // (SQLITE_FULL, SQLITE_IOERR_WRITE, ...); 0 (SQLITE_OK) when the last write failed for another
@@ -79,18 +79,18 @@ class SessionStore {
 
   // The cached prepared statement for `sql`, which must have static storage (the cache keys on
   // the text without copying it).
-  motion::Result<sqlite3_stmt*> Statement(std::string_view sql);
+  Result<sqlite3_stmt*> Statement(std::string_view sql);
   // Runs `body` between BEGIN IMMEDIATE and COMMIT; rolls back when either fails. `what` names
   // the write for the error message.
-  motion::Result<int64_t> InTransaction(std::string_view what,
-                                        const std::function<motion::Result<int64_t>()>& body);
+  Result<int64_t> InTransaction(std::string_view what,
+                                const std::function<Result<int64_t>()>& body);
   // Steps `statement` (an INSERT or UPDATE, already bound) to completion.
-  motion::Result<bool> StepDone(sqlite3_stmt* statement, std::string_view what);
+  Status StepDone(sqlite3_stmt* statement, std::string_view what);
   // An error for this database: "`what`: <SQLite's message>"; keeps SQLite's code for
   // last_error_code().
-  motion::Error DbError(std::string_view what);
+  Error DbError(std::string_view what);
   // The error every call returns on a moved-from store.
-  motion::Error ClosedError() const;
+  Error ClosedError() const;
 
   std::string path_;
   SqliteDb db_;  // declared before statements_, so the statements are finalized first

@@ -22,19 +22,19 @@ sigset_t WatchedSignals() {
 
 }  // namespace
 
-motion::Result<SignalWatch> SignalWatch::Create() {
+Result<SignalWatch> SignalWatch::Create() {
   const sigset_t watched = WatchedSignals();
   sigset_t previous;
   // pthread_sigmask returns the error number instead of setting errno.
   if (const int error = pthread_sigmask(SIG_BLOCK, &watched, &previous); error != 0) {
-    return motion::Error{
-        "", 0, std::string("cannot block SIGTERM, SIGINT and SIGHUP: ") + std::strerror(error)};
+    return Error{"", 0,
+                 std::string("cannot block SIGTERM, SIGINT and SIGHUP: ") + std::strerror(error)};
   }
   const int fd = signalfd(-1, &watched, SFD_NONBLOCK | SFD_CLOEXEC);
   if (fd < 0) {
     const int error = errno;
     pthread_sigmask(SIG_SETMASK, &previous, nullptr);
-    return motion::Error{"", 0, std::string("cannot open a signalfd: ") + std::strerror(error)};
+    return Error{"", 0, std::string("cannot open a signalfd: ") + std::strerror(error)};
   }
   return SignalWatch(fd, previous);
 }

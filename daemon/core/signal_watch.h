@@ -5,7 +5,7 @@
 
 #include <signal.h>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 namespace vt::daemon {
 
@@ -26,7 +26,7 @@ class SignalWatch {
   // for them. Call it in main() before any thread starts: threads inherit the mask, and one
   // that did not block the signals would receive them with their default action (terminate).
   // The error says which call failed and why.
-  static motion::Result<SignalWatch> Create();
+  static Result<SignalWatch> Create();
 
   SignalWatch(SignalWatch&& other) noexcept;
   SignalWatch& operator=(SignalWatch&& other) noexcept;

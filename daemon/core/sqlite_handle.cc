@@ -4,16 +4,16 @@
 
 namespace vt::daemon {
 
-void SqliteCloser::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+void CloseSqlite(sqlite3* db) { sqlite3_close_v2(db); }
 
-void SqliteFinalizer::operator()(sqlite3_stmt* statement) const { sqlite3_finalize(statement); }
+void FinalizeSqlite(sqlite3_stmt* statement) { sqlite3_finalize(statement); }
 
-motion::Error SqliteError(sqlite3* db, const std::string& path, const std::string& what) {
+Error SqliteError(sqlite3* db, const std::string& path, const std::string& what) {
   const char* message = db != nullptr ? sqlite3_errmsg(db) : "out of memory";
-  return motion::Error{path, 0, what + ": " + message};
+  return Error{path, 0, what + ": " + message};
 }
 
-motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create, const std::string& vfs) {
+Result<SqliteDb> OpenSqlite(const std::string& path, bool create, const std::string& vfs) {
   sqlite3* raw = nullptr;
   int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
   if (create) flags |= SQLITE_OPEN_CREATE;
@@ -25,18 +25,17 @@ motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create, const 
   return db;
 }
 
-motion::Result<bool> ExecSql(sqlite3* db, const std::string& path, const std::string& sql) {
+Status ExecSql(sqlite3* db, const std::string& path, const std::string& sql) {
   char* message = nullptr;
   if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
     std::string reason = message != nullptr ? message : sqlite3_errmsg(db);
     sqlite3_free(message);
-    return motion::Error{path, 0, reason};
+    return Error{path, 0, reason};
   }
-  return true;
+  return {};
 }
 
-motion::Result<SqliteStatement> PrepareSql(sqlite3* db, const std::string& path,
-                                           const std::string& sql) {
+Result<SqliteStatement> PrepareSql(sqlite3* db, const std::string& path, const std::string& sql) {
   sqlite3_stmt* raw = nullptr;
   if (sqlite3_prepare_v3(db, sql.c_str(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT,
                          &raw, nullptr) != SQLITE_OK) {

@@ -1,12 +1,13 @@
 // Owners of SQLite's C handles (STYLE.md, libgpiod: C handles are owned by std::unique_ptr with a
-// deleter), and the few calls every user of a connection needs. SQLite's header stays in the .cc
-// files, so what includes this sees only the opaque handle types.
+// deleter, base/c_handle.h), and the few calls every user of a connection needs. SQLite's header
+// stays in the .cc files, so what includes this sees only the opaque handle types.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "motion/result.h"
+#include "base/c_handle.h"
+#include "base/result.h"
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -14,35 +15,29 @@ struct sqlite3_stmt;
 namespace vt::daemon {
 
 // Closes a connection with sqlite3_close_v2, which also waits for statements still alive.
-struct SqliteCloser {
-  void operator()(sqlite3* db) const;
-};
+void CloseSqlite(sqlite3* db);
 // Finalizes a prepared statement.
-struct SqliteFinalizer {
-  void operator()(sqlite3_stmt* statement) const;
-};
+void FinalizeSqlite(sqlite3_stmt* statement);
 
 // An open connection; null after a move.
-using SqliteDb = std::unique_ptr<sqlite3, SqliteCloser>;
+using SqliteDb = CHandle<sqlite3, CloseSqlite>;
 // A prepared statement; it must be destroyed before its connection (declare it after the SqliteDb
 // it belongs to, so members are destroyed in the right order).
-using SqliteStatement = std::unique_ptr<sqlite3_stmt, SqliteFinalizer>;
+using SqliteStatement = CHandle<sqlite3_stmt, FinalizeSqlite>;
 
 // Opens `path` read-write, creating it when `create` is set, with extended result codes on,
 // through the SQLite VFS named `vfs` (empty: the default one). The error names `path` and
 // SQLite's message.
-motion::Result<SqliteDb> OpenSqlite(const std::string& path, bool create,
-                                    const std::string& vfs = "");
+Result<SqliteDb> OpenSqlite(const std::string& path, bool create, const std::string& vfs = "");
 
 // Runs `sql` (one or more statements, no results wanted). The error names `path` (the database
 // file, for the message) and SQLite's message.
-motion::Result<bool> ExecSql(sqlite3* db, const std::string& path, const std::string& sql);
+Status ExecSql(sqlite3* db, const std::string& path, const std::string& sql);
 
 // Prepares one statement that lives long (SQLITE_PREPARE_PERSISTENT).
-motion::Result<SqliteStatement> PrepareSql(sqlite3* db, const std::string& path,
-                                           const std::string& sql);
+Result<SqliteStatement> PrepareSql(sqlite3* db, const std::string& path, const std::string& sql);
 
 // An Error for `path` whose reason is "`what`: <SQLite's current message for db>".
-motion::Error SqliteError(sqlite3* db, const std::string& path, const std::string& what);
+Error SqliteError(sqlite3* db, const std::string& path, const std::string& what);
 
 }  // namespace vt::daemon

@@ -9,18 +9,18 @@
 
 namespace vt::daemon::report {
 
-motion::Result<double> RomTargets::PeakElevationDeg(const std::string& path, double amplitude) {
+Result<double> RomTargets::PeakElevationDeg(const std::string& path, double amplitude) {
   auto found = loaded_.find(path);
   if (found == loaded_.end()) {
-    auto make = [&]() -> motion::Result<std::shared_ptr<Loaded>> {
+    auto make = [&]() -> Result<std::shared_ptr<Loaded>> {
       auto exercise = motion::LoadExercise(path);
       if (!exercise) return exercise.error();
       if (!exercise->analysis.parameterizable) {
-        return motion::Error{path, 0, "cannot be parameterized: " + exercise->analysis.reason};
+        return Error{path, 0, "cannot be parameterized: " + exercise->analysis.reason};
       }
       auto target =
           motion::ExerciseTarget::Build(exercise->skeleton(), exercise->clip, exercise->analysis);
-      if (!target) return motion::Error{path, 0, target.error().reason};
+      if (!target) return Error{path, 0, target.error().reason};
       // Built in place: the target and players refer into the exercise, so it must not move.
       return std::make_shared<Loaded>(Loaded{std::move(*exercise), std::move(*target)});
     };
@@ -29,20 +29,20 @@ motion::Result<double> RomTargets::PeakElevationDeg(const std::string& path, dou
   if (!found->second) return found->second.error();
   Loaded& loaded = **found->second;
   if (!(amplitude > 0 && amplitude <= 1)) {
-    return motion::Error{path, 0, "amplitude " + std::to_string(amplitude) + " outside (0, 1]"};
+    return Error{path, 0, "amplitude " + std::to_string(amplitude) + " outside (0, 1]"};
   }
   motion::Prescription once;
   once.amplitude = amplitude;
   auto player = motion::ParameterizedPlayer::Prepare(
       loaded.exercise.skeleton(), loaded.exercise.clip, loaded.exercise.analysis, once);
-  if (!player) return motion::Error{path, 0, player.error().reason};
+  if (!player) return Error{path, 0, player.error().reason};
   motion::TherapistArmSampler sampler(loaded.exercise.skeleton(), loaded.target);
   motion::RangeOfMotionTracker peak;
   const double step_s = 1.0 / kRomSampleRateHz;
   for (double t = 0; t <= player->duration() + step_s / 2; t += step_s) {
     if (auto arm = sampler.Sample(*player, t)) peak.Add(*arm);
   }
-  if (peak.empty()) return motion::Error{path, 0, "the demonstrated arm is never tracked"};
+  if (peak.empty()) return Error{path, 0, "the demonstrated arm is never tracked"};
   return peak.peak().elevation_deg;
 }
 

@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
+#include "base/result.h"
 #include "daemon/report/report_model.h"
 #include "motion/exercise.h"
 #include "motion/exercise_target.h"
-#include "motion/result.h"
 
 namespace vt::daemon::report {
 
@@ -27,7 +27,7 @@ class RomTargets {
   // error says why it cannot be derived: the file is missing or malformed, or the motion cannot
   // be parameterized. The demonstration is taken as recorded: a clinician's constraint
   // correction (exercise.toml correction_percent) is not in the store and is not applied.
-  motion::Result<double> PeakElevationDeg(const std::string& path, double amplitude);
+  Result<double> PeakElevationDeg(const std::string& path, double amplitude);
 
  private:
   struct Loaded {
@@ -35,7 +35,7 @@ class RomTargets {
     motion::ExerciseTarget target;
   };
   // By path; a failed load is kept as its error so it is tried once.
-  std::map<std::string, motion::Result<std::shared_ptr<Loaded>>> loaded_;
+  std::map<std::string, Result<std::shared_ptr<Loaded>>> loaded_;
 };
 
 // Fills every exercise's rom_target_deg (at the prescribed amplitude) and every repetition's

@@ -16,9 +16,6 @@
 namespace vt::daemon::report {
 namespace {
 
-using motion::Error;
-using motion::Result;
-
 // How long a read waits for the service's write transaction to finish, milliseconds.
 constexpr int kBusyTimeoutMs = 5000;
 
@@ -147,8 +144,8 @@ Result<std::vector<SessionReport>> ReadSessions(sqlite3* db, const std::string& 
 }
 
 // Sets are stored from schema version 3; before, every exercise had one set.
-Result<bool> ReadExercises(sqlite3* db, const std::string& path, int schema_version,
-                           SessionReport* session) {
+Status ReadExercises(sqlite3* db, const std::string& path, int schema_version,
+                     SessionReport* session) {
   const std::string sql = std::string("SELECT id, position, name, demonstration, amplitude, ") +
                           "hold_s, wait_s, speed, repetitions, " +
                           (schema_version >= 3 ? "sets" : "1") +
@@ -159,7 +156,7 @@ Result<bool> ReadExercises(sqlite3* db, const std::string& path, int schema_vers
   for (;;) {
     auto row = query->Next();
     if (!row) return row.error();
-    if (!*row) return true;
+    if (!*row) return {};
     ExerciseReport exercise;
     exercise.id = query->Int64(0);
     ExerciseRecord& r = exercise.record;
@@ -177,7 +174,7 @@ Result<bool> ReadExercises(sqlite3* db, const std::string& path, int schema_vers
   }
 }
 
-Result<bool> ReadRepetitions(sqlite3* db, const std::string& path, ExerciseReport* exercise) {
+Status ReadRepetitions(sqlite3* db, const std::string& path, ExerciseReport* exercise) {
   auto query = Query::Prepare(
       db, path,
       "SELECT id, position, start_s, end_s, amplitude, hold_s, wait_s, speed, trajectory_m, "
@@ -189,7 +186,7 @@ Result<bool> ReadRepetitions(sqlite3* db, const std::string& path, ExerciseRepor
   for (;;) {
     auto row = query->Next();
     if (!row) return row.error();
-    if (!*row) return true;
+    if (!*row) return {};
     RepetitionReport rep;
     rep.id = query->Int64(0);
     RepetitionRecord& r = rep.record;
@@ -218,7 +215,7 @@ Result<bool> ReadRepetitions(sqlite3* db, const std::string& path, ExerciseRepor
   }
 }
 
-Result<bool> ReadEvents(sqlite3* db, const std::string& path, SessionReport* session) {
+Status ReadEvents(sqlite3* db, const std::string& path, SessionReport* session) {
   auto query = Query::Prepare(db, path,
                               "SELECT id, time_s, kind, detail FROM events WHERE session_id = ?1 "
                               "ORDER BY time_s, id");
@@ -227,7 +224,7 @@ Result<bool> ReadEvents(sqlite3* db, const std::string& path, SessionReport* ses
   for (;;) {
     auto row = query->Next();
     if (!row) return row.error();
-    if (!*row) return true;
+    if (!*row) return {};
     Stored<EventRecord> event;
     event.id = query->Int64(0);
     event.record = {session->session.id, query->Real(1), query->Text(2), query->Text(3)};

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "daemon/core/session_records.h"
 #include "daemon/report/report_model.h"
-#include "motion/result.h"
 
 namespace vt::daemon::report {
 
@@ -17,11 +17,11 @@ namespace vt::daemon::report {
 // not SQLite, an SQLite file without the vtherapist application id or schema, a schema newer
 // than this program's, a violations value that is not the expected JSON. A patient without
 // sessions is not an error here (the report says so).
-motion::Result<ReportData> ReadStore(const std::string& path, const std::string& patient);
+Result<ReportData> ReadStore(const std::string& path, const std::string& patient);
 
 // The checks in a repetition's violations JSON (as metrics_json.h writes it), or an error whose
 // reason says what is wrong; `file` names the database in it.
-motion::Result<std::vector<ConstraintWarning>> ParseViolations(const std::string& json,
-                                                               const std::string& file);
+Result<std::vector<ConstraintWarning>> ParseViolations(const std::string& json,
+                                                       const std::string& file);
 
 }  // namespace vt::daemon::report

@@ -11,7 +11,7 @@ list(REMOVE_ITEM bench_sources ${daemon_bench_sources})
 file(GLOB render_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render_*_bench.cc)
 list(REMOVE_ITEM bench_sources ${render_bench_sources})
 add_executable(motion_bench ${bench_sources})
-target_link_libraries(motion_bench PRIVATE motion vt_test_support benchmark::benchmark_main)
+target_link_libraries(motion_bench PRIVATE motion vision vt_test_support benchmark::benchmark_main)
 vt_warnings(motion_bench)
 # The benchmarks also run as a smoke test (a handful of iterations), so they cannot rot.
 add_test(NAME motion_bench_smoke COMMAND motion_bench --benchmark_min_time=0.001)

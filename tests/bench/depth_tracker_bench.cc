@@ -3,20 +3,21 @@
 // rendered with Kinect noise. Goal (issue #7): <= 8 ms per 320x240 frame.
 #include <benchmark/benchmark.h>
 
-#include "motion/depth_segmentation.h"
-#include "motion/depth_synthesis.h"
-#include "motion/depth_tracker.h"
 #include "motion/skeleton_stream_csv.h"
 #include "test_support.h"
+#include "vision/depth_segmentation.h"
+#include "vision/depth_synthesis.h"
+#include "vision/depth_tracker.h"
 
-namespace vt::motion {
+namespace vt::vision {
 namespace {
 
 const std::vector<DepthImage>& Frames(int width) {
   static std::vector<DepthImage> qvga, vga;
   std::vector<DepthImage>& out = width == 320 ? qvga : vga;
   if (out.empty()) {
-    auto stream = ReadSkeletonStreamCsvFile(test::SharedData("uiprmd_m07_s01_e01_correct.csv"));
+    auto stream =
+        motion::ReadSkeletonStreamCsvFile(test::SharedData("uiprmd_m07_s01_e01_correct.csv"));
     DepthSynthesisOptions options;
     options.intrinsics.width = width;
     options.intrinsics.height = width * 3 / 4;
@@ -47,8 +48,9 @@ void BM_DepthTracker(benchmark::State& state) {
 BENCHMARK(BM_DepthTracker)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 
 void BM_DepthSynthesis(benchmark::State& state) {
-  auto stream = ReadSkeletonStreamCsvFile(test::SharedData("uiprmd_m07_s01_e01_correct.csv"));
-  SkeletonStream placed = PlaceBeforeSensor(*stream);
+  auto stream =
+      motion::ReadSkeletonStreamCsvFile(test::SharedData("uiprmd_m07_s01_e01_correct.csv"));
+  motion::SkeletonStream placed = PlaceBeforeSensor(*stream);
   placed.times.resize(1);
   placed.positions.resize(static_cast<size_t>(placed.joint_count()));
   placed.tracked.resize(static_cast<size_t>(placed.joint_count()));
@@ -57,4 +59,4 @@ void BM_DepthSynthesis(benchmark::State& state) {
 BENCHMARK(BM_DepthSynthesis)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace vt::motion
+}  // namespace vt::vision

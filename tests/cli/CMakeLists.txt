@@ -1,7 +1,7 @@
 # Tests of the real `vtherapist` binary: exit statuses, messages and output files.
 file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 add_executable(cli_tests ${cli_test_sources})
-target_link_libraries(cli_tests PRIVATE motion render vt_test_support nlohmann_json::nlohmann_json
+target_link_libraries(cli_tests PRIVATE motion vision render vt_test_support nlohmann_json::nlohmann_json
                                         GTest::gtest_main)
 add_dependencies(cli_tests vtherapist)
 # The report's tests report on the session the daemon's main job stores.

@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "cli_runner.h"
-#include "motion/depth_synthesis.h"
 #include "motion/skeleton_stream_csv.h"
 #include "test_support.h"
+#include "vision/depth_synthesis.h"
 
 namespace vt {
 namespace {
@@ -36,7 +36,7 @@ TEST(DepthCli, SynthDepthThenTrackRoundTrips) {
   EXPECT_GE(stream->JointIndex("WristRight"), 0);
   // Accuracy through OpenNI2's file driver: the tracked joints against the recording placed
   // where synth-depth put it (2.3 m, its default), frame by frame.
-  const motion::SkeletonStream placed = motion::PlaceBeforeSensor(*source, 2.3);
+  const motion::SkeletonStream placed = vision::PlaceBeforeSensor(*source, 2.3);
   ASSERT_EQ(stream->frame_count(), placed.frame_count());
   int tracked = 0;
   for (const char* joint :

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "motion/result.h"
+#include "base/result.h"
 #include "test_support.h"
 
 namespace vt::test {
@@ -51,15 +51,15 @@ inline std::string WriteConfig(const std::filesystem::path& dir, const std::stri
 
 // Whether `result` failed with exactly this file, line and reason.
 template <typename T>
-::testing::AssertionResult FailsWith(const motion::Result<T>& result, const std::string& file,
-                                     int line, const std::string& reason) {
+::testing::AssertionResult FailsWith(const Result<T>& result, const std::string& file, int line,
+                                     const std::string& reason) {
   if (result.ok()) return ::testing::AssertionFailure() << "loaded without error";
-  const motion::Error& error = result.error();
+  const Error& error = result.error();
   if (error.file == file && error.line == line && error.reason == reason) {
     return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure() << "got \"" << error.Message() << "\", expected \""
-                                       << motion::Error{file, line, reason}.Message() << "\"";
+                                       << Error{file, line, reason}.Message() << "\"";
 }
 
 }  // namespace vt::test

@@ -417,7 +417,7 @@ TEST(DaemonConfig, BadKindGivesOneErrorNotOnePerKey) {
   const auto dir = ConfigTestDir();
   const auto path =
       WriteConfig(dir, With("[body_source]\nkind = \"kinect\"\nfile = \"x.csv\"\nuri = \"\"\n"));
-  std::vector<motion::Error> errors;
+  std::vector<Error> errors;
   EXPECT_FALSE(LoadDaemonConfig(path, &errors).ok());
   EXPECT_EQ(errors.size(), 1u);
 }
@@ -549,7 +549,7 @@ TEST(DaemonConfig, ReturnsTheEarliestErrorAndListsAllInFileOrder) {
                                 "[[program.exercise]]\n"  // 7
                                 "exercise = \"raise\"\n"  // 8
                                 "amplitude = 2\n");       // 9
-  std::vector<motion::Error> errors;
+  std::vector<Error> errors;
   const auto config = LoadDaemonConfig(path, &errors);
   EXPECT_TRUE(FailsWith(config, path, 2, "session.rest_s: -1 is outside [0, 600]"));
   ASSERT_EQ(errors.size(), 4u);

@@ -161,7 +161,7 @@ TEST(PatientProfileFile, RejectsValuesOutsideTheirRanges) {
 TEST(PatientProfileFile, ReportsEveryErrorInFileOrder) {
   const auto dir = ConfigTestDir();
   const auto path = WriteFile(dir, "bad.toml", "zzz = 1\nlag_s = 99\naaa = 2\n");
-  std::vector<motion::Error> errors;
+  std::vector<Error> errors;
   const auto profile = LoadPatientProfile(path, &errors);
   EXPECT_TRUE(FailsWith(profile, path, 1, "zzz: unknown key"));
   ASSERT_EQ(errors.size(), 3u);

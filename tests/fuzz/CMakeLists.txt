@@ -11,7 +11,7 @@ set(vt_fuzz_harnesses
     program:config
     patient_profile:config
     exercise_metadata:config
-    oni_file_check:hal)
+    oni_file_check:vision)
 
 foreach(entry ${vt_fuzz_harnesses})
   string(REPLACE ":" ";" parts ${entry})

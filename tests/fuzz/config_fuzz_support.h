@@ -25,7 +25,7 @@ inline bool InRange(double value, double lo, double hi, bool lo_open = false,
   VT_FUZZ_CHECK(::vt::fuzz::InRange((value), __VA_ARGS__), #value " = " + std::to_string(value))
 
 // A loaded file's errors: the one returned is the first of `all`, and every one says why.
-inline void CheckErrors(const motion::Error& first, const std::vector<motion::Error>& all) {
+inline void CheckErrors(const Error& first, const std::vector<Error>& all) {
   VT_FUZZ_CHECK(!all.empty(), "error returned but none listed: " + first.Message());
   VT_FUZZ_CHECK(all.front().Message() == first.Message(),
                 "returned " + first.Message() + ", listed first " + all.front().Message());

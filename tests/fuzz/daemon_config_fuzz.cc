@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto path = vt::fuzz::ConfigScratch() / "vtherapist.toml";
   vt::fuzz::WriteInput(path, data, size);
-  std::vector<vt::motion::Error> all;
+  std::vector<vt::Error> all;
   const auto config = vt::config::LoadDaemonConfig(path.string(), &all);
   if (!config.ok()) {
     vt::fuzz::CheckErrors(config.error(), all);

@@ -32,7 +32,7 @@ const std::filesystem::path& Library() {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto path = Library() / "fuzz" / vt::config::kExerciseFileName;
   vt::fuzz::WriteInput(path, data, size);
-  std::vector<vt::motion::Error> all;
+  std::vector<vt::Error> all;
   const auto entry = vt::config::LoadExerciseEntry(Library().string(), "fuzz", &all);
   if (!entry.ok()) {
     vt::fuzz::CheckErrors(entry.error(), all);

@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-#include "motion/result.h"
+#include "base/result.h"
 
 // Aborts with the condition and `what` when an invariant fails: an abort is what libFuzzer and
 // the replay ctests count as a finding.
@@ -65,7 +65,7 @@ inline void WriteInput(const std::filesystem::path& path, const uint8_t* data, s
 }
 
 // The contract every reader's error keeps: it names the file it was given and says why.
-inline void CheckError(const motion::Error& error, std::string_view file) {
+inline void CheckError(const Error& error, std::string_view file) {
   VT_FUZZ_CHECK(!error.reason.empty(), "empty reason in error of " + std::string(file));
   VT_FUZZ_CHECK(error.file == file, "error names '" + error.file + "', not '" + std::string(file) +
                                         "': " + error.Message());

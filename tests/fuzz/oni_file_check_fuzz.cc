@@ -1,4 +1,4 @@
-// The .oni check (hal/oni_file_check.h) on arbitrary bytes. Invariants: a refusal names the file
+// The .oni check (vision/oni_file_check.h) on arbitrary bytes. Invariants: a refusal names the file
 // and a byte offset inside it; an accepted file's summary is sane (a depth frame size the
 // driver's buffer holds, at least one frame, every frame's bytes inside the file), and no strict
 // prefix of an accepted file is accepted (its end record must close it).
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "fuzz_support.h"
-#include "hal/oni_file_check.h"
+#include "vision/oni_file_check.h"
 
 namespace {
 
@@ -18,7 +18,7 @@ constexpr char kFile[] = "fuzz.oni";
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::span<const uint8_t> bytes(data, size);
-  const auto summary = vt::hal::CheckOniBytes(bytes, kFile);
+  const auto summary = vt::vision::CheckOniBytes(bytes, kFile);
   if (!summary.ok()) {
     vt::fuzz::CheckError(summary.error(), kFile);
     const std::string& reason = summary.error().reason;
@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       uint64_t{2} * static_cast<uint64_t>(summary->width) * static_cast<uint64_t>(summary->height);
   VT_FUZZ_CHECK(frame_bytes * static_cast<uint64_t>(summary->frames) <= size,
                 "frames larger than the file");
-  VT_FUZZ_CHECK(!vt::hal::CheckOniBytes(bytes.first(size / 2), kFile).ok(), "half accepted");
-  VT_FUZZ_CHECK(!vt::hal::CheckOniBytes(bytes.first(size - 1), kFile).ok(), "prefix accepted");
+  VT_FUZZ_CHECK(!vt::vision::CheckOniBytes(bytes.first(size / 2), kFile).ok(), "half accepted");
+  VT_FUZZ_CHECK(!vt::vision::CheckOniBytes(bytes.first(size - 1), kFile).ok(), "prefix accepted");
   return 0;
 }

@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto path = vt::fuzz::ScratchDir() / "profile.toml";
   vt::fuzz::WriteInput(path, data, size);
-  std::vector<vt::motion::Error> all;
+  std::vector<vt::Error> all;
   const auto profile = vt::config::LoadPatientProfile(path.string(), &all);
   if (!profile.ok()) {
     vt::fuzz::CheckErrors(profile.error(), all);

@@ -13,7 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto path = vt::fuzz::ConfigScratch() / "program.toml";
   vt::fuzz::WriteInput(path, data, size);
-  std::vector<vt::motion::Error> all;
+  std::vector<vt::Error> all;
   const auto file = vt::config::LoadProgramFile(path.string(), &all);
   if (!file.ok()) {
     vt::fuzz::CheckErrors(file.error(), all);

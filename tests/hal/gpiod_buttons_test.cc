@@ -242,9 +242,9 @@ class FakeLines : public GpioButtonLines {
 };
 
 GpioLinesOpener FakeOpener(FakeGpio* gpio) {
-  return [gpio](const GpiodButtonsOptions&) -> motion::Result<std::unique_ptr<GpioButtonLines>> {
+  return [gpio](const GpiodButtonsOptions&) -> Result<std::unique_ptr<GpioButtonLines>> {
     ++gpio->opens;
-    if (!gpio->present) return motion::Error{"", 0, gpio->open_error};
+    if (!gpio->present) return Error{"", 0, gpio->open_error};
     return std::unique_ptr<GpioButtonLines>(std::make_unique<FakeLines>(gpio));
   };
 }

@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <thread>
 
-#include "motion/depth_synthesis.h"
-#include "motion/oni_writer.h"
 #include "motion/skeleton_stream_csv.h"
 #include "test_support.h"
+#include "vision/depth_synthesis.h"
+#include "vision/oni_writer.h"
 
 namespace vt::hal {
 namespace {
@@ -20,11 +20,11 @@ TEST(OpenNiBodySource, TracksARecordingThroughTheFileDriverThenEnds) {
   auto stream =
       motion::ReadSkeletonStreamCsvFile(test::SharedData("uiprmd_m07_s01_e01_correct.csv"));
   ASSERT_TRUE(stream.ok());
-  motion::SkeletonStream placed = motion::PlaceBeforeSensor(*stream);
-  const auto frames = motion::SynthesizeDepth(placed, {});
+  motion::SkeletonStream placed = vision::PlaceBeforeSensor(*stream);
+  const auto frames = vision::SynthesizeDepth(placed, {});
   const auto dir = test::TempDir("openni_body_source");
   const std::string path = (dir / "body.oni").string();
-  ASSERT_TRUE(motion::WriteOniFile(path, frames, 30).ok());
+  ASSERT_TRUE(vision::WriteOniFile(path, frames, 30).ok());
 
   OpenNiBodySource source(path);
   BodyFrame frame;

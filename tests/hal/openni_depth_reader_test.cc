@@ -1,4 +1,4 @@
-// The .oni writer (motion/oni_writer.h) against OpenNI2's real file driver: what is written plays
+// The .oni writer (vision/oni_writer.h) against OpenNI2's real file driver: what is written plays
 // back frame for frame, and bad files give a clear error instead of a crash.
 #include "hal/openni_depth_reader.h"
 
@@ -10,21 +10,21 @@
 #include <string>
 #include <vector>
 
-#include "motion/depth_image.h"
-#include "motion/oni_writer.h"
 #include "test_support.h"
+#include "vision/depth_image.h"
+#include "vision/oni_writer.h"
 
 namespace vt::hal {
 namespace {
 
 // `count` frames of a gradient with a moving square, so each frame differs.
-std::vector<motion::DepthImage> PatternFrames(int count, int width, int height) {
-  motion::DepthIntrinsics k;
+std::vector<vision::DepthImage> PatternFrames(int count, int width, int height) {
+  vision::DepthIntrinsics k;
   k.width = width;
   k.height = height;
-  std::vector<motion::DepthImage> frames;
+  std::vector<vision::DepthImage> frames;
   for (int i = 0; i < count; ++i) {
-    auto image = motion::DepthImage::Empty(k, static_cast<uint64_t>(i) * 33333);
+    auto image = vision::DepthImage::Empty(k, static_cast<uint64_t>(i) * 33333);
     for (int v = 0; v < height; ++v) {
       for (int u = 0; u < width; ++u) {
         image.at(u, v) = static_cast<uint16_t>(1000 + u * 3 + v * 2 + i);
@@ -36,9 +36,9 @@ std::vector<motion::DepthImage> PatternFrames(int count, int width, int height) 
   return frames;
 }
 
-std::vector<motion::DepthImage> ReadAll(OpenNiDepthReader* reader) {
-  std::vector<motion::DepthImage> out;
-  motion::DepthImage image;
+std::vector<vision::DepthImage> ReadAll(OpenNiDepthReader* reader) {
+  std::vector<vision::DepthImage> out;
+  vision::DepthImage image;
   for (int guard = 0; guard < 100000; ++guard) {
     const DepthReadStatus status = reader->Read(2000, &image);
     if (status != DepthReadStatus::kFrame) break;
@@ -51,7 +51,7 @@ TEST(OpenNiDepthReader, PlaysWrittenRecordingFrameForFrame) {
   const auto dir = test::TempDir("openni_roundtrip");
   const std::string path = (dir / "pattern.oni").string();
   const auto frames = PatternFrames(12, 320, 240);
-  ASSERT_TRUE(motion::WriteOniFile(path, frames, 30).ok());
+  ASSERT_TRUE(vision::WriteOniFile(path, frames, 30).ok());
 
   auto reader = OpenNiDepthReader::Open(path);
   ASSERT_TRUE(reader.ok()) << reader.error().Message();
@@ -65,7 +65,7 @@ TEST(OpenNiDepthReader, PlaysWrittenRecordingFrameForFrame) {
     EXPECT_EQ(read[i].timestamp_us, frames[i].timestamp_us) << "frame " << i;
     EXPECT_TRUE(read[i].depth_mm == frames[i].depth_mm) << "frame " << i;
   }
-  motion::DepthImage image;
+  vision::DepthImage image;
   EXPECT_EQ((*reader)->Read(100, &image), DepthReadStatus::kEnded);
   EXPECT_EQ((*reader)->skipped_frames(), 0);
 }
@@ -74,7 +74,7 @@ TEST(OpenNiDepthReader, PlaysVgaRecording) {
   const auto dir = test::TempDir("openni_vga");
   const std::string path = (dir / "vga.oni").string();
   const auto frames = PatternFrames(3, 640, 480);
-  ASSERT_TRUE(motion::WriteOniFile(path, frames, 30).ok());
+  ASSERT_TRUE(vision::WriteOniFile(path, frames, 30).ok());
   auto reader = OpenNiDepthReader::Open(path);
   ASSERT_TRUE(reader.ok()) << reader.error().Message();
   const auto read = ReadAll(reader->get());
@@ -86,10 +86,10 @@ TEST(OpenNiDepthReader, DepthToWorldUsesTheRecordedFieldOfView) {
   const auto dir = test::TempDir("openni_fov");
   const std::string path = (dir / "fov.oni").string();
   const auto frames = PatternFrames(2, 320, 240);
-  ASSERT_TRUE(motion::WriteOniFile(path, frames, 30).ok());
+  ASSERT_TRUE(vision::WriteOniFile(path, frames, 30).ok());
   auto reader = OpenNiDepthReader::Open(path);
   ASSERT_TRUE(reader.ok()) << reader.error().Message();
-  const motion::DepthIntrinsics k = (*reader)->intrinsics();
+  const vision::DepthIntrinsics k = (*reader)->intrinsics();
   EXPECT_NEAR(k.hfov_rad, frames[0].intrinsics.hfov_rad, 1e-5);
   EXPECT_NEAR(k.vfov_rad, frames[0].intrinsics.vfov_rad, 1e-5);
   for (const auto& [u, v] : {std::pair{0, 0}, {100, 50}, {319, 239}}) {
@@ -122,7 +122,7 @@ TEST(OpenNiDepthReader, RefusesMissingGarbageAndTruncatedFiles) {
   // A good recording cut in the middle of its frames: open may succeed, but reading never
   // crashes and never yields more than was whole.
   const auto frames = PatternFrames(6, 320, 240);
-  auto bytes = motion::EncodeOni(frames, 30);
+  auto bytes = vision::EncodeOni(frames, 30);
   ASSERT_TRUE(bytes.ok());
   for (const double fraction : {0.1, 0.5, 0.9}) {
     const std::string cut = (dir / ("cut" + std::to_string(fraction) + ".oni")).string();

@@ -511,7 +511,7 @@ TEST(BvhWriter, GivesACodeBuiltSkeletonTheDefaultLayoutAndEndSites) {
 TEST(BvhWriter, WritesAndReadsBackAFile) {
   const BvhDocument doc = ParseOk(kFixture);
   const std::string path = (test::TempDir("bvh_writer") / "fixture.bvh").string();
-  const Result<bool> written = WriteBvhFile(path, doc);
+  const Status written = WriteBvhFile(path, doc);
   ASSERT_TRUE(written.ok()) << written.error().Message();
   const Result<BvhDocument> back = ReadBvhFile(path);
   ASSERT_TRUE(back.ok()) << back.error().Message();
@@ -519,7 +519,7 @@ TEST(BvhWriter, WritesAndReadsBackAFile) {
 }
 
 TEST(BvhWriter, ReportsUnwritablePath) {
-  const Result<bool> written = WriteBvhFile("/nonexistent/dir/out.bvh", ParseOk(kFixture));
+  const Status written = WriteBvhFile("/nonexistent/dir/out.bvh", ParseOk(kFixture));
   ASSERT_FALSE(written.ok());
   EXPECT_EQ(written.error().file, "/nonexistent/dir/out.bvh");
 }

@@ -49,7 +49,7 @@ inline RepetitionRecord MakeRepetition(int64_t exercise_id, int index, double am
 // Writes, through SessionStore, sessions of "p1" on 2024-05-01 (completed, 3 repetitions of the
 // shipped exercise, one warning) and 2024-05-15 (stopped after 1) and one of "p2" on
 // 2024-05-02 with an unscored repetition. Returns the store's error, if any.
-inline motion::Result<bool> WriteSampleStore(const std::string& path) {
+inline Status WriteSampleStore(const std::string& path) {
   auto store = SessionStore::Open(path);
   if (!store) return store.error();
   struct Plan {
@@ -87,7 +87,7 @@ inline motion::Result<bool> WriteSampleStore(const std::string& path) {
       return ended.error();
     }
   }
-  return true;
+  return {};
 }
 
 }  // namespace vt::daemon::report::test

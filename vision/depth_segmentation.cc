@@ -1,0 +1,173 @@
+#include "vision/depth_segmentation.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+namespace vt::vision {
+
+FloorPlane FindFloor(const DepthImage& image) {
+  const DepthIntrinsics& k = image.intrinsics;
+  std::vector<Eigen::Vector3d> points;
+  const int step = std::max(1, k.width / 80);
+  for (int v = k.height * 2 / 3; v < k.height; v += step) {
+    for (int u = 0; u < k.width; u += step) {
+      const uint16_t d = image.at(u, v);
+      if (d != 0) points.push_back(k.Unproject(u, v, d / 1000.0));
+    }
+  }
+  FloorPlane best;
+  if (points.size() < 30) return best;
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<size_t> pick(0, points.size() - 1);
+  size_t best_inliers = points.size() / 5;  // A floor covers a good part of the lower third.
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const Eigen::Vector3d& a = points[pick(rng)];
+    const Eigen::Vector3d& b = points[pick(rng)];
+    const Eigen::Vector3d& c = points[pick(rng)];
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    if (n.norm() < 1e-9) continue;
+    n.normalize();
+    if (n.y() < 0) n = -n;
+    if (n.y() < std::cos(30.0 * M_PI / 180.0)) continue;
+    const double d = n.dot(a);
+    size_t inliers = 0;
+    for (const auto& p : points) inliers += std::abs(n.dot(p) - d) < 0.02 ? 1 : 0;
+    if (inliers > best_inliers) {
+      best_inliers = inliers;
+      best = {true, n, d};
+    }
+  }
+  return best;
+}
+
+PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& options) {
+  const DepthIntrinsics& k = image.intrinsics;
+  const int w = k.width, h = k.height;
+  const size_t n = static_cast<size_t>(w) * h;
+  PersonSegment out;
+  out.mask.assign(n, 0);
+  out.floor = FindFloor(image);
+  // Candidate pixels: in range and not floor. Region labels: 0 not candidate, -1 unvisited.
+  std::vector<int> label(n, 0);
+  const auto min_mm = static_cast<int>(options.min_depth_m * 1000.0);
+  const auto max_mm = static_cast<int>(options.max_depth_m * 1000.0);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      const int d = image.depth_mm[i];
+      if (d < min_mm || d > max_mm) continue;
+      if (out.floor.found) {
+        const Eigen::Vector3d p = k.Unproject(u, v, d / 1000.0);
+        if (out.floor.normal.dot(p) - out.floor.offset_m < options.floor_margin_m) continue;
+      }
+      label[i] = -1;
+    }
+  }
+  const auto jump_mm = static_cast<int>(options.connect_jump_m * 1000.0);
+  std::vector<int> stack;
+  std::vector<int> sizes = {0};
+  std::vector<double> centre_distance = {0.0};
+  std::vector<double> depth_sum = {0.0};
+  for (size_t seed = 0; seed < n; ++seed) {
+    if (label[seed] != -1) continue;
+    const int id = static_cast<int>(sizes.size());
+    int size = 0;
+    double su = 0, sv = 0, sd = 0;
+    stack.assign(1, static_cast<int>(seed));
+    label[seed] = id;
+    while (!stack.empty()) {
+      const int i = stack.back();
+      stack.pop_back();
+      ++size;
+      const int u = i % w, v = i / w;
+      su += u;
+      sv += v;
+      const int d = image.depth_mm[static_cast<size_t>(i)];
+      sd += d;
+      const int neighbours[4] = {u > 0 ? i - 1 : -1, u + 1 < w ? i + 1 : -1, v > 0 ? i - w : -1,
+                                 v + 1 < h ? i + w : -1};
+      for (const int j : neighbours) {
+        if (j < 0 || label[static_cast<size_t>(j)] != -1) continue;
+        if (std::abs(image.depth_mm[static_cast<size_t>(j)] - d) > jump_mm) continue;
+        label[static_cast<size_t>(j)] = id;
+        stack.push_back(j);
+      }
+    }
+    sizes.push_back(size);
+    depth_sum.push_back(sd);
+    centre_distance.push_back(std::hypot(su / size - w / 2.0, sv / size - h / 2.0));
+  }
+  const double area_scale = static_cast<double>(n) / (320.0 * 240.0);
+  const int min_pixels = static_cast<int>(options.min_person_pixels * area_scale);
+  int best = 0;
+  for (int id = 1; id < static_cast<int>(sizes.size()); ++id) {
+    if (sizes[id] < min_pixels) continue;
+    // Prefer the larger region; a region 20 % smaller but much nearer the centre wins.
+    const double score = sizes[id] / (1.0 + centre_distance[id] / (0.5 * w));
+    const double best_score =
+        best == 0 ? -1.0 : sizes[best] / (1.0 + centre_distance[best] / (0.5 * w));
+    if (score > best_score) best = id;
+  }
+  if (best == 0) return out;
+  out.found = true;
+  // Limbs in front of the body are cut off from it by their depth edges (and the holes along
+  // them): a region that touches the person across a few pixels and is not behind the body is
+  // the person's too. Twice, so that a forearm attached through its upper arm joins.
+  std::vector<uint8_t> person(sizes.size(), 0);
+  person[static_cast<size_t>(best)] = 1;
+  const double body_mm = depth_sum[static_cast<size_t>(best)] / sizes[best];
+  const int min_part = std::max(4, static_cast<int>(options.min_limb_pixels * area_scale));
+  const int reach = std::max(1, static_cast<int>(std::lround(options.limb_gap_pixels * w / 320.0)));
+  std::vector<uint8_t> near(n, 0), rows(n, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    // The person's mask dilated by `reach` pixels: a separable box, each pass a sliding count.
+    auto is_person = [&](size_t i) {
+      return label[i] > 0 && person[static_cast<size_t>(label[i])] != 0 ? 1 : 0;
+    };
+    for (int v = 0; v < h; ++v) {
+      const size_t row = static_cast<size_t>(v) * w;
+      int count = 0;
+      for (int u = 0; u < std::min(reach, w); ++u) count += is_person(row + u);
+      for (int u = 0; u < w; ++u) {
+        if (u + reach < w) count += is_person(row + u + reach);
+        if (u - reach - 1 >= 0) count -= is_person(row + u - reach - 1);
+        rows[row + u] = count > 0 ? 1 : 0;
+      }
+    }
+    for (int u = 0; u < w; ++u) {
+      int count = 0;
+      for (int v = 0; v < std::min(reach, h); ++v) count += rows[static_cast<size_t>(v) * w + u];
+      for (int v = 0; v < h; ++v) {
+        if (v + reach < h) count += rows[static_cast<size_t>(v + reach) * w + u];
+        if (v - reach - 1 >= 0) count -= rows[static_cast<size_t>(v - reach - 1) * w + u];
+        near[static_cast<size_t>(v) * w + u] = count > 0 ? 1 : 0;
+      }
+    }
+    std::vector<int> touching(sizes.size(), 0);
+    for (size_t i = 0; i < n; ++i) {
+      if (label[i] > 0 && near[i] != 0) ++touching[static_cast<size_t>(label[i])];
+    }
+    for (size_t id = 1; id < sizes.size(); ++id) {
+      if (person[id] != 0 || touching[id] == 0 || sizes[id] < min_part) continue;
+      if (depth_sum[id] / sizes[id] < body_mm + options.limb_behind_m * 1000.0) person[id] = 1;
+    }
+  }
+  const int stride = std::max(1, options.cloud_stride);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      if (label[i] <= 0 || person[static_cast<size_t>(label[i])] == 0) continue;
+      ++out.pixel_count;
+      out.mask[i] = 1;
+      if (u % stride == 0 && v % stride == 0) {
+        out.cloud.push_back(k.Unproject(u, v, image.depth_mm[i] / 1000.0).cast<float>());
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace vt::vision
