@@ -1,17 +1,25 @@
 # daemon: the executables and what they share.
+# - daemon/store: `daemon_store`, the session database (schema, row mapper, writer, read-only
+#   open), shared by the service and the report; SQLite and motion/ only.
 # - daemon/core: `daemon_core`, the service's parts (session store, systemd notification, signals,
 #   loop, session, the kiosk's screen) as a library, so tests link the same code the service runs.
 # - daemon/report: `daemon_report`, the clinician's report (reading the store read-only,
 #   summaries, JSON, SVG plots, HTML), a library so its tests need no process.
 # - daemon/cli: `vtherapist`, the offline command-line tool.
 # - daemon/vtherapistd: `vtherapistd`, the service.
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+file(GLOB store_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cc)
+add_library(daemon_store ${store_sources})
+target_include_directories(daemon_store PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(daemon_store PUBLIC base motion PRIVATE PkgConfig::SQLITE3)
+vt_warnings(daemon_store)
+
 file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cc)
 if(core_sources)
-  pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
   pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
   add_library(daemon_core ${core_sources})
   target_include_directories(daemon_core PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(daemon_core PUBLIC motion nlohmann_json::nlohmann_json
+  target_link_libraries(daemon_core PUBLIC daemon_store motion nlohmann_json::nlohmann_json
                                      PRIVATE PkgConfig::SQLITE3 PkgConfig::LIBSYSTEMD)
   foreach(module config hal render)
     if(TARGET ${module})
@@ -22,10 +30,10 @@ if(core_sources)
 endif()
 
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc)
-if(report_sources AND TARGET daemon_core)
+if(report_sources)
+  # The report reads only the store: no GL, GPIO, USB or OpenNI2 in it.
   add_library(daemon_report ${report_sources})
-  target_link_libraries(daemon_report PUBLIC daemon_core motion nlohmann_json::nlohmann_json
-                                       PRIVATE PkgConfig::SQLITE3)
+  target_link_libraries(daemon_report PUBLIC daemon_store motion nlohmann_json::nlohmann_json)
   vt_warnings(daemon_report)
 endif()
 

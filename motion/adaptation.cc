@@ -94,6 +94,16 @@ AdaptationDecision WaitPolicy::Next(const RepetitionMetrics& m, double current_s
   return {next, why};
 }
 
+std::string ChangeLogLine(std::string_view parameter, double from, double to,
+                          std::string_view reason) {
+  return std::string(parameter) + Format(" %.3g -> %.3g: ", from, to) + std::string(reason);
+}
+
+std::string UntrackedLogLine(int repetition) {
+  return "repetition " + std::to_string(repetition + 1) +
+         " was not tracked well enough: parameters kept";
+}
+
 Adapter::Adapter(const Prescription& prescribed, const AdaptationSettings& settings)
     : prescribed_(prescribed), current_(prescribed), settings_(settings) {}
 
@@ -101,8 +111,7 @@ AdaptationStep Adapter::Adapt(const RepetitionMetrics& m) {
   AdaptationStep step;
   if (!m.valid) {
     step.next = current_;
-    step.log.push_back("repetition " + std::to_string(m.repetition + 1) +
-                       " was not tracked well enough: parameters kept");
+    step.log.push_back(UntrackedLogLine(m.repetition));
     return step;
   }
   struct Slot {
@@ -112,8 +121,7 @@ AdaptationStep Adapter::Adapt(const RepetitionMetrics& m) {
   };
   Slot slots[] = {
       {"amplitude", &current_.amplitude,
-       AmplitudePolicy(settings_.amplitude)
-           .Next(m, current_.amplitude, prescribed_.amplitude)},
+       AmplitudePolicy(settings_.amplitude).Next(m, current_.amplitude, prescribed_.amplitude)},
       {"hold", &current_.hold_s,
        HoldPolicy(settings_.hold).Next(m, current_.hold_s, prescribed_.hold_s)},
       {"speed", &current_.speed,
@@ -126,8 +134,7 @@ AdaptationStep Adapter::Adapt(const RepetitionMetrics& m) {
     const double to = slot.decision.value;
     if (std::abs(to - from) < 1e-9) continue;
     *slot.value = to;
-    step.log.push_back(std::string(slot.name) + Format(" %.3g -> %.3g: ", from, to) +
-                       slot.decision.reason);
+    step.log.push_back(ChangeLogLine(slot.name, from, to, slot.decision.reason));
     step.changes.push_back({slot.name, from, to, std::move(slot.decision.reason)});
   }
   step.next = current_;

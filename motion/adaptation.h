@@ -85,6 +85,14 @@ struct AdaptationStep {
   std::vector<std::string> log;
 };
 
+// The log's line for one change: "amplitude 0.9 -> 0.81: <reason>" (the report writes the
+// stored changes with it, so its lines are the loop's).
+std::string ChangeLogLine(std::string_view parameter, double from, double to,
+                          std::string_view reason);
+// The log's line for repetition `repetition` (0-based) when it was not tracked well enough to
+// adapt.
+std::string UntrackedLogLine(int repetition);
+
 // The four policies over one exercise's prescription. The repetition count is never changed.
 class Adapter {
  public:

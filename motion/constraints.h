@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "motion/clip.h"
@@ -22,6 +23,10 @@
 namespace vt::motion {
 
 enum class ConstraintType { kPoint, kPlane };
+// "point" or "plane", as the metrics' JSON and the session store write it.
+constexpr std::string_view ConstraintTypeName(ConstraintType type) {
+  return type == ConstraintType::kPoint ? "point" : "plane";
+}
 
 struct Constraint {
   ConstraintType type = ConstraintType::kPoint;

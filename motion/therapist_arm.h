@@ -31,4 +31,10 @@ class TherapistArmSampler {
   ModelPose model_;
 };
 
+// The therapist's peak shoulder elevation, degrees, over one playback of `player` sampled from
+// its start every 1 / `rate_hz` seconds, as the loop's ticks see it (the peak a ComplianceTracker's
+// target_rom reaches at that rate); nullopt when the arm is never tracked or rate_hz <= 0.
+std::optional<double> PeakElevationDeg(TherapistArmSampler& sampler,
+                                       const ParameterizedPlayer& player, double rate_hz);
+
 }  // namespace vt::motion

@@ -65,7 +65,8 @@ endif()
 
 # The service's end-to-end tests run the real vtherapistd.
 if(TARGET daemon_tests AND TARGET vtherapistd)
-  target_link_libraries(daemon_tests PRIVATE nlohmann_json::nlohmann_json)
+  # The report's targets are checked against the loop's (stored_rom_target_test.cc).
+  target_link_libraries(daemon_tests PRIVATE nlohmann_json::nlohmann_json daemon_report)
   add_dependencies(daemon_tests vtherapistd)
 endif()
 

@@ -1,7 +1,5 @@
 // `vtherapist record`: a demonstration captured from a body source, written as a skeleton
 // stream or made into an exercise library entry.
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -76,15 +74,9 @@ daemon::StreamCapture Capture(hal::BodySource& source, daemon::Clock& clock, dou
 
 int SaveToLibrary(const daemon::StreamCapture& capture, daemon::DemonstrationOptions options,
                   const std::string& description) {
-  // Through a CSV, so the capture is fitted exactly as an imported CSV is.
-  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
-                                    ("vtherapist-record-" + std::to_string(getpid()) + ".csv");
-  if (auto written = motion::WriteSkeletonStreamCsvFile(csv.string(), capture.stream()); !written) {
-    return Fail(kExitCantCreat, written.error().Message());
-  }
-  auto motion = motion::ReadMotionFile(csv.string());
-  std::error_code ec;
-  std::filesystem::remove(csv, ec);
+  bool could_not_write = false;
+  auto motion = daemon::FitCapturedStream(capture, "vtherapist", &could_not_write);
+  if (!motion && could_not_write) return Fail(kExitCantCreat, motion.error().Message());
   if (!motion) return Fail(kExitDataErr, description + ": " + motion.error().reason);
   if (options.source.empty()) options.source = "recorded from " + description;
   auto saved = daemon::SaveDemonstration(*motion, options);
@@ -103,7 +95,8 @@ int RunRecord(const RecordArgs& args) {
   if (!args.options.name.empty() && args.options.library.empty()) {
     return Fail(kExitUsage, "record: --name needs --library DIR");
   }
-  if (!(args.seconds > 0 && args.seconds <= 600) || !(args.countdown_s >= 0 && args.countdown_s <= 60)) {
+  if (!(args.seconds > 0 && args.seconds <= 600) ||
+      !(args.countdown_s >= 0 && args.countdown_s <= 60)) {
     return Fail(kExitUsage, "record: --seconds must be in (0, 600] and --countdown in [0, 60]");
   }
 
@@ -141,7 +134,8 @@ int RunRecord(const RecordArgs& args) {
             << "\n";
   const daemon::StreamCapture capture = Capture(*source, *clock, args.seconds, description);
   if (capture.frames() < 2) {
-    return Fail(kExitUnavailable, description + ": no body was captured (" + source->Describe() + ")");
+    return Fail(kExitUnavailable,
+                description + ": no body was captured (" + source->Describe() + ")");
   }
   if (!args.output.empty()) {
     if (auto written = motion::WriteSkeletonStreamCsvFile(args.output, capture.stream());

@@ -10,7 +10,6 @@
 #include "daemon/core/clock.h"
 #include "daemon/report/report_html.h"
 #include "daemon/report/report_json.h"
-#include "daemon/report/rom_target.h"
 #include "daemon/report/store_reader.h"
 
 namespace vt::cli {
@@ -47,8 +46,6 @@ int RunReport(const ReportArgs& args) {
     return Fail(kExitDataErr, args.db + ": no session of patient \"" + args.patient + "\"" +
                                   (known.empty() ? "" : " (patients: " + known + ")"));
   }
-  daemon::report::RomTargets targets;
-  daemon::report::AttachRomTargets(&*data, &targets);
   if (args.json) {
     std::cout << daemon::report::ReportJson(*data).dump(2) << "\n";
     return kExitOk;

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "daemon/core/session_records.h"
+#include "daemon/store/records.h"
 
 namespace vt::daemon {
 

@@ -1,5 +1,6 @@
 #include "daemon/core/exercise_runner.h"
 
+#include <limits>
 #include <utility>
 
 namespace vt::daemon {
@@ -13,8 +14,8 @@ motion::Prescription Once(motion::Prescription p) {
 
 }  // namespace
 
-Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(
-    const config::ProgramExercise& program) {
+Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(const config::ProgramExercise& program,
+                                                             double rate_hz) {
   const std::string& path = program.entry.demonstration;
   auto loaded = motion::LoadExercise(path);
   if (!loaded) return loaded.error();
@@ -34,13 +35,14 @@ Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(
   auto player = motion::ParameterizedPlayer::Prepare(
       exercise->skeleton(), exercise->clip, exercise->analysis, Once(program.prescription));
   if (!player) return Error{path, 0, player.error().reason};
-  return std::unique_ptr<ExerciseRunner>(
-      new ExerciseRunner(program, std::move(exercise), std::move(*target), std::move(*player)));
+  return std::unique_ptr<ExerciseRunner>(new ExerciseRunner(
+      program, std::move(exercise), std::move(*target), std::move(*player), rate_hz));
 }
 
 ExerciseRunner::ExerciseRunner(config::ProgramExercise program,
                                std::unique_ptr<motion::Exercise> exercise,
-                               motion::ExerciseTarget target, motion::ParameterizedPlayer player)
+                               motion::ExerciseTarget target, motion::ParameterizedPlayer player,
+                               double rate_hz)
     : program_(std::move(program)),
       exercise_(std::move(exercise)),
       target_(std::make_unique<motion::ExerciseTarget>(std::move(target))),
@@ -49,6 +51,9 @@ ExerciseRunner::ExerciseRunner(config::ProgramExercise program,
       adapter_(program_.prescription, program_.adaptation),
       player_(std::move(player)),
       total_(program_.sets * program_.prescription.repetitions) {
+  // The player is the first repetition's, at the prescribed amplitude.
+  prescribed_target_rom_deg_ = motion::PeakElevationDeg(sampler_, player_, rate_hz)
+                                   .value_or(std::numeric_limits<double>::quiet_NaN());
   therapist_arm_ = sampler_.Sample(player_, 0.0);
 }
 

@@ -41,7 +41,9 @@ class ExerciseRunner {
 
   // Loads the exercise's demonstration, applies its constraint correction (§3.2) and prepares
   // the first repetition. Errors name the demonstration file.
-  static Result<std::unique_ptr<ExerciseRunner>> Load(const config::ProgramExercise& exercise);
+  // `rate_hz` is the loop's: the prescribed target range of motion is sampled at it.
+  static Result<std::unique_ptr<ExerciseRunner>> Load(const config::ProgramExercise& exercise,
+                                                      double rate_hz);
 
   // Called when a repetition starts: index, start time, parameters (what the screen shows; the
   // simulated patient watches it).
@@ -52,6 +54,10 @@ class ExerciseRunner {
   int total() const { return total_; }
   const config::ProgramExercise& program_exercise() const { return program_; }
   const motion::Exercise& exercise() const { return *exercise_; }
+  // The therapist's peak shoulder elevation over one repetition at the prescribed amplitude, as
+  // the loop plays it (after the constraint correction), degrees; NaN when the arm is never
+  // tracked. What the store keeps as the exercise's target range of motion.
+  double prescribed_target_rom_deg() const { return prescribed_target_rom_deg_; }
   // The parameters the next (or current) repetition is played with.
   const motion::Prescription& parameters() const { return adapter_.current(); }
 
@@ -80,7 +86,7 @@ class ExerciseRunner {
 
  private:
   ExerciseRunner(config::ProgramExercise program, std::unique_ptr<motion::Exercise> exercise,
-                 motion::ExerciseTarget target, motion::ParameterizedPlayer player);
+                 motion::ExerciseTarget target, motion::ParameterizedPlayer player, double rate_hz);
 
   config::ProgramExercise program_;
   std::unique_ptr<motion::Exercise> exercise_;
@@ -97,6 +103,7 @@ class ExerciseRunner {
   std::optional<motion::ArmPose> therapist_arm_;
   motion::PlaybackPhase playback_phase_ = motion::PlaybackPhase::kWait;
   motion::TickFeedback feedback_;
+  double prescribed_target_rom_deg_ = 0;
 };
 
 }  // namespace vt::daemon

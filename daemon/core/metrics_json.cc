@@ -8,7 +8,7 @@ nlohmann::json ViolationsJson(const motion::RepetitionMetrics& m) {
   nlohmann::json violations = nlohmann::json::array();
   for (const motion::ConstraintResult& c : m.constraints) {
     violations.push_back({{"joint", c.joint},
-                          {"type", c.type == motion::ConstraintType::kPoint ? "point" : "plane"},
+                          {"type", std::string(motion::ConstraintTypeName(c.type))},
                           {"reference", c.reference},
                           {"max_deviation_m", c.max_deviation_m},
                           {"violated_s", c.violated_s},

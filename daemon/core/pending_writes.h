@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "base/result.h"
-#include "daemon/core/session_records.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/records.h"
+#include "daemon/store/session_store.h"
 #include "daemon/core/store_fault.h"
 
 namespace vt::daemon {

@@ -1,7 +1,5 @@
 #include "daemon/core/record_mode.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +8,6 @@
 
 #include "daemon/core/clock.h"
 #include "daemon/core/demonstration_import.h"
-#include "motion/skeleton_stream_csv.h"
 
 namespace vt::daemon {
 namespace {
@@ -116,28 +113,19 @@ void RecordMode::Finish(double now_s, bool cancelled) {
     Show(now_s, "Not saved", "Nobody was seen during the recording");
     return;
   }
-  // Through a CSV, so the capture is fitted exactly as an imported one is.
-  const std::filesystem::path csv = std::filesystem::temp_directory_path() /
-                                    ("vtherapistd-record-" + std::to_string(getpid()) + ".csv");
-  auto written = motion::WriteSkeletonStreamCsvFile(csv.string(), capture.stream());
-  std::optional<Result<motion::MotionFile>> motion;
-  if (written) motion = motion::ReadMotionFile(csv.string());
+  bool could_not_write = false;
+  auto motion = FitCapturedStream(capture, "vtherapistd", &could_not_write);
+  if (!motion) {
+    Show(now_s, "Not saved", could_not_write ? motion.error().Message() : motion.error().reason);
+    return;
+  }
   std::error_code ec;
-  std::filesystem::remove(csv, ec);
-  if (!written) {
-    Show(now_s, "Not saved", written.error().Message());
-    return;
-  }
-  if (!*motion) {
-    Show(now_s, "Not saved", (*motion).error().reason);
-    return;
-  }
   std::filesystem::create_directories(config_.library, ec);
   DemonstrationOptions options;
   options.library = config_.library;
   options.name = EntryName(Timestamp(clock_, now_s));
   options.source = capture.stream().Metadata("source");
-  auto saved = SaveDemonstration(**motion, options);
+  auto saved = SaveDemonstration(*motion, options);
   if (!saved) {
     Show(now_s, "Not saved", saved.error().Message());
     return;

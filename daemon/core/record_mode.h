@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "config/daemon_config.h"
-#include "daemon/core/session_records.h"
+#include "daemon/store/records.h"
 #include "daemon/core/stream_capture.h"
 #include "hal/body_frame.h"
 #include "hal/body_source.h"

@@ -331,7 +331,6 @@ void Service::Tick() {
 
   SessionInputs inputs;
   inputs.now_s = now;
-  inputs.period_s = schedule_.period_s;
   inputs.buttons = &button_events_;
   inputs.body_status = body_status_;
   inputs.patient = body_status_ == hal::SourceStatus::kNewFrame ? &points_ : nullptr;

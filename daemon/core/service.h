@@ -19,7 +19,7 @@
 #include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
 #include "daemon/core/session_recorder.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "daemon/core/signal_watch.h"
 #include "daemon/core/stage_timing.h"
 #include "daemon/core/systemd_notifier.h"

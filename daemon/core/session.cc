@@ -84,7 +84,7 @@ void Session::BeginSession(double now_s) {
 
 bool Session::BeginExercise(double now_s) {
   const config::ProgramExercise& exercise = config_.program.exercises[exercise_index_];
-  auto runner = ExerciseRunner::Load(exercise);
+  auto runner = ExerciseRunner::Load(exercise, config_.loop.rate_hz);
   if (!runner) {
     // The library changed under us: say so, skip nothing silently, end the session.
     const std::string why = "cannot load " + exercise.entry.name + ": " + runner.error().Message();
@@ -94,19 +94,20 @@ bool Session::BeginExercise(double now_s) {
     return false;
   }
   runner_ = std::move(*runner);
-  runner_->on_repetition_start = [this](int index, double start_s,
-                                        const motion::Prescription& p) {
+  runner_->on_repetition_start = [this](int index, double start_s, const motion::Prescription& p) {
     if (on_repetition_start) on_repetition_start(index, start_s, p);
   };
-  if (recorder_ != nullptr) recorder_->ExerciseStarted(exercise_index_, exercise);
+  if (recorder_ != nullptr) {
+    recorder_->ExerciseStarted(exercise_index_, exercise, runner_->prescribed_target_rom_deg());
+  }
   return true;
 }
 
 void Session::EndSession(double now_s, SessionStatus status) {
   if (!in_session_) return;
   char summary[160];
-  std::snprintf(summary, sizeof summary, "%d of %d repetitions, mean score %.0f",
-                repetitions_done_, repetitions_total_, mean_score());
+  std::snprintf(summary, sizeof summary, "%d of %d repetitions, mean score %.0f", repetitions_done_,
+                repetitions_total_, mean_score());
   Enter(SessionState::kDone, now_s, SessionStatusName(status));
   if (recorder_ != nullptr) {
     recorder_->SessionEnded({Timestamp(clock_, now_s), status, summary});
@@ -263,8 +264,9 @@ void Session::UpdateMessage(double now_s) {
       message_ = "Press START to begin: " + config_.program.name;
       return;
     case SessionState::kCountdown:
-      std::snprintf(text, sizeof text, "Get ready: %.0f",
-                    std::ceil(std::max(0.0, config_.session.countdown_s - (now_s - state_since_s_))));
+      std::snprintf(
+          text, sizeof text, "Get ready: %.0f",
+          std::ceil(std::max(0.0, config_.session.countdown_s - (now_s - state_since_s_))));
       message_ = text;
       return;
     case SessionState::kExercise:

@@ -37,9 +37,8 @@ std::string_view SessionStateName(SessionState state);
 
 // What one tick brings in from the devices.
 struct SessionInputs {
-  // The tick's time and the loop's period, seconds (ros2_control's (now, period)).
+  // The tick's time, seconds.
   double now_s = 0;
-  double period_s = 1.0 / 30;
   // Presses since the last tick (may be null).
   const std::vector<hal::ButtonEvent>* buttons = nullptr;
   hal::SourceStatus body_status = hal::SourceStatus::kNoNewFrame;
@@ -83,9 +82,7 @@ class Session {
   int repetitions_done() const { return repetitions_done_; }
   int repetitions_total() const { return repetitions_total_; }
   // The mean score of those done (0 before the first).
-  double mean_score() const {
-    return repetitions_done_ > 0 ? score_sum_ / repetitions_done_ : 0.0;
-  }
+  double mean_score() const { return repetitions_done_ > 0 ? score_sum_ / repetitions_done_ : 0.0; }
   // The last repetition's score and text (0 and empty before the first).
   double last_score() const { return last_score_; }
   const std::string& last_score_text() const { return last_score_text_; }

@@ -17,6 +17,7 @@ RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id)
   r.parameters = {outcome.parameters.amplitude, outcome.parameters.hold_s,
                   outcome.parameters.wait_s, outcome.parameters.speed};
   const motion::RepetitionMetrics& m = outcome.metrics;
+  r.metrics.tracked = m.valid;
   r.metrics.trajectory_m = m.trajectory_m;
   r.metrics.apex_m = m.apex_m;
   r.metrics.hold_m = m.hold_m;
@@ -24,12 +25,17 @@ RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id)
   r.metrics.rom_elevation_deg = m.rom.elevation_deg;
   r.metrics.rom_plane_deg = m.rom.plane_deg;
   r.metrics.rom_plane = std::string(motion::ElevationPlaneName(m.rom.plane_deg));
+  r.metrics.target_rom_deg = m.target_rom.elevation_deg;
   r.metrics.score = m.score;
   r.metrics.score_text = m.score_text;
-  r.metrics.violations_json = ViolationsJson(m).dump();
-  std::string log;
-  for (const std::string& line : outcome.adaptation.log) log += (log.empty() ? "" : "\n") + line;
-  r.adaptation_log = log;
+  for (const motion::ConstraintResult& c : m.constraints) {
+    r.metrics.checks.push_back({c.joint, std::string(motion::ConstraintTypeName(c.type)),
+                                c.reference, c.max_deviation_m, c.violated_s, c.violated,
+                                c.reminder});
+  }
+  for (const motion::ParameterChange& c : outcome.adaptation.changes) {
+    r.adaptation.push_back({std::string(c.parameter), c.from, c.to, c.reason});
+  }
   return r;
 }
 
@@ -250,7 +256,8 @@ void StoreRecorder::SessionStarted(const SessionRecord& session) {
   Record({session, key, 0}, false);
 }
 
-void StoreRecorder::ExerciseStarted(int index, const config::ProgramExercise& exercise) {
+void StoreRecorder::ExerciseStarted(int index, const config::ProgramExercise& exercise,
+                                    double target_rom_deg) {
   const int64_t session_key = CurrentSessionKey();
   if (session_key == 0) return;
   ExerciseRecord record;
@@ -259,6 +266,7 @@ void StoreRecorder::ExerciseStarted(int index, const config::ProgramExercise& ex
   record.demonstration = exercise.entry.demonstration;
   record.prescription = exercise.prescription;
   record.sets = exercise.sets;
+  record.target_rom_deg = target_rom_deg;
   exercise_key_ = next_key_++;
   Record({std::move(record), exercise_key_, session_key}, false);
 }

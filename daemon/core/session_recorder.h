@@ -24,9 +24,9 @@
 #include "config/daemon_config.h"
 #include "daemon/core/exercise_runner.h"
 #include "daemon/core/pending_writes.h"
-#include "daemon/core/session_records.h"
-#include "daemon/core/session_store.h"
 #include "daemon/core/store_fault.h"
+#include "daemon/store/records.h"
+#include "daemon/store/session_store.h"
 
 namespace vt::daemon {
 
@@ -34,14 +34,17 @@ class SessionRecorder {
  public:
   virtual ~SessionRecorder() = default;
   virtual void SessionStarted(const SessionRecord& session) = 0;
-  virtual void ExerciseStarted(int index, const config::ProgramExercise& exercise) = 0;
+  // `target_rom_deg`: the therapist's peak shoulder elevation at the prescribed amplitude, as the
+  // loop prepared the exercise (ExerciseRunner::prescribed_target_rom_deg), NaN when unknown.
+  virtual void ExerciseStarted(int index, const config::ProgramExercise& exercise,
+                               double target_rom_deg) = 0;
   virtual void RepetitionDone(const RepetitionOutcome& outcome) = 0;
   virtual void Event(double time_s, std::string_view kind, std::string_view detail) = 0;
   virtual void SessionEnded(const SessionEnd& end) = 0;
 };
 
-// The store's record of an outcome: parameters, every metric, the violations as JSON, the
-// adaptation's log.
+// The store's record of an outcome: parameters, every metric, the target range of motion, each
+// constraint check and each adaptation change.
 RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id);
 
 // Who writes to the store: the thread that records (kInline), or the recorder's own thread.
@@ -68,7 +71,8 @@ class StoreRecorder : public SessionRecorder {
   StoreRecorder& operator=(const StoreRecorder&) = delete;
 
   void SessionStarted(const SessionRecord& session) override;
-  void ExerciseStarted(int index, const config::ProgramExercise& exercise) override;
+  void ExerciseStarted(int index, const config::ProgramExercise& exercise,
+                       double target_rom_deg) override;
   void RepetitionDone(const RepetitionOutcome& outcome) override;
   void Event(double time_s, std::string_view kind, std::string_view detail) override;
   void SessionEnded(const SessionEnd& end) override;

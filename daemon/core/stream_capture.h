@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "base/result.h"
 #include "hal/body_frame.h"
+#include "motion/motion_file.h"
 #include "motion/skeleton_stream.h"
 
 namespace vt::daemon {
@@ -33,5 +35,12 @@ class StreamCapture {
   double first_time_s_ = 0;
   int dropped_ = 0;
 };
+
+// A captured stream as a motion, fitted exactly as an imported skeleton-stream CSV is: written to
+// a temporary CSV (its name carries `program` and the process id), read back, removed. When the
+// CSV cannot be written, the error says why and `*could_not_write` (when given) is set.
+Result<motion::MotionFile> FitCapturedStream(const StreamCapture& capture,
+                                             const std::string& program,
+                                             bool* could_not_write = nullptr);
 
 }  // namespace vt::daemon

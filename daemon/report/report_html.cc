@@ -111,15 +111,14 @@ std::string ExerciseCharts(const ExerciseReport& exercise) {
   bool any_played = false;
   for (const RepetitionReport& rep : exercise.repetitions) {
     patient.y.push_back(rep.record.metrics.rom_elevation_deg);
-    therapist.y.push_back(rep.played_rom_target_deg.value_or(std::nan("")));
-    any_played = any_played || rep.played_rom_target_deg.has_value();
+    therapist.y.push_back(rep.record.metrics.target_rom_deg);
+    any_played = any_played || KnownDeg(rep.record.metrics.target_rom_deg).has_value();
   }
   // The patient's line last, so it is drawn on top where the two meet.
   if (any_played) rom.series.push_back(std::move(therapist));
   rom.series.push_back(std::move(patient));
-  if (exercise.rom_target_deg) {
-    rom.references.push_back({"target " + Fmt(*exercise.rom_target_deg, 0) + " deg (prescribed)",
-                              *exercise.rom_target_deg});
+  if (const auto target = KnownDeg(exercise.record.target_rom_deg)) {
+    rom.references.push_back({"target " + Fmt(*target, 0) + " deg (prescribed)", *target});
   }
   rom.y_min = 0;
   out += LineChartSvg(rom, kChartWidth, kChartHeight);
@@ -142,7 +141,7 @@ std::string RepetitionTable(const ExerciseReport& exercise) {
   for (const RepetitionReport& rep : exercise.repetitions) {
     const RepetitionRecord& r = rep.record;
     std::string warnings;
-    for (const ConstraintWarning& w : rep.checks) {
+    for (const ConstraintCheckRecord& w : r.metrics.checks) {
       if (!w.violated) continue;
       warnings += "<li class=\"warn\">" + EscapeXml(w.reminder.empty() ? w.joint : w.reminder) +
                   "</li><li class=\"small\">" + EscapeXml(w.joint) + " " + EscapeXml(w.type) +
@@ -150,8 +149,7 @@ std::string RepetitionTable(const ExerciseReport& exercise) {
                   " cm, " + Fmt(w.violated_s, 1) + " s</li>";
     }
     std::string log;
-    std::istringstream lines(r.adaptation_log);
-    for (std::string line; std::getline(lines, line);) {
+    for (const std::string& line : AdaptationLines(r)) {
       if (!line.empty()) log += "<li>" + EscapeXml(line) + "</li>";
     }
     out += "<tr>" + Cell(std::to_string(r.index + 1), true) + Cell(Fmt(r.start_s, 1), true) +
@@ -159,7 +157,8 @@ std::string RepetitionTable(const ExerciseReport& exercise) {
            Cell(Fmt(r.parameters.speed, 2), true) + Cell(Fmt(r.parameters.wait_s, 2), true) +
            Cell(Fmt(r.metrics.score, 0), true) + Cell(EscapeXml(r.metrics.score_text)) +
            Cell(Fmt(r.metrics.rom_elevation_deg, 0), true) +
-           Cell(Fmt(rep.played_rom_target_deg, 0), true) + Cell(EscapeXml(r.metrics.rom_plane)) +
+           Cell(Fmt(KnownDeg(r.metrics.target_rom_deg), 0), true) +
+           Cell(EscapeXml(r.metrics.rom_plane)) +
            Cell(Fmt(r.metrics.hold_completion * 100, 0) + " %", true) +
            Cell(warnings.empty() ? "none" : "<ul class=\"log\">" + warnings + "</ul>") +
            Cell(log.empty() ? "no change" : "<ul class=\"log\">" + log + "</ul>") + "</tr>";
@@ -175,22 +174,21 @@ std::string ExerciseSection(const ExerciseReport& exercise) {
   out += "<table>";
   out += Row("Repetitions",
              std::to_string(s.done) + " done of " + std::to_string(s.prescribed) + " prescribed");
-  out +=
-      Row("Prescribed", "amplitude " + Fmt(p.amplitude, 2) + ", hold " + Fmt(p.hold_s, 1) +
-                            " s, speed " + Fmt(p.speed, 2) + ", wait " + Fmt(p.wait_s, 1) +
-                            " s; " + std::to_string(p.repetitions) + " repetitions x " +
-                            std::to_string(exercise.record.sets) + " set(s)");
+  out += Row("Prescribed", "amplitude " + Fmt(p.amplitude, 2) + ", hold " + Fmt(p.hold_s, 1) +
+                               " s, speed " + Fmt(p.speed, 2) + ", wait " + Fmt(p.wait_s, 1) +
+                               " s; " + std::to_string(p.repetitions) + " repetitions x " +
+                               std::to_string(exercise.record.sets) + " set(s)");
   out += Row("Mean score", Fmt(s.mean_score, 0));
-  out += Row("Range of motion",
-             "mean " + Fmt(s.mean_rom_deg, 0) + " deg, best " + Fmt(s.best_rom_deg, 0) +
-                 " deg; target " +
-                 (exercise.rom_target_deg ? Fmt(*exercise.rom_target_deg, 0) + " deg"
-                                          : std::string("unavailable")));
+  out += Row("Range of motion", "mean " + Fmt(s.mean_rom_deg, 0) + " deg, best " +
+                                    Fmt(s.best_rom_deg, 0) + " deg; target " +
+                                    (KnownDeg(exercise.record.target_rom_deg)
+                                         ? Fmt(exercise.record.target_rom_deg, 0) + " deg"
+                                         : std::string("unavailable")));
   out += Row("Constraint warnings", std::to_string(s.warnings));
   out += Row("Demonstration",
              "<span class=\"small\">" + EscapeXml(exercise.record.demonstration) + "</span>");
   out += "</table>";
-  if (!exercise.rom_target_deg) {
+  if (!KnownDeg(exercise.record.target_rom_deg)) {
     out += "<p class=\"note\">The range-of-motion target is not shown: " +
            EscapeXml(exercise.rom_target_note) + "</p>";
   }

@@ -14,7 +14,7 @@ using nlohmann::json;
 json Number(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
 json Number(const std::optional<double>& value) { return value ? Number(*value) : json(nullptr); }
 
-json CheckJson(const ConstraintWarning& w) {
+json CheckJson(const ConstraintCheckRecord& w) {
   return {{"joint", w.joint},
           {"type", w.type},
           {"reference", w.reference},
@@ -28,12 +28,11 @@ json RepetitionJson(const RepetitionReport& rep) {
   const RepetitionRecord& r = rep.record;
   const RepetitionMetrics& m = r.metrics;
   json warnings = json::array(), checks = json::array(), adaptation = json::array();
-  for (const ConstraintWarning& w : rep.checks) {
+  for (const ConstraintCheckRecord& w : m.checks) {
     checks.push_back(CheckJson(w));
     if (w.violated) warnings.push_back(CheckJson(w));
   }
-  std::istringstream log(r.adaptation_log);
-  for (std::string line; std::getline(log, line);) {
+  for (const std::string& line : AdaptationLines(r)) {
     if (!line.empty()) adaptation.push_back(line);
   }
   return {{"id", rep.id},
@@ -55,7 +54,7 @@ json RepetitionJson(const RepetitionReport& rep) {
             {"rom_plane", m.rom_plane},
             {"score", Number(m.score)},
             {"score_text", m.score_text}}},
-          {"rom_target_deg", Number(rep.played_rom_target_deg)},
+          {"rom_target_deg", Number(m.target_rom_deg)},
           {"warnings", warnings},
           {"checks", checks},
           {"adaptation", adaptation}};
@@ -83,7 +82,7 @@ json ExerciseJson(const ExerciseReport& exercise) {
           {"warnings", s.warnings},
           {"mean_rom_deg", Number(s.mean_rom_deg)},
           {"best_rom_deg", Number(s.best_rom_deg)},
-          {"rom_target_deg", Number(exercise.rom_target_deg)},
+          {"rom_target_deg", Number(exercise.record.target_rom_deg)},
           {"rom_target_note", exercise.rom_target_note},
           {"repetitions", reps}};
 }

@@ -3,47 +3,44 @@
 // tested on records built in code.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "daemon/core/session_records.h"
+#include "daemon/store/records.h"
 
 namespace vt::daemon::report {
 
-// One constraint checked over a repetition, as the store's violations JSON holds it.
-struct ConstraintWarning {
-  std::string joint;      // e.g. "ElbowRight"
-  std::string type;       // "point" or "plane"
-  std::string reference;  // e.g. "ShoulderRight"
-  double max_deviation_m = 0;
-  double violated_s = 0;  // seconds over the tolerance
-  bool violated = false;  // only violated checks are warnings; the others are kept for context
-  std::string reminder;   // what the patient was told, e.g. "Keep your elbow straight"
-};
-
-// One performed repetition with the parameters it was played with and its metrics.
+// One performed repetition as the store holds it: the parameters it was played with, its metrics,
+// the target range of motion the loop measured it against, its checks and adaptation changes.
 struct RepetitionReport {
   int64_t id = 0;
   daemon::RepetitionRecord record;
-  std::vector<ConstraintWarning> checks;
-  // The therapist's peak shoulder elevation at this repetition's (adapted) amplitude, degrees;
-  // nullopt when the demonstration could not be read (ExerciseReport::rom_target_note says why).
-  std::optional<double> played_rom_target_deg;
 };
 
-// One exercise of a session, its prescription and what was done.
+// One exercise of a session, its prescription (with the loop's target range of motion) and what
+// was done.
 struct ExerciseReport {
   int64_t id = 0;
   daemon::ExerciseRecord record;
   std::vector<RepetitionReport> repetitions;
-  // The demonstration's peak shoulder elevation at the prescribed amplitude, degrees: the range
-  // of motion the prescription asks for. nullopt when it cannot be derived (see the note).
-  std::optional<double> rom_target_deg;
-  // Why the target is missing (empty when it is known).
+  // Why record.target_rom_deg is unknown (RomTargetNote; empty when it is known).
   std::string rom_target_note;
 };
+
+// A stored target range of motion, degrees; nullopt when it is not known (NaN in the store).
+inline std::optional<double> KnownDeg(double deg) {
+  return std::isnan(deg) ? std::nullopt : std::optional<double>(deg);
+}
+
+// Why an exercise's target range of motion is missing (empty when it is known), for a database
+// whose file had schema version `file_schema_version`.
+std::string RomTargetNote(const ExerciseReport& exercise, int file_schema_version);
+
+// What the adaptation decided after a repetition, one line each, as the loop logged it.
+std::vector<std::string> AdaptationLines(const RepetitionRecord& repetition);
 
 // One session with its exercises and events.
 struct SessionReport {
@@ -57,6 +54,7 @@ struct ReportData {
   std::string db_path;
   // The patient asked for; empty for every patient.
   std::string patient_filter;
+  // The schema version of the file (an older one was read through a migration in memory).
   int schema_version = 0;
   std::vector<SessionReport> sessions;
 };

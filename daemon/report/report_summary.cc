@@ -44,8 +44,9 @@ struct Accumulator {
 };
 
 int Warnings(const RepetitionReport& rep) {
-  return static_cast<int>(std::count_if(rep.checks.begin(), rep.checks.end(),
-                                        [](const ConstraintWarning& w) { return w.violated; }));
+  const auto& checks = rep.record.metrics.checks;
+  return static_cast<int>(std::count_if(checks.begin(), checks.end(),
+                                        [](const ConstraintCheckRecord& w) { return w.violated; }));
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 
 #include "daemon/core/frame_plausibility.h"
 #include "daemon/core/service.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "faulty_body_source.h"
 #include "service_fixture.h"
 #include "test_support.h"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "daemon/core/service.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "hal/scripted_buttons.h"
 #include "service_fixture.h"
 #include "test_support.h"

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "daemon_process.h"
 #include "test_support.h"
 
@@ -93,8 +93,7 @@ bool SameRepetition(const Stored<RepetitionRecord>& a, const Stored<RepetitionRe
          x.parameters.amplitude == y.parameters.amplitude &&
          x.parameters.wait_s == y.parameters.wait_s &&
          x.metrics.trajectory_m == y.metrics.trajectory_m && x.metrics.score == y.metrics.score &&
-         x.metrics.violations_json == y.metrics.violations_json &&
-         x.adaptation_log == y.adaptation_log;
+         x.metrics.checks == y.metrics.checks && x.adaptation == y.adaptation;
 }
 
 double SecondsSince(Clock::time_point start) {

@@ -13,7 +13,7 @@
 #include "config/exercise_library.h"
 #include "daemon/core/screen_scene.h"
 #include "daemon/core/service.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "motion/skeleton_stream_csv.h"
 #include "service_fixture.h"
 #include "test_support.h"

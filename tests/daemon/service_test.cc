@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "daemon/core/devices.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "hal/openni_depth_reader.h"
 #include "render/png_io.h"
 #include "daemon_process.h"

@@ -18,18 +18,35 @@
 
 namespace vt::daemon {
 
+// Keeps what the session recorded, and passes it on to `also` when set (a StoreRecorder).
 struct FakeRecorder : SessionRecorder {
   int sessions = 0, exercises = 0;
+  std::vector<double> exercise_target_rom_deg;
   std::vector<RepetitionOutcome> repetitions;
   std::vector<std::string> events;
   std::vector<SessionEnd> ends;
-  void SessionStarted(const SessionRecord&) override { ++sessions; }
-  void ExerciseStarted(int, const config::ProgramExercise&) override { ++exercises; }
-  void RepetitionDone(const RepetitionOutcome& o) override { repetitions.push_back(o); }
-  void Event(double, std::string_view kind, std::string_view detail) override {
-    events.push_back(std::string(kind) + ": " + std::string(detail));
+  SessionRecorder* also = nullptr;
+  void SessionStarted(const SessionRecord& s) override {
+    ++sessions;
+    if (also != nullptr) also->SessionStarted(s);
   }
-  void SessionEnded(const SessionEnd& end) override { ends.push_back(end); }
+  void ExerciseStarted(int index, const config::ProgramExercise& e, double target) override {
+    ++exercises;
+    exercise_target_rom_deg.push_back(target);
+    if (also != nullptr) also->ExerciseStarted(index, e, target);
+  }
+  void RepetitionDone(const RepetitionOutcome& o) override {
+    repetitions.push_back(o);
+    if (also != nullptr) also->RepetitionDone(o);
+  }
+  void Event(double time_s, std::string_view kind, std::string_view detail) override {
+    events.push_back(std::string(kind) + ": " + std::string(detail));
+    if (also != nullptr) also->Event(time_s, kind, detail);
+  }
+  void SessionEnded(const SessionEnd& end) override {
+    ends.push_back(end);
+    if (also != nullptr) also->SessionEnded(end);
+  }
 };
 
 class SessionTest : public ::testing::Test {

@@ -1,4 +1,4 @@
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "daemon/core/store_schema.h"
+#include "daemon/store/schema.h"
 #include "test_support.h"
 
 namespace vt::daemon {
@@ -64,6 +64,7 @@ ExerciseRecord MakeExercise(int64_t session_id) {
   exercise.prescription.speed = 0.75;
   exercise.prescription.repetitions = 10;
   exercise.sets = 3;
+  exercise.target_rom_deg = 131.5;
   return exercise;
 }
 
@@ -83,8 +84,13 @@ RepetitionRecord MakeRepetition(int64_t exercise_id, int index) {
   r.metrics.rom_plane = "sagittal";
   r.metrics.score = 84.5;
   r.metrics.score_text = "Good! Keep your elbow straight.";
-  r.metrics.violations_json = R"([{"joint":"ElbowRight","type":"point","deviation_m":0.031}])";
-  r.adaptation_log = "amplitude 0.80 -> 0.85: apex reached with margin";
+  r.metrics.tracked = index % 2 == 0;
+  r.metrics.target_rom_deg = 118.25;
+  r.metrics.checks = {
+      {"ElbowRight", "point", "ShoulderRight", 0.031, 1.25, true, "Keep your elbow straight"},
+      {"WristRight", "plane", "ElbowRight", 0.012, 0.0, false, ""}};
+  r.adaptation = {{"amplitude", 0.8, 0.85, "apex reached with margin"},
+                  {"wait", 1.5, 1.25, "the patient was ready early"}};
   return r;
 }
 
@@ -151,8 +157,27 @@ void ExpectSameRepetition(const RepetitionRecord& a, const RepetitionRecord& b) 
   EXPECT_EQ(a.metrics.rom_plane, b.metrics.rom_plane);
   EXPECT_TRUE(same(a.metrics.score, b.metrics.score));
   EXPECT_EQ(a.metrics.score_text, b.metrics.score_text);
-  EXPECT_EQ(a.metrics.violations_json, b.metrics.violations_json);
-  EXPECT_EQ(a.adaptation_log, b.adaptation_log);
+  EXPECT_EQ(a.metrics.tracked, b.metrics.tracked);
+  EXPECT_TRUE(same(a.metrics.target_rom_deg, b.metrics.target_rom_deg));
+  ASSERT_EQ(a.metrics.checks.size(), b.metrics.checks.size());
+  for (size_t i = 0; i < a.metrics.checks.size(); ++i) {
+    const ConstraintCheckRecord& x = a.metrics.checks[i];
+    const ConstraintCheckRecord& y = b.metrics.checks[i];
+    EXPECT_EQ(x.joint, y.joint);
+    EXPECT_EQ(x.type, y.type);
+    EXPECT_EQ(x.reference, y.reference);
+    EXPECT_TRUE(same(x.max_deviation_m, y.max_deviation_m));
+    EXPECT_EQ(x.violated_s, y.violated_s);
+    EXPECT_EQ(x.violated, y.violated);
+    EXPECT_EQ(x.reminder, y.reminder);
+  }
+  ASSERT_EQ(a.adaptation.size(), b.adaptation.size());
+  for (size_t i = 0; i < a.adaptation.size(); ++i) {
+    EXPECT_EQ(a.adaptation[i].parameter, b.adaptation[i].parameter);
+    EXPECT_TRUE(same(a.adaptation[i].from, b.adaptation[i].from));
+    EXPECT_TRUE(same(a.adaptation[i].to, b.adaptation[i].to));
+    EXPECT_EQ(a.adaptation[i].reason, b.adaptation[i].reason);
+  }
 }
 
 TEST_F(SessionStoreTest, CreatesANewDatabaseAtTheLatestSchema) {
@@ -189,7 +214,8 @@ TEST_F(SessionStoreTest, RoundTripsEveryField) {
     // A metric not measured (NaN) and text with quotes, a line break and non-ASCII characters.
     second.metrics.rom_plane_deg = std::numeric_limits<double>::quiet_NaN();
     second.metrics.score_text = "Très bien — \"hold\" it\nlonger";
-    second.metrics.violations_json = "[]";
+    second.metrics.checks.clear();
+    second.adaptation.clear();
     ASSERT_TRUE(store->AddRepetition(first));
     ASSERT_TRUE(store->AddRepetition(second));
     for (EventRecord event : {fault, state}) {
@@ -235,6 +261,7 @@ TEST_F(SessionStoreTest, RoundTripsEveryField) {
   EXPECT_EQ(got.prescription.wait_s, want.prescription.wait_s);
   EXPECT_EQ(got.prescription.speed, want.prescription.speed);
   EXPECT_EQ(got.sets, 3);
+  EXPECT_EQ(got.target_rom_deg, 131.5);
   EXPECT_EQ(got.prescription.repetitions, want.prescription.repetitions);
 
   auto repetitions = store->Repetitions(exercise_id);
@@ -276,21 +303,22 @@ TEST_F(SessionStoreTest, RefusesRecordsWhoseParentIsMissing) {
   EXPECT_TRUE(store->BeginExercise(MakeExercise(*session)));
 }
 
-TEST_F(SessionStoreTest, RefusesViolationsThatAreNotJson) {
-  auto store = SessionStore::Open(DbPath());
-  ASSERT_TRUE(store) << store.error().Message();
-  auto session = store->BeginSession(MakeSession());
-  ASSERT_TRUE(session);
-  auto exercise = store->BeginExercise(MakeExercise(*session));
-  ASSERT_TRUE(exercise);
-  RepetitionRecord bad = MakeRepetition(*exercise, 0);
-  bad.metrics.violations_json = "[{\"joint\": ";
-  auto added = store->AddRepetition(bad);
-  ASSERT_FALSE(added);
-  EXPECT_NE(added.error().reason.find("CHECK"), std::string::npos) << added.error().Message();
-  auto repetitions = store->Repetitions(*exercise);
-  ASSERT_TRUE(repetitions);
-  EXPECT_TRUE(repetitions->empty());
+TEST_F(SessionStoreTest, ARefusedRepetitionLeavesNoneOfItsChecksOrChanges) {
+  {
+    auto store = SessionStore::Open(DbPath());
+    ASSERT_TRUE(store) << store.error().Message();
+    auto added = store->AddRepetition(MakeRepetition(/*exercise_id=*/7, 0));
+    ASSERT_FALSE(added);
+    auto session = store->BeginSession(MakeSession());
+    ASSERT_TRUE(session);
+    auto exercise = store->BeginExercise(MakeExercise(*session));
+    ASSERT_TRUE(exercise);
+    ASSERT_TRUE(store->AddRepetition(MakeRepetition(*exercise, 0)));
+  }
+  // One repetition, two checks and two changes: the refused one's rows were rolled back with it.
+  EXPECT_EQ(QueryText(DbPath(), "SELECT count(*) FROM repetitions"), "1");
+  EXPECT_EQ(QueryText(DbPath(), "SELECT count(*) FROM constraint_checks"), "2");
+  EXPECT_EQ(QueryText(DbPath(), "SELECT count(*) FROM adaptation_changes"), "2");
 }
 
 TEST_F(SessionStoreTest, EndsASessionOnlyOnce) {
@@ -326,10 +354,10 @@ TEST_F(SessionStoreTest, EndsOpenSessionsAsInterrupted) {
   EXPECT_EQ((*sessions)[1].end->ended, "2024-05-02T08:00:00+02:00");
 }
 
-TEST_F(SessionStoreTest, MigratesAVersion1Database) {
-  // A database as version 1 of this program left it: the first migration only (migrations are
-  // append-only, so its text is what shipped), with a session, an exercise and a repetition.
-  const std::string path = DbPath();
+// A database as version 1 of this program left it: the first migration only (migrations are
+// append-only, so its text is what shipped), with a session, an exercise and a repetition whose
+// constraint checks were a JSON text and its adaptation a text log.
+void WriteVersion1Database(const std::string& path) {
   Exec(path, std::string("PRAGMA journal_mode = WAL;") + SchemaMigrations()[0].sql +
                  "PRAGMA application_id = " + std::to_string(kSessionDbApplicationId) +
                  "; PRAGMA user_version = 1;"
@@ -342,7 +370,51 @@ TEST_F(SessionStoreTest, MigratesAVersion1Database) {
                  "hold_s, wait_s, speed, trajectory_m, apex_m, hold_m, hold_completion, "
                  "rom_elevation_deg, rom_plane_deg, rom_plane, score, score_text, violations, "
                  "adaptation_log) VALUES (1, 0, 1.0, 6.0, 1.0, 0.0, 1.0, 1.0, 0.05, 0.04, NULL, "
-                 "NULL, 95.0, 3.0, 'frontal', 77.0, 'Good', '[]', '');");
+                 "NULL, 95.0, 3.0, 'frontal', 77.0, 'Good', "
+                 "'[{\"joint\":\"ElbowLeft\",\"type\":\"point\",\"reference\":\"ShoulderLeft\","
+                 "\"max_deviation_m\":0.04,\"violated_s\":1.5,\"violated\":true,"
+                 "\"reminder\":\"Keep your elbow straight\"}]', "
+                 "'amplitude 1 -> 0.9: too far' || char(10) || 'hold 0 -> 0.5: steady');");
+}
+
+// What version 1 wrote, as the latest schema reads it.
+void ExpectVersion1Rows(SessionStore& store) {
+  auto sessions = store.Sessions();
+  ASSERT_TRUE(sessions) << sessions.error().Message();
+  ASSERT_EQ(sessions->size(), 1u);
+  EXPECT_EQ((*sessions)[0].record.program, "old program");
+  EXPECT_FALSE((*sessions)[0].end.has_value());
+  auto exercises = store.Exercises(1);
+  ASSERT_TRUE(exercises);
+  ASSERT_EQ(exercises->size(), 1u);
+  EXPECT_EQ((*exercises)[0].record.sets, 1);
+  EXPECT_TRUE(std::isnan((*exercises)[0].record.target_rom_deg));
+  auto repetitions = store.Repetitions(1);
+  ASSERT_TRUE(repetitions);
+  ASSERT_EQ(repetitions->size(), 1u);
+  const RepetitionRecord& r = (*repetitions)[0].record;
+  EXPECT_EQ(r.metrics.rom_plane, "frontal");
+  EXPECT_TRUE(std::isnan(r.metrics.hold_m));
+  EXPECT_TRUE(r.metrics.tracked);
+  EXPECT_TRUE(std::isnan(r.metrics.target_rom_deg));
+  ASSERT_EQ(r.metrics.checks.size(), 1u);
+  EXPECT_EQ(r.metrics.checks[0].joint, "ElbowLeft");
+  EXPECT_EQ(r.metrics.checks[0].type, "point");
+  EXPECT_EQ(r.metrics.checks[0].reference, "ShoulderLeft");
+  EXPECT_DOUBLE_EQ(r.metrics.checks[0].max_deviation_m, 0.04);
+  EXPECT_DOUBLE_EQ(r.metrics.checks[0].violated_s, 1.5);
+  EXPECT_TRUE(r.metrics.checks[0].violated);
+  EXPECT_EQ(r.metrics.checks[0].reminder, "Keep your elbow straight");
+  // Each line of the old log is kept whole, in order, as a change without a parameter.
+  ASSERT_EQ(r.adaptation.size(), 2u);
+  EXPECT_EQ(r.adaptation[0].parameter, "");
+  EXPECT_EQ(r.adaptation[0].reason, "amplitude 1 -> 0.9: too far");
+  EXPECT_EQ(r.adaptation[1].reason, "hold 0 -> 0.5: steady");
+}
+
+TEST_F(SessionStoreTest, MigratesAVersion1Database) {
+  const std::string path = DbPath();
+  WriteVersion1Database(path);
   ASSERT_EQ(QueryText(path, "PRAGMA user_version"), "1");
   ASSERT_EQ(QueryText(path, "SELECT count(*) FROM sqlite_schema WHERE type = 'index'"), "0");
 
@@ -355,20 +427,52 @@ TEST_F(SessionStoreTest, MigratesAVersion1Database) {
       "repetitions_by_exercise");
 
   // What version 1 wrote reads back, and new writes go on from it.
-  auto sessions = store->Sessions();
-  ASSERT_TRUE(sessions) << sessions.error().Message();
-  ASSERT_EQ(sessions->size(), 1u);
-  EXPECT_EQ((*sessions)[0].record.program, "old program");
-  EXPECT_FALSE((*sessions)[0].end.has_value());
-  auto repetitions = store->Repetitions(1);
-  ASSERT_TRUE(repetitions);
-  ASSERT_EQ(repetitions->size(), 1u);
-  EXPECT_EQ((*repetitions)[0].record.metrics.rom_plane, "frontal");
-  EXPECT_TRUE(std::isnan((*repetitions)[0].record.metrics.hold_m));
+  ExpectVersion1Rows(*store);
   EXPECT_TRUE(store->AddRepetition(MakeRepetition(1, 1)));
   auto integrity = store->IntegrityCheck();
   ASSERT_TRUE(integrity);
   EXPECT_EQ(*integrity, "ok");
+}
+
+TEST_F(SessionStoreTest, OpensAnOldDatabaseReadOnlyWithoutChangingIt) {
+  const std::string path = DbPath();
+  WriteVersion1Database(path);
+  auto store = SessionStore::OpenReadOnly(path);
+  ASSERT_TRUE(store) << store.error().Message();
+  EXPECT_TRUE(store->read_only());
+  EXPECT_EQ(store->file_schema_version(), 1);
+  EXPECT_EQ(store->schema_version(), LatestSchemaVersion());
+  ExpectVersion1Rows(*store);
+  // The file is as it was (migrated in memory only), and no write reaches it.
+  EXPECT_EQ(QueryText(path, "PRAGMA user_version"), "1");
+  auto added = store->AddRepetition(MakeRepetition(1, 1));
+  ASSERT_FALSE(added);
+  EXPECT_NE(added.error().reason.find("read-only"), std::string::npos) << added.error().Message();
+  EXPECT_FALSE(store->BeginSession(MakeSession()));
+  auto repetitions = store->Repetitions(1);
+  ASSERT_TRUE(repetitions);
+  EXPECT_EQ(repetitions->size(), 1u);
+}
+
+TEST_F(SessionStoreTest, OpensACurrentDatabaseReadOnly) {
+  {
+    auto store = SessionStore::Open(DbPath());
+    ASSERT_TRUE(store) << store.error().Message();
+    auto session = store->BeginSession(MakeSession());
+    ASSERT_TRUE(session);
+    auto exercise = store->BeginExercise(MakeExercise(*session));
+    ASSERT_TRUE(exercise);
+    ASSERT_TRUE(store->AddRepetition(MakeRepetition(*exercise, 0)));
+  }
+  auto store = SessionStore::OpenReadOnly(DbPath());
+  ASSERT_TRUE(store) << store.error().Message();
+  EXPECT_EQ(store->file_schema_version(), LatestSchemaVersion());
+  auto repetitions = store->Repetitions(1);
+  ASSERT_TRUE(repetitions) << repetitions.error().Message();
+  ASSERT_EQ(repetitions->size(), 1u);
+  ExpectSameRepetition(MakeRepetition(1, 0), (*repetitions)[0].record);
+  EXPECT_FALSE(store->AddEvent(EventRecord{1, 1.0, "button", "start"}));
+  EXPECT_FALSE(SessionStore::OpenReadOnly(DbPath() + ".missing"));
 }
 
 TEST_F(SessionStoreTest, RefusesADatabaseFromANewerSchema) {
@@ -456,7 +560,7 @@ TEST_F(SessionStoreTest, SchemaHasNoColumnThatCouldHoldAnImage) {
                       "SELECT count(*) FROM sqlite_schema AS t, pragma_table_info(t.name) AS c "
                       "WHERE t.type = 'table' AND c.type NOT IN ('INTEGER', 'REAL', 'TEXT')"),
             "0");
-  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM sqlite_schema WHERE type = 'table'"), "4");
+  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM sqlite_schema WHERE type = 'table'"), "6");
 }
 
 TEST_F(SessionStoreTest, MovedFromStoreRefusesCalls) {

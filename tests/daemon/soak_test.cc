@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "daemon/core/service.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "service_fixture.h"
 #include "test_support.h"
 

@@ -12,11 +12,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <future>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <thread>
@@ -26,7 +27,7 @@
 #include "daemon/core/screen_scene.h"
 #include "daemon/core/service.h"
 #include "daemon/core/session_recorder.h"
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "fault_vfs.h"
 #include "render/png_io.h"
 #include "service_fixture.h"
@@ -162,7 +163,7 @@ TEST(PendingWrites, DropsARefusedRecordAndWhatRefersToItAndGoesOn) {
   exercise.name = "abduction";
   ASSERT_TRUE(pending.Push({exercise, 2, 1}));
   RepetitionRecord bad = ToRecord(MakeOutcome(0), 0);
-  bad.metrics.violations_json = "not json";  // the schema's CHECK refuses it
+  bad.start_s = std::numeric_limits<double>::quiet_NaN();  // NULL: start_s is NOT NULL
   ASSERT_TRUE(pending.Push({bad, 0, 2}));
   ASSERT_TRUE(pending.Push({ToRecord(MakeOutcome(1), 0), 0, 2}));
   ASSERT_TRUE(pending.Push({ToRecord(MakeOutcome(2), 0), 0, 99}));  // a parent never recorded
@@ -193,7 +194,7 @@ TEST(StoreRecorder, KeepsWhatTheFullDiskRefusedAndWritesItLateInOrder) {
   StoreRecorder recorder(&*store);
   testing::internal::CaptureStderr();
   recorder.SessionStarted(MakeSession());
-  recorder.ExerciseStarted(0, MakeExercise());
+  recorder.ExerciseStarted(0, MakeExercise(), 80.0);
   recorder.RepetitionDone(MakeOutcome(0));
   EXPECT_EQ(recorder.fault(), StoreFault::kNone);
 
@@ -206,7 +207,7 @@ TEST(StoreRecorder, KeepsWhatTheFullDiskRefusedAndWritesItLateInOrder) {
   EXPECT_EQ(recorder.ScreenNotice(20.0), "Results not saved yet: disk full");
   EXPECT_EQ(recorder.StatusText(), "results not saved: disk full (1 waiting)");
   // A second exercise begins while the disk is full: its repetitions wait behind it.
-  recorder.ExerciseStarted(1, MakeExercise());
+  recorder.ExerciseStarted(1, MakeExercise(), 80.0);
   recorder.RepetitionDone(MakeOutcome(0));
   recorder.Event(21.0, "state", "rest -> exercise");
   EXPECT_EQ(recorder.pending(), 4u);
@@ -314,7 +315,7 @@ TEST(StoreRecorder, InTheBackgroundASlowDiskKeepsNoCallerWaiting) {
   ASSERT_TRUE(store.ok()) << store.error().Message();
   StoreRecorder recorder(&*store, StoreWriting::kBackground);
   recorder.SessionStarted(MakeSession());
-  recorder.ExerciseStarted(0, MakeExercise());
+  recorder.ExerciseStarted(0, MakeExercise(), 80.0);
 
   FaultVfs::HoldSyncs();
   // Run where a call stuck behind the disk shows (and is let go below, so nothing hangs).
@@ -355,7 +356,7 @@ TEST(StoreRecorder, InTheBackgroundAFullDiskIsRetriedAndNothingIsLost) {
   StoreRecorder recorder(&*store, StoreWriting::kBackground);
   testing::internal::CaptureStderr();
   recorder.SessionStarted(MakeSession());
-  recorder.ExerciseStarted(0, MakeExercise());
+  recorder.ExerciseStarted(0, MakeExercise(), 80.0);
   ASSERT_TRUE(WaitFor([&] { return recorder.pending() == 0 && recorder.session_id() != 0; }));
   FaultVfs::Set(SQLITE_FULL);
   for (int i = 0; i < 3; ++i) recorder.RepetitionDone(MakeOutcome(i));
@@ -572,7 +573,7 @@ TEST_P(ServiceStoreFault, KeepsTheSessionRunningShowsTheFaultAndLosesNoRepetitio
     EXPECT_EQ(a.end_s, b.end_s);
     EXPECT_EQ(a.metrics.score, b.metrics.score);
     EXPECT_EQ(a.metrics.trajectory_m, b.metrics.trajectory_m);
-    EXPECT_EQ(a.adaptation_log, b.adaptation_log);
+    EXPECT_EQ(a.adaptation, b.adaptation);
   }
   ASSERT_EQ(faulty.events.size(), reference.events.size());
   for (size_t i = 0; i < faulty.events.size(); ++i) {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 
 namespace vt::daemon::test_fixture {
 

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 #include "daemon_process.h"
 #include "stored_repetitions.h"
 #include "test_support.h"
@@ -32,7 +32,8 @@ std::string QuickConfig(bool auto_start, const std::string& exercise_extra = "")
          std::string(auto_start ? "true" : "false") +
          "\n[body_source]\nkind = \"simulated\"\npatient = \"" + kConfigDir +
          "/patients/healthy.toml\"\n"
-         "[program]\nname = \"quick\"\nlibrary = \"" + kConfigDir +
+         "[program]\nname = \"quick\"\nlibrary = \"" +
+         kConfigDir +
          "/exercises\"\n"
          "[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n"
          "amplitude = 0.9\nhold_s = 0.5\nwait_s = 0.5\nspeed = 2\nrepetitions = 8\n" +
@@ -47,8 +48,8 @@ TEST(Vtherapistd, RunsTheShippedProgramOnTheVirtualClockTheSameTwice) {
   std::vector<std::vector<Stored<RepetitionRecord>>> stored;
   for (const char* name : {"a.db", "b.db"}) {
     const std::string db = (dir / name).string();
-    const auto run = RunDaemon(dir, {"--config", kShippedConfig, "--clock", "virtual",
-                                     "--max-ticks", "3000", "--db", db});
+    const auto run = RunDaemon(
+        dir, {"--config", kShippedConfig, "--clock", "virtual", "--max-ticks", "3000", "--db", db});
     ASSERT_EQ(run.status, 0) << run.err;
     outputs.push_back(run.out);
     stored.push_back(AllRepetitions(db));
@@ -68,8 +69,8 @@ TEST(Vtherapistd, RunsTheShippedProgramOnTheVirtualClockTheSameTwice) {
     EXPECT_EQ(a.parameters.wait_s, b.parameters.wait_s);
     EXPECT_EQ(a.metrics.trajectory_m, b.metrics.trajectory_m);
     EXPECT_EQ(a.metrics.score, b.metrics.score);
-    EXPECT_EQ(a.metrics.violations_json, b.metrics.violations_json);
-    EXPECT_EQ(a.adaptation_log, b.adaptation_log);
+    EXPECT_EQ(a.metrics.checks, b.metrics.checks);
+    EXPECT_EQ(a.adaptation, b.adaptation);
   }
 }
 
@@ -100,8 +101,8 @@ TEST(Vtherapistd, EveryCompletedRepetitionSurvivesASigkill) {
   EXPECT_GE(after_kill, seen);
 
   // The next start finds the session open, marks it interrupted, and keeps every repetition.
-  const auto restart = RunDaemon(dir, {"--config", config, "--db", db, "--clock", "virtual",
-                                       "--max-ticks", "1"});
+  const auto restart =
+      RunDaemon(dir, {"--config", config, "--db", db, "--clock", "virtual", "--max-ticks", "1"});
   ASSERT_EQ(restart.status, 0) << restart.err;
   EXPECT_NE(restart.err.find("marked interrupted"), std::string::npos) << restart.err;
   auto store = SessionStore::Open(db);
@@ -151,8 +152,8 @@ TEST(Vtherapistd, AReloadWithABadFileKeepsTheRunningConfiguration) {
       << daemon.err();
   test::WriteText(config, "[loop]\nrate_hz = -5\n");
   daemon.Signal(SIGHUP);
-  ASSERT_TRUE(test::WaitFor(
-      [&] { return daemon.err().find("reload rejected") != std::string::npos; }, 20))
+  ASSERT_TRUE(
+      test::WaitFor([&] { return daemon.err().find("reload rejected") != std::string::npos; }, 20))
       << daemon.err();
   EXPECT_NE(daemon.err().find(config + ":2: loop.rate_hz"), std::string::npos) << daemon.err();
   test::WriteText(config, QuickConfig(false));
@@ -177,10 +178,9 @@ TEST(Vtherapistd, TellsSystemdReadyWatchdogStatusAndStopping) {
   const std::string config = (dir / "vt.toml").string();
   test::WriteText(config, QuickConfig(true));
   // 90 ticks at 30 Hz (3 s) with a 1 s watchdog: a kick every 0.5 s.
-  const auto run = RunDaemon(dir,
-                             {"--config", config, "--db", (dir / "s.db").string(), "--max-ticks",
-                              "90"},
-                             {"NOTIFY_SOCKET=" + socket_path, "WATCHDOG_USEC=1000000"});
+  const auto run =
+      RunDaemon(dir, {"--config", config, "--db", (dir / "s.db").string(), "--max-ticks", "90"},
+                {"NOTIFY_SOCKET=" + socket_path, "WATCHDOG_USEC=1000000"});
   ASSERT_EQ(run.status, 0) << run.err;
   std::vector<std::string> messages;
   char buffer[4096];

@@ -17,7 +17,7 @@ set(allowed_hal "base;motion;vision")
 set(allowed_render "base;motion")
 set(allowed_daemon/store "base;motion")
 set(allowed_daemon/core "base;motion;vision;config;hal;render;daemon/store")
-set(allowed_daemon/report "base;motion;vision;config;daemon/store;daemon/core")
+set(allowed_daemon/report "base;motion;daemon/store")
 set(allowed_daemon/cli "base;motion;vision;config;hal;render;daemon/store;daemon/core;daemon/report")
 set(allowed_daemon/vtherapistd "base;motion;config;hal;render;daemon/store;daemon/core")
 set(modules base motion vision config hal render daemon/store daemon/core daemon/report daemon/cli

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "daemon/core/session_store.h"
 #include "daemon/report/report_model.h"
+#include "daemon/store/session_store.h"
 #include "test_support.h"
 
 namespace vt::daemon::report::test {
@@ -35,14 +35,12 @@ inline RepetitionRecord MakeRepetition(int64_t exercise_id, int index, double am
   r.metrics.rom_plane = "abduction";
   r.metrics.score = score;
   r.metrics.score_text = "Good!";
-  r.metrics.violations_json =
-      std::string(
-          "[{\"joint\":\"ElbowRight\",\"type\":\"point\",\"reference\":\"ShoulderRight\","
-          "\"max_deviation_m\":0.09,\"violated_s\":") +
-      (warn ? "1.5" : "0") + ",\"violated\":" + (warn ? "true" : "false") +
-      ",\"reminder\":\"Keep your elbow straight\"}]";
-  r.adaptation_log =
-      index == 0 ? "amplitude 0.9 -> 0.85: apex missed by 9 cm\nwait 3 -> 3.5: slow" : "";
+  r.metrics.target_rom_deg = 88.0 - 3 * index;
+  r.metrics.checks = {{"ElbowRight", "point", "ShoulderRight", 0.09, warn ? 1.5 : 0.0, warn,
+                       "Keep your elbow straight"}};
+  if (index == 0) {
+    r.adaptation = {{"amplitude", 0.9, 0.85, "apex missed by 9 cm"}, {"wait", 3, 3.5, "slow"}};
+  }
   return r;
 }
 
@@ -71,6 +69,7 @@ inline Status WriteSampleStore(const std::string& path) {
     exercise.name = "Shoulder abduction (right)";
     exercise.demonstration = ShippedDemonstration();
     exercise.prescription = {0.9, 2.0, 3.0, 1.0, 3};
+    exercise.target_rom_deg = 88.0;
     auto ex = store->BeginExercise(exercise);
     if (!ex) return ex.error();
     for (int i = 0; i < plan.reps; ++i) {

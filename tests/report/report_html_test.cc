@@ -28,13 +28,13 @@ ReportData Sample() {
     ExerciseReport exercise;
     exercise.record.name = "Abduction & raise";
     exercise.record.prescription = {0.9, 2, 3, 1, 3};
-    exercise.rom_target_deg = 88;
+    exercise.record.target_rom_deg = 88;
     for (int i = 0; i < 3; ++i) {
       RepetitionReport rep;
       rep.record = test::MakeRepetition(1, i, 0.9 - 0.05 * i, 60 + 10 * i, i == 1);
-      rep.checks = {{"ElbowRight", "point", "ShoulderRight", 0.09, i == 1 ? 1.5 : 0, i == 1,
-                     "Keep your <elbow> straight"}};
-      rep.played_rom_target_deg = 88 - 3 * i;
+      rep.record.metrics.checks = {{"ElbowRight", "point", "ShoulderRight", 0.09, i == 1 ? 1.5 : 0,
+                                    i == 1, "Keep your <elbow> straight"}};
+      rep.record.metrics.target_rom_deg = 88 - 3 * i;
       exercise.repetitions.push_back(rep);
     }
     s.exercises.push_back(exercise);
@@ -95,9 +95,11 @@ TEST(ReportHtml, ListsWarningsAndAdaptationsPerRepetitionEscaped) {
 TEST(ReportHtml, SaysWhenTheRangeOfMotionTargetIsUnavailable) {
   ReportData data = Sample();
   for (SessionReport& s : data.sessions) {
-    s.exercises[0].rom_target_deg.reset();
+    s.exercises[0].record.target_rom_deg = std::nan("");
     s.exercises[0].rom_target_note = "target range of motion unavailable: /x.csv: missing";
-    for (RepetitionReport& rep : s.exercises[0].repetitions) rep.played_rom_target_deg.reset();
+    for (RepetitionReport& rep : s.exercises[0].repetitions) {
+      rep.record.metrics.target_rom_deg = std::nan("");
+    }
   }
   const std::string html = ReportHtml(data, "now");
   EXPECT_EQ(Count(html, "The range-of-motion target is not shown"), 2);

@@ -23,7 +23,8 @@ TEST(ReportJson, HoldsTheSummariesAndEveryRepetition) {
   for (int i = 0; i < 2; ++i) {
     RepetitionReport rep;
     rep.record = test::MakeRepetition(1, i, 0.9, i == 0 ? 70 : std::nan(""), i == 0);
-    rep.checks = {{"ElbowRight", "point", "ShoulderRight", 0.09, 1.5, i == 0, "Keep it straight"}};
+    rep.record.metrics.checks = {
+        {"ElbowRight", "point", "ShoulderRight", 0.09, 1.5, i == 0, "Keep it straight"}};
     exercise.repetitions.push_back(rep);
   }
   s.exercises.push_back(exercise);

@@ -19,7 +19,8 @@ SessionReport MakeSession(const std::string& started, int reps, int prescribed,
   for (int i = 0; i < reps; ++i) {
     RepetitionReport rep;
     rep.record = test::MakeRepetition(1, i, 0.9, 50 + 10 * i, i == 0);
-    rep.checks = {{"ElbowRight", "point", "ShoulderRight", 0.09, i == 0 ? 1.0 : 0.0, i == 0, "x"}};
+    rep.record.metrics.checks = {
+        {"ElbowRight", "point", "ShoulderRight", 0.09, i == 0 ? 1.0 : 0.0, i == 0, "x"}};
     exercise.repetitions.push_back(rep);
   }
   s.exercises.push_back(exercise);

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "daemon/core/store_schema.h"
+#include "daemon/store/schema.h"
 #include "report_fixture.h"
 
 namespace vt::daemon::report {
@@ -63,12 +63,17 @@ TEST_F(ReportStoreReader, ReadsEverySessionOfAStoreWrittenByTheService) {
   EXPECT_DOUBLE_EQ(second.record.parameters.amplitude, 0.85);
   EXPECT_DOUBLE_EQ(second.record.metrics.score, 70);
   EXPECT_DOUBLE_EQ(second.record.metrics.rom_elevation_deg, 75);
-  ASSERT_EQ(second.checks.size(), 1u);
-  EXPECT_TRUE(second.checks[0].violated);
-  EXPECT_EQ(second.checks[0].reminder, "Keep your elbow straight");
-  EXPECT_DOUBLE_EQ(second.checks[0].max_deviation_m, 0.09);
-  EXPECT_EQ(exercise.repetitions[0].record.adaptation_log,
-            "amplitude 0.9 -> 0.85: apex missed by 9 cm\nwait 3 -> 3.5: slow");
+  const auto& checks = second.record.metrics.checks;
+  ASSERT_EQ(checks.size(), 1u);
+  EXPECT_TRUE(checks[0].violated);
+  EXPECT_EQ(checks[0].reminder, "Keep your elbow straight");
+  EXPECT_DOUBLE_EQ(checks[0].max_deviation_m, 0.09);
+  EXPECT_EQ(AdaptationLines(exercise.repetitions[0].record),
+            (std::vector<std::string>{"amplitude 0.9 -> 0.85: apex missed by 9 cm",
+                                      "wait 3 -> 3.5: slow"}));
+  EXPECT_DOUBLE_EQ(exercise.record.target_rom_deg, 88.0);
+  EXPECT_TRUE(exercise.rom_target_note.empty());
+  EXPECT_DOUBLE_EQ(second.record.metrics.target_rom_deg, 85.0);
   ASSERT_TRUE(first.session.end);
   EXPECT_EQ(first.session.end->status, SessionStatus::kCompleted);
   ASSERT_EQ(first.events.size(), 1u);
@@ -134,13 +139,51 @@ TEST_F(ReportStoreReader, RefusesANewerSchemaNamingTheFile) {
   EXPECT_NE(data.error().reason.find("newer"), std::string::npos) << data.error().reason;
 }
 
-TEST_F(ReportStoreReader, RefusesViolationsOfTheWrongShape) {
-  ASSERT_TRUE(test::WriteSampleStore(DbPath()));
-  Exec(DbPath(), "UPDATE repetitions SET violations = '{\"joint\": 1}' WHERE id = 2;");
+TEST_F(ReportStoreReader, ReadsADatabaseOfAnOlderSchemaWithoutChangingIt) {
+  // Version 3 as it shipped: constraint checks as a JSON text, the adaptation as a text log.
+  std::string sql = "PRAGMA journal_mode = WAL;";
+  for (int version = 1; version <= 3; ++version) sql += SchemaMigrations()[version - 1].sql;
+  sql += "PRAGMA application_id = " + std::to_string(kSessionDbApplicationId) +
+         "; PRAGMA user_version = 3;"
+         "INSERT INTO sessions (patient_id, program, started, clock, config_path, ended, status, "
+         "summary) VALUES ('p1', 'prog', '2024-05-01T09:30:00+02:00', 'virtual', 'a.toml', "
+         "'2024-05-01T09:40:00+02:00', 'completed', '1 of 1');"
+         "INSERT INTO exercises (session_id, position, name, demonstration, amplitude, hold_s, "
+         "wait_s, speed, repetitions, sets) VALUES (1, 0, 'abduction', 'a.csv', 0.9, 2, 3, 1, 1, "
+         "1);"
+         "INSERT INTO repetitions (exercise_id, position, start_s, end_s, amplitude, hold_s, "
+         "wait_s, speed, trajectory_m, apex_m, hold_m, hold_completion, rom_elevation_deg, "
+         "rom_plane_deg, rom_plane, score, score_text, violations, adaptation_log) VALUES (1, 0, "
+         "0, 7.5, 0.9, 2, 3, 1, 0.05, 0.04, 0.03, 0.9, 70, 10, 'abduction', 60, 'Good!', "
+         "'[{\"joint\":\"ElbowRight\",\"type\":\"point\",\"reference\":\"ShoulderRight\","
+         "\"max_deviation_m\":0.09,\"violated_s\":1.5,\"violated\":true,\"reminder\":\"Keep "
+         "your elbow straight\"}]', 'amplitude 0.9 -> 0.85: apex missed' || char(10) || "
+         "'wait 3 -> 3.5: slow');";
+  Exec(DbPath(), sql);
+  const auto size = fs::file_size(DbPath());
+
   auto data = ReadStore(DbPath(), "");
-  ASSERT_FALSE(data);
-  EXPECT_NE(data.error().Message().find("repetition 2"), std::string::npos)
-      << data.error().Message();
+  ASSERT_TRUE(data) << data.error().Message();
+  EXPECT_EQ(data->schema_version, 3);
+  ASSERT_EQ(data->sessions.size(), 1u);
+  ASSERT_EQ(data->sessions[0].exercises.size(), 1u);
+  const ExerciseReport& exercise = data->sessions[0].exercises[0];
+  // No target was stored then, and the report says so rather than inventing one.
+  EXPECT_TRUE(std::isnan(exercise.record.target_rom_deg));
+  EXPECT_NE(exercise.rom_target_note.find("schema version 3"), std::string::npos)
+      << exercise.rom_target_note;
+  ASSERT_EQ(exercise.repetitions.size(), 1u);
+  const RepetitionRecord& r = exercise.repetitions[0].record;
+  ASSERT_EQ(r.metrics.checks.size(), 1u);
+  EXPECT_TRUE(r.metrics.checks[0].violated);
+  EXPECT_EQ(r.metrics.checks[0].reminder, "Keep your elbow straight");
+  EXPECT_EQ(AdaptationLines(r), (std::vector<std::string>{"amplitude 0.9 -> 0.85: apex missed",
+                                                          "wait 3 -> 3.5: slow"}));
+  // The file is left as it was: still version 3, for the service to migrate.
+  EXPECT_EQ(fs::file_size(DbPath()), size);
+  auto again = ReadStore(DbPath(), "");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->schema_version, 3);
 }
 
 TEST_F(ReportStoreReader, LeavesTheDatabaseUnchanged) {
@@ -150,22 +193,6 @@ TEST_F(ReportStoreReader, LeavesTheDatabaseUnchanged) {
   ASSERT_TRUE(ReadStore(DbPath(), ""));
   EXPECT_EQ(fs::last_write_time(DbPath()), before);
   EXPECT_EQ(fs::file_size(DbPath()), size);
-}
-
-TEST(ReportParseViolations, ReadsWhatTheStoreWritesAndRefusesOtherShapes) {
-  auto checks = ParseViolations(
-      R"([{"joint":"ElbowRight","type":"plane","reference":"ShoulderRight",)"
-      R"("max_deviation_m":0.07,"violated_s":0.8,"violated":true,"reminder":"Keep it in line"}])",
-      "db");
-  ASSERT_TRUE(checks);
-  ASSERT_EQ(checks->size(), 1u);
-  EXPECT_EQ((*checks)[0].type, "plane");
-  EXPECT_DOUBLE_EQ((*checks)[0].violated_s, 0.8);
-  EXPECT_TRUE(ParseViolations("[]", "db"));
-  EXPECT_FALSE(ParseViolations("{}", "db"));
-  EXPECT_FALSE(ParseViolations("[1]", "db"));
-  EXPECT_FALSE(ParseViolations(R"([{"joint": 1}])", "db"));
-  EXPECT_FALSE(ParseViolations("not json", "db"));
 }
 
 }  // namespace

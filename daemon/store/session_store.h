@@ -1,11 +1,13 @@
-// The session store: every session, exercise, repetition (parameters and metrics) and event in
-// an SQLite database (DESIGN.md: results are kept for the clinician; the unit survives power
-// cuts and never stores camera images).
+// The session store: every session, exercise, repetition (parameters, metrics, target range of
+// motion, constraint checks, adaptation changes) and event in an SQLite database (DESIGN.md:
+// results are kept for the clinician; the unit survives power cuts and never stores camera
+// images). The service writes through it and the report reads through it: one schema
+// (schema.h), one row mapper (row_mapper.h), one writer, one read-only open.
 //
-// Durability: WAL journal with synchronous=FULL, and each write is its own transaction, so once
-// a write returns its id the row survives SIGKILL and power loss, and PRAGMA integrity_check
-// stays "ok". Privacy: the database and its -wal/-shm files are mode 0600, a directory the store
-// creates is 0700.
+// Durability: WAL journal with synchronous=FULL, and each write is its own transaction (a
+// repetition with its checks and changes is one), so once a write returns its id the rows survive
+// SIGKILL and power loss, and PRAGMA integrity_check stays "ok". Privacy: the database and its
+// -wal/-shm files are mode 0600, a directory the store creates is 0700.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +18,8 @@
 #include <vector>
 
 #include "base/result.h"
-#include "daemon/core/session_records.h"
-#include "daemon/core/sqlite_handle.h"
+#include "daemon/store/records.h"
+#include "daemon/store/sqlite_handle.h"
 
 namespace vt::daemon {
 
@@ -37,6 +39,14 @@ class SessionStore {
   // fails writes on demand).
   static Result<SessionStore> Open(const std::string& path, const std::string& vfs = "");
 
+  // Opens an existing database at `path` for reading only: never creates, migrates or writes the
+  // file, so a report can run beside the service and cannot change the clinician's records.
+  // A database of an older schema is copied into memory and migrated there, so it reads like a
+  // new one. Every write on the store is refused. Errors name `path`: a missing file, a file that
+  // is not SQLite, another program's database, one without a schema, a schema newer than this
+  // program's.
+  static Result<SessionStore> OpenReadOnly(const std::string& path);
+
   SessionStore(SessionStore&&) noexcept = default;
   SessionStore& operator=(SessionStore&&) noexcept = default;
   SessionStore(const SessionStore&) = delete;
@@ -55,11 +65,16 @@ class SessionStore {
   // `found_at` (ISO-8601 wall clock); returns how many. Meant for start-up.
   Result<int> EndOpenSessionsAsInterrupted(const std::string& found_at);
 
-  // Reads, in id order (the order they were written).
-  Result<std::vector<StoredSession>> Sessions();
+  // Reads. Sessions in the order they were written, of `patient` (every patient when empty);
+  // exercises and repetitions by position (then id), each repetition with its checks and changes;
+  // events by time (then id).
+  Result<std::vector<StoredSession>> Sessions(const std::string& patient = "");
   Result<std::vector<Stored<ExerciseRecord>>> Exercises(int64_t session_id);
   Result<std::vector<Stored<RepetitionRecord>>> Repetitions(int64_t exercise_id);
   Result<std::vector<Stored<EventRecord>>> Events(int64_t session_id);
+  // Runs `reads` in one read transaction, so what they read is one moment of the database (a
+  // session the service is writing meanwhile is seen whole or as it was).
+  Status ReadConsistently(const std::function<Status()>& reads);
 
   // PRAGMA integrity_check's answer, its lines joined with '\n': "ok" for a sound database.
   Result<std::string> IntegrityCheck();
@@ -73,9 +88,14 @@ class SessionStore {
   const std::string& path() const { return path_; }
   // The schema version in use (LatestSchemaVersion() once open).
   int schema_version() const { return schema_version_; }
+  // The version the file had when opened (older than schema_version() for an old database opened
+  // read-only, which was migrated in memory).
+  int file_schema_version() const { return file_schema_version_; }
+  bool read_only() const { return read_only_; }
 
  private:
-  SessionStore(std::string path, SqliteDb db, int schema_version);
+  SessionStore(std::string path, SqliteDb db, int schema_version, int file_schema_version,
+               bool read_only);
 
   // The cached prepared statement for `sql`, which must have static storage (the cache keys on
   // the text without copying it).
@@ -84,6 +104,10 @@ class SessionStore {
   // the write for the error message.
   Result<int64_t> InTransaction(std::string_view what,
                                 const std::function<Result<int64_t>()>& body);
+  // Inserts `repetition`'s checks and changes under its new id, inside its transaction.
+  Status AddRepetitionChildren(int64_t repetition_id, const RepetitionRecord& repetition);
+  // Reads the checks and changes of a repetition read back.
+  Status ReadRepetitionChildren(Stored<RepetitionRecord>* repetition);
   // Steps `statement` (an INSERT or UPDATE, already bound) to completion.
   Status StepDone(sqlite3_stmt* statement, std::string_view what);
   // An error for this database: "`what`: <SQLite's message>"; keeps SQLite's code for
@@ -96,6 +120,8 @@ class SessionStore {
   SqliteDb db_;  // declared before statements_, so the statements are finalized first
   std::unordered_map<std::string_view, SqliteStatement> statements_;
   int schema_version_ = 0;
+  int file_schema_version_ = 0;
+  bool read_only_ = false;
   int last_error_code_ = 0;
 };
 

@@ -1,4 +1,4 @@
-#include "daemon/core/sqlite_handle.h"
+#include "daemon/store/sqlite_handle.h"
 
 #include <sqlite3.h>
 

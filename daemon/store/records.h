@@ -1,13 +1,16 @@
 // What the session store keeps (DESIGN.md, "Session results are an SQLite database"): plain
-// records of a session, its exercises, each repetition's parameters and metrics, and events.
-// Never an image: nothing here can hold depth or colour pixels.
+// records of a session, its exercises, each repetition as the loop measured it (parameters,
+// metrics, the target range of motion, every constraint check, every adaptation change), and
+// events. Never an image: nothing here can hold depth or colour pixels.
 #pragma once
 
 #include <cstdint>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "motion/parameterized_player.h"
 
@@ -88,6 +91,11 @@ struct ExerciseRecord {
   motion::Prescription prescription;
   // Sets of those repetitions, >= 1.
   int sets = 1;
+  // The therapist's peak shoulder elevation over one repetition at the prescribed amplitude, as
+  // the loop prepared the exercise (after the clinician's constraint correction), degrees: the
+  // range of motion the prescription asks for. NaN when unknown (the demonstrated arm is never
+  // tracked, or the exercise was stored before schema version 4).
+  double target_rom_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The parameters one repetition was played with (after adaptation; the paper's a, h, w, s).
@@ -98,20 +106,52 @@ struct RepetitionParameters {
   double speed = 1.0;      // multiplier, > 0
 };
 
+// One constraint checked over a repetition (motion::ConstraintResult).
+struct ConstraintCheckRecord {
+  std::string joint;      // the patient's joint, e.g. "ElbowRight"
+  std::string type;       // "point" or "plane"
+  std::string reference;  // its frame of reference, e.g. "ShoulderRight"
+  double max_deviation_m = 0.0;
+  double violated_s = 0.0;  // seconds over the tolerance
+  bool violated = false;    // only violated checks are warnings; the others are kept for context
+  std::string reminder;     // what the patient was told, e.g. "Keep your elbow straight"
+
+  bool operator==(const ConstraintCheckRecord&) const = default;
+};
+
+// One parameter the adaptation changed for the next repetition (motion::ParameterChange).
+struct AdaptationChangeRecord {
+  // "amplitude", "hold", "speed" or "wait". Empty for a line of the free-text log that a
+  // database written before schema version 4 kept instead (then only `reason` is set: the line).
+  std::string parameter;
+  double from = std::numeric_limits<double>::quiet_NaN();
+  double to = std::numeric_limits<double>::quiet_NaN();
+  std::string reason;
+
+  bool operator==(const AdaptationChangeRecord&) const = default;
+};
+
 // Compliance of one performed repetition. A metric that could not be measured is NaN (stored as
 // SQL NULL and read back as NaN).
 struct RepetitionMetrics {
+  // Enough of the repetition was tracked to judge it (motion::RepetitionMetrics::valid); the
+  // adaptation changed nothing after one that was not. Stored before schema version 4: true.
+  bool tracked = true;
   double trajectory_m = 0.0;       // mean end-effector distance to the exercise, metres
   double apex_m = 0.0;             // distance at the apex, metres
-  double hold_m = 0.0;             // mean distance during the hold, metres
+  double hold_m = 0.0;             // maximum distance from the hold point during the hold, metres
   double hold_completion = 0.0;    // fraction of the prescribed hold held, [0, 1]
   double rom_elevation_deg = 0.0;  // range of motion: arm elevation reached, degrees
   double rom_plane_deg = 0.0;      // range of motion: angle within the plane, degrees
   std::string rom_plane;           // the plane's name ("sagittal", "frontal", ...)
   double score = 0.0;              // [0, 100]
   std::string score_text;          // what the patient was shown ("Good!")
-  // The constraint violations as a JSON array (kept as the caller wrote it; must be valid JSON).
-  std::string violations_json = "[]";
+  // The therapist's peak shoulder elevation during this repetition as the loop played it (at its
+  // adapted amplitude): the target the patient's rom_elevation_deg was measured against,
+  // degrees. NaN when unknown (stored before schema version 4).
+  double target_rom_deg = std::numeric_limits<double>::quiet_NaN();
+  // Every constraint checked, in the order the exercise lists them.
+  std::vector<ConstraintCheckRecord> checks;
 };
 
 // One performed repetition of an exercise.
@@ -124,8 +164,8 @@ struct RepetitionRecord {
   double end_s = 0.0;
   RepetitionParameters parameters;
   RepetitionMetrics metrics;
-  // What the adaptation changed for the next repetition and why (free text).
-  std::string adaptation_log;
+  // What the adaptation changed for the next repetition and why, in the order it decided.
+  std::vector<AdaptationChangeRecord> adaptation;
 };
 
 // Something that happened during a session.

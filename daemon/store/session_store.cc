@@ -1,4 +1,4 @@
-#include "daemon/core/session_store.h"
+#include "daemon/store/session_store.h"
 
 #include <sqlite3.h>
 #include <sys/stat.h>
@@ -10,28 +10,22 @@
 #include <limits>
 #include <utility>
 
-#include "daemon/core/store_schema.h"
+#include "base/errno_text.h"
+#include "daemon/store/row_mapper.h"
+#include "daemon/store/schema.h"
 
 namespace vt::daemon {
 namespace {
 
-// Statements, kept as constants: the statement cache keys on their text without copying it.
+// Statements, kept as constants or built once from the row mapper's column lists: the statement
+// cache keys on their text without copying it.
 constexpr std::string_view kBegin = "BEGIN IMMEDIATE";
+constexpr std::string_view kBeginRead = "BEGIN";
 constexpr std::string_view kCommit = "COMMIT";
 constexpr std::string_view kRollback = "ROLLBACK";
 constexpr std::string_view kInsertSession =
     "INSERT INTO sessions (patient_id, program, started, clock, config_path) "
     "VALUES (?1, ?2, ?3, ?4, ?5)";
-constexpr std::string_view kInsertExercise =
-    "INSERT INTO exercises (session_id, position, name, demonstration, amplitude, hold_s, wait_s, "
-    "speed, repetitions, sets) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
-constexpr std::string_view kInsertRepetition =
-    "INSERT INTO repetitions (exercise_id, position, start_s, end_s, amplitude, hold_s, wait_s, "
-    "speed, trajectory_m, apex_m, hold_m, hold_completion, rom_elevation_deg, rom_plane_deg, "
-    "rom_plane, score, score_text, violations, adaptation_log) "
-    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19)";
-constexpr std::string_view kInsertEvent =
-    "INSERT INTO events (session_id, time_s, kind, detail) VALUES (?1, ?2, ?3, ?4)";
 constexpr std::string_view kEndSession =
     "UPDATE sessions SET ended = ?2, status = ?3, summary = ?4 WHERE id = ?1 AND status IS NULL";
 constexpr std::string_view kEndOpenSessions =
@@ -39,17 +33,33 @@ constexpr std::string_view kEndOpenSessions =
     "summary = 'the service stopped during the session' WHERE status IS NULL";
 constexpr std::string_view kSelectSessions =
     "SELECT id, patient_id, program, started, clock, config_path, ended, status, summary "
-    "FROM sessions ORDER BY id";
-constexpr std::string_view kSelectExercises =
-    "SELECT id, session_id, position, name, demonstration, amplitude, hold_s, wait_s, speed, "
-    "repetitions, sets FROM exercises WHERE session_id = ?1 ORDER BY id";
-constexpr std::string_view kSelectRepetitions =
-    "SELECT id, exercise_id, position, start_s, end_s, amplitude, hold_s, wait_s, speed, "
-    "trajectory_m, apex_m, hold_m, hold_completion, rom_elevation_deg, rom_plane_deg, rom_plane, "
-    "score, score_text, violations, adaptation_log FROM repetitions WHERE exercise_id = ?1 "
-    "ORDER BY id";
-constexpr std::string_view kSelectEvents =
-    "SELECT id, session_id, time_s, kind, detail FROM events WHERE session_id = ?1 ORDER BY id";
+    "FROM sessions WHERE ?1 = '' OR patient_id = ?1 ORDER BY id";
+
+// The column lists as callables (row_mapper.h).
+constexpr auto kExerciseList = [](auto& v, auto& r) { rows::ExerciseColumns(v, r); };
+constexpr auto kRepetitionList = [](auto& v, auto& r) { rows::RepetitionColumns(v, r); };
+constexpr auto kCheckList = [](auto& v, auto& r) { rows::ConstraintCheckColumns(v, r); };
+constexpr auto kChangeList = [](auto& v, auto& r) { rows::AdaptationChangeColumns(v, r); };
+constexpr auto kEventList = [](auto& v, auto& r) { rows::EventColumns(v, r); };
+using CheckRow = rows::ChildRow<ConstraintCheckRecord>;
+using ChangeRow = rows::ChildRow<AdaptationChangeRecord>;
+
+const std::string kInsertExercise = rows::InsertSql<ExerciseRecord>("exercises", kExerciseList);
+const std::string kInsertRepetition =
+    rows::InsertSql<RepetitionRecord>("repetitions", kRepetitionList);
+const std::string kInsertCheck = rows::InsertSql<CheckRow>("constraint_checks", kCheckList);
+const std::string kInsertChange = rows::InsertSql<ChangeRow>("adaptation_changes", kChangeList);
+const std::string kInsertEvent = rows::InsertSql<EventRecord>("events", kEventList);
+const std::string kSelectExercises =
+    rows::SelectSql<ExerciseRecord>("exercises", kExerciseList, "session_id = ?1", "position, id");
+const std::string kSelectRepetitions = rows::SelectSql<RepetitionRecord>(
+    "repetitions", kRepetitionList, "exercise_id = ?1", "position, id");
+const std::string kSelectChecks = rows::SelectSql<CheckRow>("constraint_checks", kCheckList,
+                                                            "repetition_id = ?1", "position, id");
+const std::string kSelectChanges = rows::SelectSql<ChangeRow>("adaptation_changes", kChangeList,
+                                                              "repetition_id = ?1", "position, id");
+const std::string kSelectEvents =
+    rows::SelectSql<EventRecord>("events", kEventList, "session_id = ?1", "time_s, id");
 constexpr std::string_view kIntegrityCheck = "PRAGMA integrity_check";
 
 // Sets the umask to 077 for its lifetime, so every file SQLite creates meanwhile (the database,
@@ -81,57 +91,10 @@ class StatementUse {
   sqlite3_stmt* statement_;
 };
 
-// Binds parameters ?1, ?2, ... in order and remembers the first failure.
-class Binder {
- public:
-  explicit Binder(sqlite3_stmt* statement) : statement_(statement) {}
-
-  Binder& Int(int64_t value) { return Check(sqlite3_bind_int64(statement_, next_, value)); }
-  // NaN (not measured) becomes NULL, which is what SQLite would store for it anyway.
-  Binder& Real(double value) {
-    if (std::isnan(value)) return Check(sqlite3_bind_null(statement_, next_));
-    return Check(sqlite3_bind_double(statement_, next_, value));
-  }
-  // The text must outlive the statement's use (StatementUse clears the binding).
-  Binder& Text(std::string_view value) {
-    return Check(sqlite3_bind_text64(statement_, next_, value.data(), value.size(), SQLITE_STATIC,
-                                     SQLITE_UTF8));
-  }
-  bool ok() const { return rc_ == SQLITE_OK; }
-
- private:
-  Binder& Check(int rc) {
-    if (rc_ == SQLITE_OK) rc_ = rc;
-    ++next_;
-    return *this;
-  }
-
-  sqlite3_stmt* statement_;
-  int next_ = 1;
-  int rc_ = SQLITE_OK;
-};
+using Binder = rows::BindColumns;
 
 std::string ColumnText(sqlite3_stmt* statement, int column) {
-  const unsigned char* text = sqlite3_column_text(statement, column);
-  if (text == nullptr) return {};
-  return std::string(reinterpret_cast<const char*>(text),
-                     static_cast<size_t>(sqlite3_column_bytes(statement, column)));
-}
-
-// NULL (a metric not measured) reads back as NaN.
-double ColumnReal(sqlite3_stmt* statement, int column) {
-  if (sqlite3_column_type(statement, column) == SQLITE_NULL) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  return sqlite3_column_double(statement, column);
-}
-
-int64_t ColumnInt64(sqlite3_stmt* statement, int column) {
-  return static_cast<int64_t>(sqlite3_column_int64(statement, column));
-}
-
-int ColumnInt(sqlite3_stmt* statement, int column) {
-  return static_cast<int>(sqlite3_column_int64(statement, column));
+  return rows::ReadColumns(statement, column).Text();
 }
 
 // The first column of the first row of `sql`, as text (empty when there is no row).
@@ -148,7 +111,7 @@ Result<int64_t> QueryInt(sqlite3* db, const std::string& path, const char* sql) 
   auto statement = PrepareSql(db, path, sql);
   if (!statement) return statement.error();
   const int rc = sqlite3_step(statement->get());
-  if (rc == SQLITE_ROW) return ColumnInt64(statement->get(), 0);
+  if (rc == SQLITE_ROW) return rows::ReadColumns(statement->get(), 0).Int();
   if (rc == SQLITE_DONE) return int64_t{0};
   return SqliteError(db, path, std::string("\"") + sql + "\" failed");
 }
@@ -281,10 +244,11 @@ Result<SessionStore> SessionStore::Open(const std::string& path, const std::stri
         "the session database cannot use a WAL journal (journal_mode is " + *journal + ")"};
   }
   // FULL syncs the WAL at every commit: a committed repetition survives a power cut, not only a
-  // crash (NORMAL would). trusted_schema stays on: the schema's CHECK (json_valid(...)) needs
-  // it, and only the service user can write the file. A 256 KiB page cache instead of the
-  // default 2000 KiB: the loop writes a row every few seconds and reads little, and an appliance
-  // that runs for months should not hold 2 MB for it (RELIABILITY.md, "Soak").
+  // crash (NORMAL would). trusted_schema stays on: schemas before version 4 have a
+  // CHECK (json_valid(...)) that needs it, and only the service user can write the file. A 256 KiB
+  // page cache instead of the default 2000 KiB: the loop writes a row every few seconds and reads
+  // little, and an appliance that runs for months should not hold 2 MB for it (RELIABILITY.md,
+  // "Soak").
   if (auto set = ExecSql(raw, path,
                          "PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON; "
                          "PRAGMA cache_size = -256;");
@@ -294,15 +258,81 @@ Result<SessionStore> SessionStore::Open(const std::string& path, const std::stri
   if (auto made_private = MakeFilesPrivate(path); !made_private) return made_private.error();
   // Up to date (every open but the first after an upgrade): no write lock needed.
   if (*found_version == LatestSchemaVersion()) {
-    return SessionStore(path, std::move(*db), LatestSchemaVersion());
+    return SessionStore(path, std::move(*db), LatestSchemaVersion(), LatestSchemaVersion(),
+                        /*read_only=*/false);
   }
+  const int file_version = static_cast<int>(*found_version);
   auto version = Migrate(raw, path);
   if (!version) return version.error();
-  return SessionStore(path, std::move(*db), *version);
+  return SessionStore(path, std::move(*db), *version, file_version, /*read_only=*/false);
 }
 
-SessionStore::SessionStore(std::string path, SqliteDb db, int schema_version)
-    : path_(std::move(path)), db_(std::move(db)), schema_version_(schema_version) {}
+Result<SessionStore> SessionStore::OpenReadOnly(const std::string& path) {
+  if (path.empty()) return Error{"", 0, "the session database path is empty"};
+  struct stat info {};
+  if (stat(path.c_str(), &info) != 0) {
+    return Error{path, 0, "cannot open the session database: " + ErrnoText()};
+  }
+  if (!S_ISREG(info.st_mode)) return Error{path, 0, "not a regular file"};
+  sqlite3* raw = nullptr;
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr);
+  SqliteDb db(raw);  // owned even on failure, since it carries the message
+  if (rc != SQLITE_OK) return SqliteError(db.get(), path, "cannot open the session database");
+  sqlite3_extended_result_codes(db.get(), 1);
+  sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
+  // The first read parses the header: a file that is not SQLite fails here.
+  auto application_id = QueryInt(db.get(), path, "PRAGMA application_id");
+  if (!application_id) {
+    return Error{path, 0,
+                 "not a vtherapist session database (" + application_id.error().reason + ")"};
+  }
+  if (*application_id != kSessionDbApplicationId) {
+    return Error{path, 0,
+                 "not a vtherapist session database (SQLite application_id " +
+                     std::to_string(*application_id) + ")"};
+  }
+  auto version = QueryInt(db.get(), path, "PRAGMA user_version");
+  if (!version) return version.error();
+  if (*version < 1) return Error{path, 0, "a vtherapist session database without a schema"};
+  if (*version > LatestSchemaVersion()) {
+    return Error{path, 0,
+                 "the session database has schema version " + std::to_string(*version) +
+                     ", newer than this program's " + std::to_string(LatestSchemaVersion()) +
+                     "; run a newer vtherapist"};
+  }
+  const int file_version = static_cast<int>(*version);
+  if (file_version == LatestSchemaVersion()) {
+    return SessionStore(path, std::move(db), file_version, file_version, /*read_only=*/true);
+  }
+  // An older schema: a copy in memory (SQLite's online backup, which reads one consistent
+  // snapshot) is migrated, and the file is left as it was.
+  sqlite3* raw_copy = nullptr;
+  const int copy_rc =
+      sqlite3_open_v2(":memory:", &raw_copy, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, nullptr);
+  SqliteDb copy(raw_copy);
+  if (copy_rc != SQLITE_OK) return SqliteError(copy.get(), path, "cannot make a copy in memory");
+  sqlite3_extended_result_codes(copy.get(), 1);
+  sqlite3_backup* backup = sqlite3_backup_init(copy.get(), "main", db.get(), "main");
+  if (backup == nullptr) return SqliteError(copy.get(), path, "cannot copy the database");
+  const int step_rc = sqlite3_backup_step(backup, -1);
+  sqlite3_backup_finish(backup);
+  if (step_rc != SQLITE_DONE) {
+    return Error{path, 0,
+                 std::string("cannot copy the database to migrate it: ") + sqlite3_errstr(step_rc)};
+  }
+  auto migrated = Migrate(copy.get(), path);
+  if (!migrated) return migrated.error();
+  return SessionStore(path, std::move(copy), *migrated, file_version, /*read_only=*/true);
+}
+
+SessionStore::SessionStore(std::string path, SqliteDb db, int schema_version,
+                           int file_schema_version, bool read_only)
+    : path_(std::move(path)),
+      db_(std::move(db)),
+      schema_version_(schema_version),
+      file_schema_version_(file_schema_version),
+      read_only_(read_only) {}
 
 Error SessionStore::DbError(std::string_view what) {
   last_error_code_ = sqlite3_extended_errcode(db_.get());
@@ -335,6 +365,7 @@ Status SessionStore::StepDone(sqlite3_stmt* statement, std::string_view what) {
 Result<int64_t> SessionStore::InTransaction(std::string_view what,
                                             const std::function<Result<int64_t>()>& body) {
   last_error_code_ = SQLITE_OK;
+  if (read_only_) return Error{path_, 0, "cannot " + std::string(what) + ": opened read-only"};
   auto begin = Statement(kBegin);
   if (!begin) return begin.error();
   if (auto begun = StepDone(*begin, "begin a transaction to " + std::string(what)); !begun) {
@@ -380,18 +411,8 @@ Result<int64_t> SessionStore::BeginExercise(const ExerciseRecord& exercise) {
   return InTransaction("begin an exercise", [&]() -> Result<int64_t> {
     auto statement = Statement(kInsertExercise);
     if (!statement) return statement.error();
-    const motion::Prescription& p = exercise.prescription;
     Binder bind(*statement);
-    bind.Int(exercise.session_id)
-        .Int(exercise.index)
-        .Text(exercise.name)
-        .Text(exercise.demonstration)
-        .Real(p.amplitude)
-        .Real(p.hold_s)
-        .Real(p.wait_s)
-        .Real(p.speed)
-        .Int(p.repetitions)
-        .Int(exercise.sets);
+    kExerciseList(bind, exercise);
     if (!bind.ok()) return DbError("cannot bind the exercise");
     if (auto done = StepDone(*statement, "add exercise " + std::to_string(exercise.index) +
                                              " to session " + std::to_string(exercise.session_id));
@@ -406,28 +427,8 @@ Result<int64_t> SessionStore::AddRepetition(const RepetitionRecord& repetition) 
   return InTransaction("add a repetition", [&]() -> Result<int64_t> {
     auto statement = Statement(kInsertRepetition);
     if (!statement) return statement.error();
-    const RepetitionParameters& p = repetition.parameters;
-    const RepetitionMetrics& m = repetition.metrics;
     Binder bind(*statement);
-    bind.Int(repetition.exercise_id)
-        .Int(repetition.index)
-        .Real(repetition.start_s)
-        .Real(repetition.end_s)
-        .Real(p.amplitude)
-        .Real(p.hold_s)
-        .Real(p.wait_s)
-        .Real(p.speed)
-        .Real(m.trajectory_m)
-        .Real(m.apex_m)
-        .Real(m.hold_m)
-        .Real(m.hold_completion)
-        .Real(m.rom_elevation_deg)
-        .Real(m.rom_plane_deg)
-        .Text(m.rom_plane)
-        .Real(m.score)
-        .Text(m.score_text)
-        .Text(m.violations_json)
-        .Text(repetition.adaptation_log);
+    kRepetitionList(bind, repetition);
     if (!bind.ok()) return DbError("cannot bind the repetition");
     if (auto done =
             StepDone(*statement, "add repetition " + std::to_string(repetition.index) +
@@ -435,8 +436,40 @@ Result<int64_t> SessionStore::AddRepetition(const RepetitionRecord& repetition) 
         !done) {
       return done.error();
     }
-    return static_cast<int64_t>(sqlite3_last_insert_rowid(db_.get()));
+    const auto id = static_cast<int64_t>(sqlite3_last_insert_rowid(db_.get()));
+    if (auto children = AddRepetitionChildren(id, repetition); !children) {
+      return children.error();
+    }
+    return id;
   });
+}
+
+Status SessionStore::AddRepetitionChildren(int64_t repetition_id,
+                                           const RepetitionRecord& repetition) {
+  // One statement per child kind, bound once per row (a repetition has a handful of each).
+  auto insert = [&](std::string_view sql, const auto& records, auto list,
+                    std::string_view what) -> Status {
+    for (size_t i = 0; i < records.size(); ++i) {
+      auto statement = Statement(sql);
+      if (!statement) return statement.error();
+      const rows::ChildRow<std::decay_t<decltype(records[i])>> row{repetition_id,
+                                                                   static_cast<int>(i), records[i]};
+      Binder bind(*statement);
+      list(bind, row);
+      if (!bind.ok()) return DbError("cannot bind the " + std::string(what));
+      if (auto done = StepDone(*statement, "add a " + std::string(what) + " to repetition " +
+                                               std::to_string(repetition_id));
+          !done) {
+        return done.error();
+      }
+    }
+    return {};
+  };
+  if (auto checks = insert(kInsertCheck, repetition.metrics.checks, kCheckList, "constraint check");
+      !checks) {
+    return checks;
+  }
+  return insert(kInsertChange, repetition.adaptation, kChangeList, "adaptation change");
 }
 
 Result<int64_t> SessionStore::AddEvent(const EventRecord& event) {
@@ -444,7 +477,7 @@ Result<int64_t> SessionStore::AddEvent(const EventRecord& event) {
     auto statement = Statement(kInsertEvent);
     if (!statement) return statement.error();
     Binder bind(*statement);
-    bind.Int(event.session_id).Real(event.time_s).Text(event.kind).Text(event.detail);
+    kEventList(bind, event);
     if (!bind.ok()) return DbError("cannot bind the event");
     if (auto done = StepDone(*statement, "add a \"" + event.kind + "\" event to session " +
                                              std::to_string(event.session_id));
@@ -490,26 +523,28 @@ Result<int> SessionStore::EndOpenSessionsAsInterrupted(const std::string& found_
   return static_cast<int>(*count);
 }
 
-Result<std::vector<StoredSession>> SessionStore::Sessions() {
+Result<std::vector<StoredSession>> SessionStore::Sessions(const std::string& patient) {
   auto statement = Statement(kSelectSessions);
   if (!statement) return statement.error();
   sqlite3_stmt* s = *statement;
   const StatementUse use(s);
+  if (!Binder(s).Text(patient).ok()) return DbError("cannot bind the patient");
   std::vector<StoredSession> out;
   int rc;
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
+    rows::ReadColumns row(s, 0);
     StoredSession session;
-    session.id = ColumnInt64(s, 0);
-    session.record.patient_id = ColumnText(s, 1);
-    session.record.program = ColumnText(s, 2);
-    session.record.started = ColumnText(s, 3);
-    session.record.clock = ParseClockKind(ColumnText(s, 4)).value_or(ClockKind::kMonotonic);
-    session.record.config_path = ColumnText(s, 5);
-    if (sqlite3_column_type(s, 7) != SQLITE_NULL) {
-      SessionEnd end;
-      end.ended = ColumnText(s, 6);
-      end.status = ParseSessionStatus(ColumnText(s, 7)).value_or(SessionStatus::kInterrupted);
-      end.summary = ColumnText(s, 8);
+    session.id = row.Int();
+    session.record.patient_id = row.Text();
+    session.record.program = row.Text();
+    session.record.started = row.Text();
+    session.record.clock = ParseClockKind(row.Text()).value_or(ClockKind::kMonotonic);
+    session.record.config_path = row.Text();
+    SessionEnd end;
+    end.ended = row.Text();
+    if (!row.IsNull()) {
+      end.status = ParseSessionStatus(row.Text()).value_or(SessionStatus::kInterrupted);
+      end.summary = row.Text();
       session.end = std::move(end);
     }
     out.push_back(std::move(session));
@@ -518,96 +553,85 @@ Result<std::vector<StoredSession>> SessionStore::Sessions() {
   return out;
 }
 
+// Reads every row of `statement` (bound to its parent's id) into Stored<Record>s through `list`.
+template <typename Record, typename List>
+Result<std::vector<Stored<Record>>> ReadRows(sqlite3_stmt* s, int64_t parent_id, List list,
+                                             const std::function<Error()>& db_error) {
+  const StatementUse use(s);
+  if (!Binder(s).Int(parent_id).ok()) return db_error();
+  std::vector<Stored<Record>> out;
+  int rc;
+  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
+    rows::ReadColumns row(s, 0);
+    Stored<Record> stored;
+    stored.id = row.Int();
+    list(row, stored.record);
+    out.push_back(std::move(stored));
+  }
+  if (rc != SQLITE_DONE) return db_error();
+  return out;
+}
+
 Result<std::vector<Stored<ExerciseRecord>>> SessionStore::Exercises(int64_t session_id) {
   auto statement = Statement(kSelectExercises);
   if (!statement) return statement.error();
-  sqlite3_stmt* s = *statement;
-  const StatementUse use(s);
-  if (!Binder(s).Int(session_id).ok()) return DbError("cannot bind the session id");
-  std::vector<Stored<ExerciseRecord>> out;
-  int rc;
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    Stored<ExerciseRecord> exercise;
-    exercise.id = ColumnInt64(s, 0);
-    ExerciseRecord& r = exercise.record;
-    r.session_id = ColumnInt64(s, 1);
-    r.index = ColumnInt(s, 2);
-    r.name = ColumnText(s, 3);
-    r.demonstration = ColumnText(s, 4);
-    r.prescription.amplitude = ColumnReal(s, 5);
-    r.prescription.hold_s = ColumnReal(s, 6);
-    r.prescription.wait_s = ColumnReal(s, 7);
-    r.prescription.speed = ColumnReal(s, 8);
-    r.prescription.repetitions = ColumnInt(s, 9);
-    r.sets = ColumnInt(s, 10);
-    out.push_back(std::move(exercise));
-  }
-  if (rc != SQLITE_DONE) {
+  return ReadRows<ExerciseRecord>(*statement, session_id, kExerciseList, [&] {
     return DbError("cannot read the exercises of session " + std::to_string(session_id));
-  }
-  return out;
+  });
 }
 
 Result<std::vector<Stored<RepetitionRecord>>> SessionStore::Repetitions(int64_t exercise_id) {
   auto statement = Statement(kSelectRepetitions);
   if (!statement) return statement.error();
-  sqlite3_stmt* s = *statement;
-  const StatementUse use(s);
-  if (!Binder(s).Int(exercise_id).ok()) return DbError("cannot bind the exercise id");
-  std::vector<Stored<RepetitionRecord>> out;
-  int rc;
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    Stored<RepetitionRecord> repetition;
-    repetition.id = ColumnInt64(s, 0);
-    RepetitionRecord& r = repetition.record;
-    r.exercise_id = ColumnInt64(s, 1);
-    r.index = ColumnInt(s, 2);
-    r.start_s = ColumnReal(s, 3);
-    r.end_s = ColumnReal(s, 4);
-    r.parameters.amplitude = ColumnReal(s, 5);
-    r.parameters.hold_s = ColumnReal(s, 6);
-    r.parameters.wait_s = ColumnReal(s, 7);
-    r.parameters.speed = ColumnReal(s, 8);
-    r.metrics.trajectory_m = ColumnReal(s, 9);
-    r.metrics.apex_m = ColumnReal(s, 10);
-    r.metrics.hold_m = ColumnReal(s, 11);
-    r.metrics.hold_completion = ColumnReal(s, 12);
-    r.metrics.rom_elevation_deg = ColumnReal(s, 13);
-    r.metrics.rom_plane_deg = ColumnReal(s, 14);
-    r.metrics.rom_plane = ColumnText(s, 15);
-    r.metrics.score = ColumnReal(s, 16);
-    r.metrics.score_text = ColumnText(s, 17);
-    r.metrics.violations_json = ColumnText(s, 18);
-    r.adaptation_log = ColumnText(s, 19);
-    out.push_back(std::move(repetition));
-  }
-  if (rc != SQLITE_DONE) {
+  auto repetitions = ReadRows<RepetitionRecord>(*statement, exercise_id, kRepetitionList, [&] {
     return DbError("cannot read the repetitions of exercise " + std::to_string(exercise_id));
+  });
+  if (!repetitions) return repetitions.error();
+  for (Stored<RepetitionRecord>& repetition : *repetitions) {
+    if (auto children = ReadRepetitionChildren(&repetition); !children) return children.error();
   }
-  return out;
+  return repetitions;
+}
+
+Status SessionStore::ReadRepetitionChildren(Stored<RepetitionRecord>* repetition) {
+  const std::string of = " of repetition " + std::to_string(repetition->id);
+  auto checks_statement = Statement(kSelectChecks);
+  if (!checks_statement) return checks_statement.error();
+  auto checks = ReadRows<CheckRow>(*checks_statement, repetition->id, kCheckList,
+                                   [&] { return DbError("cannot read the checks" + of); });
+  if (!checks) return checks.error();
+  repetition->record.metrics.checks.clear();
+  for (auto& check : *checks) {
+    repetition->record.metrics.checks.push_back(std::move(check.record.record));
+  }
+  auto changes_statement = Statement(kSelectChanges);
+  if (!changes_statement) return changes_statement.error();
+  auto changes = ReadRows<ChangeRow>(*changes_statement, repetition->id, kChangeList,
+                                     [&] { return DbError("cannot read the changes" + of); });
+  if (!changes) return changes.error();
+  repetition->record.adaptation.clear();
+  for (auto& change : *changes) {
+    repetition->record.adaptation.push_back(std::move(change.record.record));
+  }
+  return {};
 }
 
 Result<std::vector<Stored<EventRecord>>> SessionStore::Events(int64_t session_id) {
   auto statement = Statement(kSelectEvents);
   if (!statement) return statement.error();
-  sqlite3_stmt* s = *statement;
-  const StatementUse use(s);
-  if (!Binder(s).Int(session_id).ok()) return DbError("cannot bind the session id");
-  std::vector<Stored<EventRecord>> out;
-  int rc;
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    Stored<EventRecord> event;
-    event.id = ColumnInt64(s, 0);
-    event.record.session_id = ColumnInt64(s, 1);
-    event.record.time_s = ColumnReal(s, 2);
-    event.record.kind = ColumnText(s, 3);
-    event.record.detail = ColumnText(s, 4);
-    out.push_back(std::move(event));
-  }
-  if (rc != SQLITE_DONE) {
+  return ReadRows<EventRecord>(*statement, session_id, kEventList, [&] {
     return DbError("cannot read the events of session " + std::to_string(session_id));
-  }
-  return out;
+  });
+}
+
+Status SessionStore::ReadConsistently(const std::function<Status()>& reads) {
+  auto begin = Statement(kBeginRead);
+  if (!begin) return begin.error();
+  if (auto begun = StepDone(*begin, "begin a read transaction"); !begun) return begun;
+  Status result = reads();
+  // COMMIT of a read transaction only releases its snapshot.
+  if (auto commit = Statement(kCommit)) (void)StepDone(*commit, "end the read transaction");
+  return result;
 }
 
 Result<std::string> SessionStore::IntegrityCheck() {
