@@ -3,13 +3,33 @@
 // of a recording (hal/replay_body_source.h), a simulated patient; chosen by configuration.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "base/result.h"
 #include "hal/body_frame.h"
+#include "motion/parameterized_player.h"
+
+namespace vt::motion {
+class PreparedExercise;
+}
 
 namespace vt::hal {
+
+// What the screen shows as the therapist starts a repetition. The loop's write stage hands it to
+// the body source: one that plays a patient watching the screen follows it, a sensor ignores it.
+struct RepetitionCue {
+  int index = 0;       // 0-based within the exercise
+  double start_s = 0;  // on the clock Poll is given
+  motion::Prescription parameters;
+  // The exercise as played (after the clinician's correction), shared read-only.
+  std::shared_ptr<const motion::PreparedExercise> exercise;
+};
+
+// What the USB hotplug watch (hal/usb_hotplug.h) saw of a depth sensor.
+enum class DeviceEvent { kUnplugged, kPlugged };
 
 // What one Poll found.
 enum class SourceStatus {
@@ -46,7 +66,8 @@ class BodySource {
   BodySource& operator=(const BodySource&) = delete;
 
   // The joints every frame carries, in frame order: Kinect v2 names (motion/kinect_joints.h),
-  // any subset. Fixed for the source's lifetime.
+  // any subset. Fixed, except that an Observe may change them (a simulated patient that starts
+  // copying another exercise): a caller that keeps them reads them again after Observe.
   virtual const std::vector<std::string>& joint_names() const = 0;
 
   // The newest frame at or before `now_s` (seconds, the caller's steady clock) when there is one
@@ -56,6 +77,17 @@ class BodySource {
 
   // What the source is, for status screens and logs, e.g. "replay of FILE".
   virtual std::string Describe() const = 0;
+
+  // The loop's write stage: what the therapist started showing. Default: nothing. An error says
+  // why the source could not follow it; the loop goes on.
+  virtual Status Observe(const RepetitionCue& cue) {
+    (void)cue;
+    return {};
+  }
+
+  // The source's device was unplugged or plugged back (from the hotplug watch). Default: nothing
+  // (a source without a device, or one that finds out by itself).
+  virtual void OnDeviceEvent(DeviceEvent event) { (void)event; }
 
  protected:
   BodySource() = default;

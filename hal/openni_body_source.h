@@ -42,6 +42,14 @@ class OpenNiBodySource : public BodySource {
   void OnUnplugged();
   // Tells the source a sensor was plugged in: the next Poll tries to reopen at once.
   void OnPlugged();
+  // The hotplug watch's news, as OnUnplugged and OnPlugged.
+  void OnDeviceEvent(DeviceEvent event) override {
+    if (event == DeviceEvent::kPlugged) {
+      OnPlugged();
+    } else {
+      OnUnplugged();
+    }
+  }
 
   // "OpenNI2 SENSOR-OR-FILE: <state or last error>".
   std::string Describe() const override;

@@ -32,14 +32,15 @@ std::string LineText(const config::GpioLine& line) {
 
 }  // namespace
 
-Result<std::unique_ptr<hal::BodySource>> OpenBodySource(const config::BodySourceConfig& config,
-                                                        const motion::Exercise* exercise) {
+Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
+    const config::BodySourceConfig& config,
+    std::shared_ptr<const motion::PreparedExercise> exercise) {
   switch (config.kind) {
     case config::BodySourceKind::kSimulated: {
       if (exercise == nullptr) return Error{"", 0, "no exercise for the simulated patient"};
       motion::PatientProfile profile = config.patient;
       profile.seed = config.seed;
-      auto source = hal::SimulatedBodySource::Create(*exercise, profile);
+      auto source = hal::SimulatedBodySource::Create(std::move(exercise), profile);
       if (!source) return source.error();
       return std::unique_ptr<hal::BodySource>(std::move(*source));
     }
@@ -73,16 +74,13 @@ std::unique_ptr<hal::UsbHotplugWatch> OpenSensorHotplug(const config::BodySource
   return std::move(*watch);
 }
 
-void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events, hal::OpenNiBodySource* source) {
+void ForwardHotplugEvents(const std::vector<hal::UsbEvent>& events, hal::BodySource* source) {
   for (const hal::UsbEvent& event : events) {
     std::fprintf(stderr, "vtherapistd: USB: %s %s\n", event.id.name,
                  event.arrived ? "plugged in" : "unplugged");
     if (source == nullptr) continue;
-    if (event.arrived) {
-      source->OnPlugged();
-    } else {
-      source->OnUnplugged();
-    }
+    source->OnDeviceEvent(event.arrived ? hal::DeviceEvent::kPlugged
+                                        : hal::DeviceEvent::kUnplugged);
   }
 }
 

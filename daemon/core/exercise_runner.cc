@@ -16,38 +16,30 @@ motion::Prescription Once(motion::Prescription p) {
 
 Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(const config::ProgramExercise& program,
                                                              double rate_hz) {
-  const std::string& path = program.entry.demonstration;
-  auto loaded = motion::LoadExercise(path);
-  if (!loaded) return loaded.error();
-  auto exercise = std::make_unique<motion::Exercise>(std::move(*loaded));
-  if (program.entry.correction_percent > 0 && exercise->analysis.parameterizable) {
-    // §3.2: the clinician's correction of the demonstration, then its analysis again.
-    exercise->clip =
-        motion::AlignConstraints(exercise->clip, motion::WholeMotionConstraints(exercise->analysis),
-                                 program.entry.correction_percent);
-    auto analysis = motion::AnalyzeExercise(exercise->skeleton(), exercise->clip);
-    if (!analysis) return Error{path, 0, analysis.error().reason};
-    exercise->analysis = std::move(*analysis);
-  }
-  auto target =
-      motion::ExerciseTarget::Build(exercise->skeleton(), exercise->clip, exercise->analysis);
-  if (!target) return Error{path, 0, target.error().reason};
-  auto player = motion::ParameterizedPlayer::Prepare(
-      exercise->skeleton(), exercise->clip, exercise->analysis, Once(program.prescription));
-  if (!player) return Error{path, 0, player.error().reason};
-  return std::unique_ptr<ExerciseRunner>(new ExerciseRunner(
-      program, std::move(exercise), std::move(*target), std::move(*player), rate_hz));
+  auto prepared =
+      motion::PreparedExercise::Load(program.entry.demonstration, program.entry.correction_percent);
+  if (!prepared) return prepared.error();
+  return Create(program, std::move(*prepared), rate_hz);
+}
+
+Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Create(
+    const config::ProgramExercise& program,
+    std::shared_ptr<const motion::PreparedExercise> prepared, double rate_hz) {
+  const motion::Exercise& exercise = prepared->exercise();
+  auto player = motion::ParameterizedPlayer::Prepare(exercise.skeleton(), exercise.clip,
+                                                     exercise.analysis, Once(program.prescription));
+  if (!player) return Error{prepared->path(), 0, player.error().reason};
+  return std::unique_ptr<ExerciseRunner>(
+      new ExerciseRunner(program, std::move(prepared), std::move(*player), rate_hz));
 }
 
 ExerciseRunner::ExerciseRunner(config::ProgramExercise program,
-                               std::unique_ptr<motion::Exercise> exercise,
-                               motion::ExerciseTarget target, motion::ParameterizedPlayer player,
-                               double rate_hz)
+                               std::shared_ptr<const motion::PreparedExercise> prepared,
+                               motion::ParameterizedPlayer player, double rate_hz)
     : program_(std::move(program)),
-      exercise_(std::move(exercise)),
-      target_(std::make_unique<motion::ExerciseTarget>(std::move(target))),
-      tracker_(*target_, program_.compliance),
-      sampler_(exercise_->skeleton(), *target_),
+      prepared_(std::move(prepared)),
+      tracker_(prepared_->target(), program_.compliance),
+      sampler_(prepared_->exercise().skeleton(), prepared_->target()),
       adapter_(program_.prescription, program_.adaptation),
       player_(std::move(player)),
       total_(program_.sets * program_.prescription.repetitions) {
@@ -62,18 +54,25 @@ void ExerciseRunner::StartRepetition(double now_s) {
   const motion::Prescription parameters = Once(adapter_.current());
   // The adapted parameters were validated by the policies' bounds; a failure here would be a
   // bug, and the previous repetition's player is kept rather than stopping the session.
-  if (auto player = motion::ParameterizedPlayer::Prepare(exercise_->skeleton(), exercise_->clip,
-                                                         exercise_->analysis, parameters)) {
+  const motion::Exercise& exercise = prepared_->exercise();
+  if (auto player = motion::ParameterizedPlayer::Prepare(exercise.skeleton(), exercise.clip,
+                                                         exercise.analysis, parameters)) {
     player_ = std::move(*player);
   }
   const auto apex = sampler_.Sample(player_, player_.init_duration());
-  tracker_.BeginRepetition(completed_, apex ? *apex : target_->frames().front(),
+  tracker_.BeginRepetition(completed_, apex ? *apex : prepared_->target().frames().front(),
                            parameters.amplitude, parameters.hold_s);
   start_s_ = now_s;
   phase_ = Phase::kPlaying;
   therapist_arm_ = sampler_.Sample(player_, 0.0);
   playback_phase_ = motion::PlaybackPhase::kInit;
-  if (on_repetition_start) on_repetition_start(completed_, now_s, parameters);
+  started_ = hal::RepetitionCue{completed_, now_s, parameters, prepared_};
+}
+
+std::optional<hal::RepetitionCue> ExerciseRunner::TakeStartedRepetition() {
+  std::optional<hal::RepetitionCue> cue = std::move(started_);
+  started_.reset();
+  return cue;
 }
 
 void ExerciseRunner::Interrupt() {

@@ -4,18 +4,19 @@
 // playback) so each can be timed. Never throws once loaded.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <optional>
 
 #include "base/result.h"
 #include "config/daemon_config.h"
+#include "hal/body_source.h"
 #include "motion/adaptation.h"
 #include "motion/body_points.h"
 #include "motion/compliance.h"
 #include "motion/exercise.h"
 #include "motion/exercise_target.h"
 #include "motion/parameterized_player.h"
+#include "motion/prepared_exercise.h"
 #include "motion/therapist_arm.h"
 
 namespace vt::daemon {
@@ -40,20 +41,23 @@ class ExerciseRunner {
   };
 
   // Loads the exercise's demonstration, applies its constraint correction (§3.2) and prepares
-  // the first repetition. Errors name the demonstration file.
+  // the first repetition (motion::PreparedExercise). Errors name the demonstration file.
   // `rate_hz` is the loop's: the prescribed target range of motion is sampled at it.
   static Result<std::unique_ptr<ExerciseRunner>> Load(const config::ProgramExercise& exercise,
                                                       double rate_hz);
-
-  // Called when a repetition starts: index, start time, parameters (what the screen shows; the
-  // simulated patient watches it).
-  std::function<void(int, double, const motion::Prescription&)> on_repetition_start;
+  // The same on an exercise prepared already (which must be `exercise`'s demonstration with its
+  // correction); errors name the demonstration.
+  static Result<std::unique_ptr<ExerciseRunner>> Create(
+      const config::ProgramExercise& exercise,
+      std::shared_ptr<const motion::PreparedExercise> prepared, double rate_hz);
 
   Phase phase() const { return phase_; }
   int completed() const { return completed_; }
   int total() const { return total_; }
   const config::ProgramExercise& program_exercise() const { return program_; }
-  const motion::Exercise& exercise() const { return *exercise_; }
+  const motion::Exercise& exercise() const { return prepared_->exercise(); }
+  // The exercise as played, shared read-only with whoever copies it (the simulated patient).
+  const std::shared_ptr<const motion::PreparedExercise>& prepared() const { return prepared_; }
   // The therapist's peak shoulder elevation over one repetition at the prescribed amplitude, as
   // the loop plays it (after the constraint correction), degrees; NaN when the arm is never
   // tracked. What the store keeps as the exercise's target range of motion.
@@ -63,6 +67,9 @@ class ExerciseRunner {
 
   // Starts the next repetition at `now_s` (from kReady; ignored in other phases).
   void StartRepetition(double now_s);
+  // The repetition started since the last call (by StartRepetition or Adapt), as the screen
+  // shows it: what the loop's write stage hands the body source. Empty when none started.
+  std::optional<hal::RepetitionCue> TakeStartedRepetition();
   // Abandons the repetition in progress (the patient left, the sensor failed, STOP): it is not
   // counted and StartRepetition plays it again. A wait in progress is cut short too.
   void Interrupt();
@@ -85,12 +92,12 @@ class ExerciseRunner {
   const motion::ComplianceTracker& tracker() const { return tracker_; }
 
  private:
-  ExerciseRunner(config::ProgramExercise program, std::unique_ptr<motion::Exercise> exercise,
-                 motion::ExerciseTarget target, motion::ParameterizedPlayer player, double rate_hz);
+  ExerciseRunner(config::ProgramExercise program,
+                 std::shared_ptr<const motion::PreparedExercise> prepared,
+                 motion::ParameterizedPlayer player, double rate_hz);
 
   config::ProgramExercise program_;
-  std::unique_ptr<motion::Exercise> exercise_;
-  std::unique_ptr<motion::ExerciseTarget> target_;
+  std::shared_ptr<const motion::PreparedExercise> prepared_;
   motion::ComplianceTracker tracker_;
   motion::TherapistArmSampler sampler_;
   motion::Adapter adapter_;
@@ -104,6 +111,7 @@ class ExerciseRunner {
   motion::PlaybackPhase playback_phase_ = motion::PlaybackPhase::kWait;
   motion::TickFeedback feedback_;
   double prescribed_target_rom_deg_ = 0;
+  std::optional<hal::RepetitionCue> started_;
 };
 
 }  // namespace vt::daemon

@@ -41,8 +41,8 @@ nlohmann::json MetricsJson(const motion::RepetitionMetrics& m) {
 }
 
 nlohmann::json ParametersJson(const motion::Prescription& p) {
-  return {{"amplitude", p.amplitude}, {"hold_s", p.hold_s}, {"wait_s", p.wait_s},
-          {"speed", p.speed}};
+  return {
+      {"amplitude", p.amplitude}, {"hold_s", p.hold_s}, {"wait_s", p.wait_s}, {"speed", p.speed}};
 }
 
 nlohmann::json ChangesJson(const motion::AdaptationStep& step) {

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "base/result.h"
+#include "daemon/core/store_fault.h"
 #include "daemon/store/records.h"
 #include "daemon/store/session_store.h"
-#include "daemon/core/store_fault.h"
 
 namespace vt::daemon {
 

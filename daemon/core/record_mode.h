@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "config/daemon_config.h"
-#include "daemon/store/records.h"
 #include "daemon/core/stream_capture.h"
+#include "daemon/store/records.h"
 #include "hal/body_frame.h"
 #include "hal/body_source.h"
 #include "hal/buttons.h"

@@ -7,7 +7,6 @@
 
 #include "daemon/core/devices.h"
 #include "daemon/core/screen_scene.h"
-#include "hal/simulated_body_source.h"
 
 namespace vt::daemon {
 
@@ -16,12 +15,6 @@ namespace {
 // How often an overrun or a failed frame is logged at most, seconds (the counts are in every
 // STATUS= line).
 constexpr double kOverrunLogIntervalS = 10.0;
-
-motion::Exercise LoadOrThrow(const std::string& path) {
-  auto exercise = motion::LoadExercise(path);
-  if (!exercise) throw StartupError(kExitConfig, exercise.error().Message());
-  return std::move(*exercise);
-}
 
 }  // namespace
 
@@ -60,24 +53,23 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   if (!display) throw StartupError(kExitUnavailable, "render: " + display.error().Message());
   display_ = std::move(*display);
   if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
-  session_ = std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_);
+  session_ =
+      std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_, &exercises_);
   record_ = std::make_unique<RecordMode>(config_.record, options_.clock);
-  session_->on_repetition_start = [this](int index, double start_s, const motion::Prescription& p) {
-    OnRepetitionStart(index, start_s, p);
-  };
 }
 
 Service::~Service() = default;
 
 void Service::OpenDevices(const config::DaemonConfig& config) {
   // Everything is opened before anything is replaced, so a failure keeps the running devices.
-  std::unique_ptr<motion::Exercise> patient_exercise;
-  std::string patient_exercise_path;
+  std::shared_ptr<const motion::PreparedExercise> patient_exercise;
   if (config.body_source.kind == config::BodySourceKind::kSimulated) {
-    patient_exercise_path = config.program.exercises.front().entry.demonstration;
-    patient_exercise = std::make_unique<motion::Exercise>(LoadOrThrow(patient_exercise_path));
+    // The program's first exercise, as the loop will play it, copied from the start.
+    auto prepared = exercises_.Get(config.program.exercises.front().entry);
+    if (!prepared) throw StartupError(kExitConfig, prepared.error().Message());
+    patient_exercise = std::move(*prepared);
   }
-  auto body = OpenBodySource(config.body_source, patient_exercise.get());
+  auto body = OpenBodySource(config.body_source, std::move(patient_exercise));
   if (!body) {
     throw StartupError(
         config.body_source.kind == config::BodySourceKind::kOpenNi ? kExitUnavailable : kExitConfig,
@@ -88,50 +80,30 @@ void Service::OpenDevices(const config::DaemonConfig& config) {
   body_ = std::move(*body);
   buttons_ = std::move(*buttons);
   hotplug_ = OpenSensorHotplug(config.body_source);
-  patient_exercise_ = std::move(patient_exercise);
-  patient_exercise_path_ = patient_exercise_path;
-  body_points_ = std::make_unique<motion::StreamBodyPoints>(body_->joint_names());
-  plausibility_.Reset();
+  UseBodyJoints();
   std::fprintf(stderr, "vtherapistd: body source: %s; buttons: %s\n", body_->Describe().c_str(),
                buttons_ ? buttons_->Describe().c_str() : "none");
 }
 
 void Service::ReplaceBodySource(std::unique_ptr<hal::BodySource> source) {
   body_ = std::move(source);
-  body_points_ = std::make_unique<motion::StreamBodyPoints>(body_->joint_names());
+  UseBodyJoints();
+}
+
+void Service::UseBodyJoints() {
+  body_joint_names_ = body_->joint_names();
+  body_points_ = std::make_unique<motion::StreamBodyPoints>(body_joint_names_);
   plausibility_.Reset();
 }
 
-void Service::OnRepetitionStart(int index, double start_s, const motion::Prescription& p) {
-  const ExerciseRunner* runner = session_->runner();
-  if (dynamic_cast<hal::SimulatedBodySource*>(body_.get()) == nullptr || runner == nullptr) return;
-  // The patient copies the exercise on the screen: a new exercise means a new copy.
-  const std::string& shown = runner->program_exercise().entry.demonstration;
-  if (shown != patient_exercise_path_) {
-    auto loaded = motion::LoadExercise(shown);
-    if (!loaded) {
-      std::fprintf(stderr, "vtherapistd: simulated patient: %s\n",
-                   loaded.error().Message().c_str());
-      return;
-    }
-    // The source refers into the exercise: it gets its final place first.
-    auto exercise = std::make_unique<motion::Exercise>(std::move(*loaded));
-    motion::PatientProfile profile = config_.body_source.patient;
-    profile.seed = config_.body_source.seed;
-    auto source = hal::SimulatedBodySource::Create(*exercise, profile);
-    if (!source) {
-      std::fprintf(stderr, "vtherapistd: simulated patient: %s\n",
-                   source.error().Message().c_str());
-      return;
-    }
-    ReplaceBodySource(std::move(*source));
-    patient_exercise_ = std::move(exercise);
-    patient_exercise_path_ = shown;
+void Service::Write(const SessionOutputs& outputs) {
+  if (!outputs.repetition_started) return;
+  if (auto followed = body_->Observe(*outputs.repetition_started); !followed) {
+    std::fprintf(stderr, "vtherapistd: %s: %s\n", body_->Describe().c_str(),
+                 followed.error().Message().c_str());
   }
-  auto* simulated = static_cast<hal::SimulatedBodySource*>(body_.get());
-  if (auto ok = simulated->ShowRepetition(index, start_s, p); !ok) {
-    std::fprintf(stderr, "vtherapistd: simulated patient: %s\n", ok.error().Message().c_str());
-  }
+  // A simulated patient copying another exercise may carry other joints.
+  if (body_->joint_names() != body_joint_names_) UseBodyJoints();
 }
 
 void Service::Capture(double now_s) {
@@ -146,7 +118,7 @@ void Service::Capture(double now_s) {
     }
   }
   if (hotplug_) {
-    ForwardHotplugEvents(hotplug_->Poll(), dynamic_cast<hal::OpenNiBodySource*>(body_.get()));
+    ForwardHotplugEvents(hotplug_->Poll(), body_.get());
   }
   body_status_ = body_->Poll(now_s, &polled_);
   if (body_status_ == hal::SourceStatus::kNewFrame) {
@@ -196,6 +168,8 @@ void Service::Reload(double now_s) {
 
 void Service::ApplyPendingConfig(double now_s) {
   if (!pending_config_ || session_->in_session() || record_->active()) return;
+  // The library may have changed with the configuration: exercises are prepared afresh.
+  exercises_.Clear();
   try {
     OpenDevices(*pending_config_);
   } catch (const StartupError& e) {
@@ -335,8 +309,9 @@ void Service::Tick() {
   inputs.body_status = body_status_;
   inputs.patient = body_status_ == hal::SourceStatus::kNewFrame ? &points_ : nullptr;
   if (frame_fault_ != FrameFault::kNone) inputs.discarded_why = FrameFaultName(frame_fault_);
-  session_->Tick(inputs);  // metrics, adaptation and playback, timed inside
-  recorder_->Retry(now);   // results the store could not take yet
+  const SessionOutputs outputs = session_->Tick(inputs);  // metrics, adaptation, playback
+  Write(outputs);
+  recorder_->Retry(now);  // results the store could not take yet
   if (display_ && ticks_ % config_.render.every_n_ticks == 0) Render();
 
   notifier_.MaybeKickWatchdog(now);

@@ -19,11 +19,11 @@
 #include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
 #include "daemon/core/session_recorder.h"
-#include "daemon/store/session_store.h"
 #include "daemon/core/signal_watch.h"
 #include "daemon/core/stage_timing.h"
 #include "daemon/core/systemd_notifier.h"
 #include "daemon/core/tick_schedule.h"
+#include "daemon/store/session_store.h"
 #include "hal/body_frame.h"
 #include "hal/body_source.h"
 #include "hal/buttons.h"
@@ -110,7 +110,10 @@ class Service {
   void ReopenDisplay(const config::RenderConfig& config);
   void Render();
   void RecordDemonstration(double now_s);
-  void OnRepetitionStart(int index, double start_s, const motion::Prescription& p);
+  // The write stage: what the tick sends to the devices (the cue of a repetition that started).
+  void Write(const SessionOutputs& outputs);
+  // Reads the body source's joints afresh (a new source, or one whose joints changed).
+  void UseBodyJoints();
   void ReportStatus(double now_s);
 
   ServiceOptions options_;
@@ -123,17 +126,18 @@ class Service {
   SystemdNotifier notifier_;
   StageTimings timings_;
   TickSchedule schedule_;
+  // Shared by the session's runner and the simulated patient; declared before the session, which
+  // refers to it.
+  PreparedExercises exercises_;
   std::unique_ptr<Session> session_;
   std::unique_ptr<RecordMode> record_;
 
-  // The exercise the simulated patient copies (when the body source is simulated).
-  std::unique_ptr<motion::Exercise> patient_exercise_;
-  std::string patient_exercise_path_;
   std::unique_ptr<hal::BodySource> body_;
   std::unique_ptr<hal::Buttons> buttons_;
   std::unique_ptr<hal::UsbHotplugWatch> hotplug_;
   std::unique_ptr<KioskDisplay> display_;
   std::unique_ptr<motion::StreamBodyPoints> body_points_;
+  std::vector<std::string> body_joint_names_;  // what body_points_ was made for
   // The last usable body frame (what metrics, recording and the screen see), and the one the
   // source writes into, swapped in once it passed plausibility_.
   hal::BodyFrame frame_;

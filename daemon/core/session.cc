@@ -39,8 +39,12 @@ std::string_view SessionStateName(SessionState state) {
 }
 
 Session::Session(const config::DaemonConfig& config, ClockKind clock, SessionRecorder* recorder,
-                 StageTimings* timings)
-    : config_(config), clock_(clock), recorder_(recorder), timings_(timings) {}
+                 StageTimings* timings, PreparedExercises* exercises)
+    : config_(config),
+      clock_(clock),
+      recorder_(recorder),
+      timings_(timings),
+      exercises_(exercises != nullptr ? exercises : &own_exercises_) {}
 
 const ExerciseRunner* Session::runner() const { return in_session_ ? runner_.get() : nullptr; }
 
@@ -84,7 +88,10 @@ void Session::BeginSession(double now_s) {
 
 bool Session::BeginExercise(double now_s) {
   const config::ProgramExercise& exercise = config_.program.exercises[exercise_index_];
-  auto runner = ExerciseRunner::Load(exercise, config_.loop.rate_hz);
+  auto prepared = exercises_->Get(exercise.entry);
+  auto runner = prepared
+                    ? ExerciseRunner::Create(exercise, std::move(*prepared), config_.loop.rate_hz)
+                    : Result<std::unique_ptr<ExerciseRunner>>(prepared.error());
   if (!runner) {
     // The library changed under us: say so, skip nothing silently, end the session.
     const std::string why = "cannot load " + exercise.entry.name + ": " + runner.error().Message();
@@ -94,9 +101,6 @@ bool Session::BeginExercise(double now_s) {
     return false;
   }
   runner_ = std::move(*runner);
-  runner_->on_repetition_start = [this](int index, double start_s, const motion::Prescription& p) {
-    if (on_repetition_start) on_repetition_start(index, start_s, p);
-  };
   if (recorder_ != nullptr) {
     recorder_->ExerciseStarted(exercise_index_, exercise, runner_->prescribed_target_rom_deg());
   }
@@ -145,7 +149,7 @@ void Session::HandleButton(const hal::ButtonEvent& event, double now_s) {
   }
 }
 
-void Session::Tick(const SessionInputs& in) {
+SessionOutputs Session::Tick(const SessionInputs& in) {
   const double now = in.now_s;
   if (!started_) {
     started_ = true;
@@ -255,6 +259,9 @@ void Session::Tick(const SessionInputs& in) {
     if (timings_ != nullptr) timings_->Record(Stage::kPlayback, StopwatchNow() - t0);
   }
   UpdateMessage(now);
+  SessionOutputs out;
+  if (runner_) out.repetition_started = runner_->TakeStartedRepetition();
+  return out;
 }
 
 void Session::UpdateMessage(double now_s) {

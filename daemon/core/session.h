@@ -6,7 +6,6 @@
 // passed in; never throws.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -14,6 +13,7 @@
 
 #include "config/daemon_config.h"
 #include "daemon/core/exercise_runner.h"
+#include "daemon/core/prepared_exercises.h"
 #include "daemon/core/session_recorder.h"
 #include "daemon/core/stage_timing.h"
 #include "hal/body_source.h"
@@ -34,6 +34,13 @@ enum class SessionState {
 };
 // "idle", "countdown", "exercise", "rest", "paused", "no-person", "sensor-lost", "done".
 std::string_view SessionStateName(SessionState state);
+
+// What one tick sends out to the devices (the loop's write stage; ros2_control's read -> update
+// -> write).
+struct SessionOutputs {
+  // The repetition the therapist started this tick, for the body source (BodySource::Observe).
+  std::optional<hal::RepetitionCue> repetition_started;
+};
 
 // What one tick brings in from the devices.
 struct SessionInputs {
@@ -56,15 +63,15 @@ class Session {
   // Tracked again for this long: the countdown to resume starts, seconds.
   static constexpr double kPresentForS = 0.5;
 
-  // `recorder` and `timings` (may be null) must outlive the session. `config` is copied: a
-  // reloaded configuration takes effect through Reconfigure.
+  // `recorder`, `timings` and `exercises` (each may be null) must outlive the session. `config`
+  // is copied: a reloaded configuration takes effect through Reconfigure. The exercises are
+  // prepared through `exercises`, shared with whoever else copies them (the service's simulated
+  // patient); without it the session keeps its own.
   Session(const config::DaemonConfig& config, ClockKind clock, SessionRecorder* recorder,
-          StageTimings* timings);
+          StageTimings* timings, PreparedExercises* exercises = nullptr);
 
-  // Called when the therapist starts a repetition: index, start time and parameters.
-  std::function<void(int, double, const motion::Prescription&)> on_repetition_start;
-
-  void Tick(const SessionInputs& inputs);
+  // One tick's stages (metrics, adaptation, playback); returns what the write stage sends out.
+  SessionOutputs Tick(const SessionInputs& inputs);
   // Ends a session in progress as stopped (the service is stopping).
   void Shutdown(double now_s);
   // Takes `config` for the next session; only between sessions (returns false otherwise, and the
@@ -100,6 +107,8 @@ class Session {
   ClockKind clock_;
   SessionRecorder* recorder_;
   StageTimings* timings_;
+  PreparedExercises own_exercises_;
+  PreparedExercises* exercises_;
 
   SessionState state_ = SessionState::kIdle;
   double state_since_s_ = 0;

@@ -14,7 +14,8 @@ TickSchedule StartSchedule(double start_s, double rate_hz) {
 int64_t AdvanceSchedule(TickSchedule* s, double now_s) {
   s->next_deadline_s += s->period_s;
   if (!(now_s > s->next_deadline_s)) return 0;
-  const auto skipped = static_cast<int64_t>(std::floor((now_s - s->next_deadline_s) / s->period_s)) + 1;
+  const auto skipped =
+      static_cast<int64_t>(std::floor((now_s - s->next_deadline_s) / s->period_s)) + 1;
   s->next_deadline_s += static_cast<double>(skipped) * s->period_s;
   s->skipped_periods += skipped;
   ++s->overruns;

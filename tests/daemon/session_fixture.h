@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config/daemon_config.h"
+#include "daemon/core/prepared_exercises.h"
 #include "daemon/core/session.h"
 #include "hal/simulated_body_source.h"
 #include "motion/body_points.h"
@@ -55,22 +56,21 @@ class SessionTest : public ::testing::Test {
     auto config = config::LoadDaemonConfig(vt::test::ConfigDir() + "/vtherapist.toml");
     ASSERT_TRUE(config.ok()) << config.error().Message();
     config_ = *config;
-    auto exercise = motion::LoadExercise(config_.program.exercises[0].entry.demonstration);
-    ASSERT_TRUE(exercise.ok());
-    exercise_ = std::make_unique<motion::Exercise>(std::move(*exercise));
     UsePatient(config_.body_source.patient);
   }
 
   // The simulated patient follows `profile` from now on, in a new session.
+  // The patient copies the program's first exercise as the loop prepares it.
   void UsePatient(const motion::PatientProfile& profile) {
-    auto source = hal::SimulatedBodySource::Create(*exercise_, profile);
+    exercises_.Clear();
+    auto exercise = exercises_.Get(config_.program.exercises[0].entry);
+    ASSERT_TRUE(exercise.ok()) << exercise.error().Message();
+    auto source = hal::SimulatedBodySource::Create(*exercise, profile);
     ASSERT_TRUE(source.ok());
     source_ = std::move(*source);
     points_ = std::make_unique<motion::StreamBodyPoints>(source_->joint_names());
-    session_ = std::make_unique<Session>(config_, ClockKind::kVirtual, &recorder_, &timings_);
-    session_->on_repetition_start = [this](int i, double t, const motion::Prescription& p) {
-      ASSERT_TRUE(source_->ShowRepetition(i, t, p).ok());
-    };
+    session_ =
+        std::make_unique<Session>(config_, ClockKind::kVirtual, &recorder_, &timings_, &exercises_);
   }
 
   // One tick at the current time; `status` overrides what the source says (fault injection).
@@ -86,7 +86,12 @@ class SessionTest : public ::testing::Test {
       points = points_->Extract(frame_.positions, frame_.tracked);
       in.patient = &points;
     }
-    session_->Tick(in);
+    // The write stage, as the service's: the patient watches the repetition start.
+    const SessionOutputs out = session_->Tick(in);
+    if (out.repetition_started) {
+      cued_.push_back(out.repetition_started->exercise.get());
+      ASSERT_TRUE(source_->Observe(*out.repetition_started).ok());
+    }
     now_ += 1.0 / 30;
   }
   void Run(double seconds, std::optional<hal::SourceStatus> status = std::nullopt) {
@@ -100,9 +105,12 @@ class SessionTest : public ::testing::Test {
   }
 
   config::DaemonConfig config_;
+  // Declared before the session and the source, which share its exercises.
+  PreparedExercises exercises_;
+  // The exercise each repetition's cue showed, in order.
+  std::vector<const motion::PreparedExercise*> cued_;
   FakeRecorder recorder_;
   StageTimings timings_;
-  std::unique_ptr<motion::Exercise> exercise_;
   std::unique_ptr<hal::SimulatedBodySource> source_;
   std::unique_ptr<motion::StreamBodyPoints> points_;
   std::unique_ptr<Session> session_;

@@ -17,7 +17,8 @@ TEST_F(SessionTest, AWholeProgramFromStartToTheScoreScreenAndBackToIdle) {
   EXPECT_EQ(session_->state(), SessionState::kCountdown);
   EXPECT_EQ(session_->message(), "Get ready: 3");
   RunUntil(SessionState::kExercise);
-  EXPECT_NE(session_->message().find("repetition 1 of 5"), std::string::npos) << session_->message();
+  EXPECT_NE(session_->message().find("repetition 1 of 5"), std::string::npos)
+      << session_->message();
   RunUntil(SessionState::kDone);
   ASSERT_EQ(session_->state(), SessionState::kDone);
   EXPECT_EQ(recorder_.sessions, 1);
@@ -88,12 +89,28 @@ TEST_F(SessionTest, ASensorThatFailsMidSessionPausesItAndItResumesWhenTheSensorR
   EXPECT_EQ(faults, 2);  // lost, back
 }
 
+TEST_F(SessionTest, EachExerciseIsPreparedOnceAndSharedWithThePatient) {
+  auto shared = exercises_.Get(config_.program.exercises[0].entry);
+  ASSERT_TRUE(shared.ok());
+  Tick({Press(hal::Button::kStart)});
+  RunUntil(SessionState::kDone);
+  ASSERT_EQ(session_->state(), SessionState::kDone);
+  // Every cue showed the one instance the patient was made from: nothing was loaded again.
+  ASSERT_EQ(cued_.size(), recorder_.repetitions.size());
+  for (const motion::PreparedExercise* cued : cued_) EXPECT_EQ(cued, shared->get());
+  EXPECT_EQ(exercises_.size(), 1u);
+  // A second session uses it again.
+  Run(config_.session.done_s + 0.1);
+  Tick({Press(hal::Button::kStart)});
+  RunUntil(SessionState::kExercise);
+  ASSERT_FALSE(cued_.empty());
+  EXPECT_EQ(cued_.back(), shared->get());
+  EXPECT_EQ(exercises_.size(), 1u);
+}
+
 TEST_F(SessionTest, AutoStartBeginsWithoutAButton) {
   config_.session.auto_start = true;
   session_ = std::make_unique<Session>(config_, ClockKind::kVirtual, &recorder_, nullptr);
-  session_->on_repetition_start = [this](int i, double t, const motion::Prescription& p) {
-    ASSERT_TRUE(source_->ShowRepetition(i, t, p).ok());
-  };
   Tick();
   EXPECT_EQ(session_->state(), SessionState::kCountdown);
   EXPECT_FALSE(session_->Reconfigure(config_));  // not during a session

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "motion/body_points.h"
 #include "test_support.h"
@@ -10,14 +14,11 @@
 namespace vt::hal {
 namespace {
 
-const motion::Exercise& Exercise() {
-  static const std::unique_ptr<motion::Exercise> exercise = [] {
-    auto e = motion::LoadExercise(vt::test::ConfigDir() +
-                                  "/exercises/shoulder-abduction-right/demonstration.csv");
-    if (!e) ADD_FAILURE() << e.error().Message();
-    return std::make_unique<motion::Exercise>(std::move(*e));
-  }();
-  return *exercise;
+std::shared_ptr<const motion::PreparedExercise> Exercise() {
+  auto e = motion::PreparedExercise::Load(
+      vt::test::ConfigDir() + "/exercises/shoulder-abduction-right/demonstration.csv", 0);
+  if (!e) ADD_FAILURE() << e.error().Message();
+  return e ? *e : nullptr;
 }
 
 TEST(SimulatedBodySource, DeliversKinectFramesAtThirtyHertzOfTheCallersClock) {
@@ -44,16 +45,15 @@ TEST(SimulatedBodySource, RaisesTheArmWhenTheTherapistStartsARepetition) {
   const motion::StreamBodyPoints points((*source)->joint_names());
   BodyFrame frame;
   ASSERT_EQ((*source)->Poll(0.0, &frame), SourceStatus::kNewFrame);
-  const double rest_y = points.Extract(frame.positions, frame.tracked)
-                            .at(motion::BodyPoint::kWristRight)
-                            .y();
-  ASSERT_TRUE((*source)->ShowRepetition(0, 1.0, {0.9, 2.0, 3.0, 1.0, 1}).ok());
+  const double rest_y =
+      points.Extract(frame.positions, frame.tracked).at(motion::BodyPoint::kWristRight).y();
+  ASSERT_TRUE((*source)->Observe({0, 1.0, {0.9, 2.0, 3.0, 1.0, 1}, nullptr}).ok());
   double highest = rest_y;
   for (double t = 1.0; t < 5.0; t += 1.0 / 30) {
     if ((*source)->Poll(t, &frame) != SourceStatus::kNewFrame) continue;
-    highest = std::max(highest, points.Extract(frame.positions, frame.tracked)
-                                    .at(motion::BodyPoint::kWristRight)
-                                    .y());
+    highest = std::max(
+        highest,
+        points.Extract(frame.positions, frame.tracked).at(motion::BodyPoint::kWristRight).y());
   }
   EXPECT_GT(highest - rest_y, 0.6);  // abduction to ~140°: the wrist rises most of a metre
 }
@@ -62,9 +62,51 @@ TEST(SimulatedBodySource, RefusesAnUnplayableExerciseOrProfile) {
   motion::PatientProfile bad;
   bad.speed_fraction = 0;
   EXPECT_FALSE(SimulatedBodySource::Create(Exercise(), bad).ok());
-  motion::Exercise still = Exercise();
-  still.analysis.parameterizable = false;
-  EXPECT_FALSE(SimulatedBodySource::Create(still, {}).ok());
+  EXPECT_FALSE(SimulatedBodySource::Create(nullptr, {}).ok());
+}
+
+std::shared_ptr<const motion::PreparedExercise> Prepared(const std::string& file) {
+  auto e = motion::PreparedExercise::Load(vt::test::ConfigDir() + "/exercises/" + file, 0);
+  if (!e) ADD_FAILURE() << e.error().Message();
+  return e ? *e : nullptr;
+}
+
+// How far sideways (sensor x) and how far forward or back (sensor z) the right wrist goes from
+// where it starts during 12 s after a cue showing `shown` (null: the exercise the source was made
+// with, an abduction).
+Eigen::Vector2d WristReachM(std::shared_ptr<const motion::PreparedExercise> shown) {
+  auto source = SimulatedBodySource::Create(Exercise(), {});
+  EXPECT_TRUE(source.ok());
+  if (!source) return Eigen::Vector2d::Zero();
+  EXPECT_TRUE((*source)->Observe({0, 1.0, {1.0, 1.0, 1.0, 1.0, 1}, std::move(shown)}).ok());
+  // Read after the cue: another exercise may carry other joints.
+  const motion::StreamBodyPoints points((*source)->joint_names());
+  BodyFrame frame;
+  std::optional<Eigen::Vector3d> start;
+  Eigen::Vector2d reach = Eigen::Vector2d::Zero();
+  for (double t = 1.0; t < 13.0; t += 1.0 / 30) {
+    if ((*source)->Poll(t, &frame) != SourceStatus::kNewFrame) continue;
+    const Eigen::Vector3d wrist =
+        points.Extract(frame.positions, frame.tracked).at(motion::BodyPoint::kWristRight);
+    if (!start) start = wrist;
+    reach.x() = std::max(reach.x(), std::abs(wrist.x() - start->x()));
+    reach.y() = std::max(reach.y(), std::abs(wrist.z() - start->z()));
+  }
+  return reach;
+}
+
+TEST(SimulatedBodySource, CopiesTheExerciseTheCueShows) {
+  // The abduction it was made with takes the wrist far out to the side; told that the therapist
+  // now shows an extension (the arm goes back), the patient copies that instead.
+  const Eigen::Vector2d abduction = WristReachM(nullptr);
+  const Eigen::Vector2d extension = WristReachM(Prepared("shoulder-extension-right/motion.bvh"));
+  // Abduction: mostly sideways; extension: mostly back.
+  EXPECT_GT(abduction.x(), abduction.y()) << abduction.transpose();
+  EXPECT_GT(extension.y(), extension.x()) << extension.transpose();
+  RecordProperty("abduction_reach_m",
+                 std::to_string(abduction.x()) + " " + std::to_string(abduction.y()));
+  RecordProperty("extension_reach_m",
+                 std::to_string(extension.x()) + " " + std::to_string(extension.y()));
 }
 
 }  // namespace

@@ -21,13 +21,13 @@
 namespace vt::vision {
 namespace {
 
-std::vector<vision::DepthImage> Frames(int count, int width, int height) {
-  vision::DepthIntrinsics k;
+std::vector<DepthImage> Frames(int count, int width, int height) {
+  DepthIntrinsics k;
   k.width = width;
   k.height = height;
-  std::vector<vision::DepthImage> frames;
+  std::vector<DepthImage> frames;
   for (int i = 0; i < count; ++i) {
-    auto image = vision::DepthImage::Empty(k, static_cast<uint64_t>(i) * 33333);
+    auto image = DepthImage::Empty(k, static_cast<uint64_t>(i) * 33333);
     for (auto& depth : image.depth_mm) depth = static_cast<uint16_t>(1500 + i);
     frames.push_back(std::move(image));
   }
@@ -35,7 +35,7 @@ std::vector<vision::DepthImage> Frames(int count, int width, int height) {
 }
 
 std::vector<uint8_t> Encoded(int count = 3, int width = 32, int height = 24) {
-  auto bytes = vision::EncodeOni(Frames(count, width, height), 30);
+  auto bytes = EncodeOni(Frames(count, width, height), 30);
   EXPECT_TRUE(bytes.ok());
   return bytes.ok() ? *bytes : std::vector<uint8_t>{};
 }
@@ -75,7 +75,7 @@ TEST(OniFileCheck, WrittenRecordingPassesAndPlays) {
   const auto dir = test::TempDir("oni_check_valid");
   const auto frames = Frames(4, 64, 48);
   const std::string path = (dir / "valid.oni").string();
-  ASSERT_TRUE(vision::WriteOniFile(path, frames, 30).ok());
+  ASSERT_TRUE(WriteOniFile(path, frames, 30).ok());
   const auto summary = CheckOniFile(path);
   ASSERT_TRUE(summary.ok()) << summary.error().Message();
   EXPECT_EQ(summary->width, 64);
@@ -83,13 +83,13 @@ TEST(OniFileCheck, WrittenRecordingPassesAndPlays) {
   EXPECT_EQ(summary->fps, 30);
   EXPECT_EQ(summary->frames, 4);
   EXPECT_EQ(summary->bytes, std::filesystem::file_size(path));
-  auto bytes = vision::EncodeOni(frames, 30);
+  auto bytes = EncodeOni(frames, 30);
   ASSERT_TRUE(bytes.ok());
   EXPECT_TRUE(CheckOniBytes(*bytes, "valid.oni").ok());
 
   auto reader = hal::OpenNiDepthReader::Open(path);
   ASSERT_TRUE(reader.ok()) << reader.error().Message();
-  vision::DepthImage image;
+  DepthImage image;
   int played = 0;
   while ((*reader)->Read(2000, &image) == hal::DepthReadStatus::kFrame) ++played;
   EXPECT_EQ(played, 4);
