@@ -19,9 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int64_t kMaxSeed = std::numeric_limits<int64_t>::max();
-// Highest GPIO line offset accepted: above any chip this appliance is built on, low enough to
-// catch a pin number typed with an extra digit.
-constexpr int64_t kMaxGpioOffset = 4095;
 
 bool EndsWithOni(const std::string& text) {
   if (text.size() < 4) return false;
@@ -87,7 +84,7 @@ void ReadBodySource(TableReader& t, BodySourceConfig* out) {
   }
 }
 
-void ReadGpioLine(TableReader& t, std::string_view key, GpioLine* out) {
+void ReadGpioLine(TableReader& t, std::string_view key, hal::GpioLine* out) {
   if (!t.Require(key)) return;
   const toml::node* node = t.Node(key);
   if (node->is_string()) {
@@ -95,7 +92,7 @@ void ReadGpioLine(TableReader& t, std::string_view key, GpioLine* out) {
     t.String(key, &out->name, false, 128);
   } else if (node->is_integer()) {
     out->name.clear();
-    t.Integer(key, 0, kMaxGpioOffset, &out->offset);
+    t.Integer(key, 0, hal::kMaxGpioLineOffset, &out->offset);
   } else {
     t.FailWrongType(key, *node, "a line name (a string) or offset (an integer)");
   }
@@ -131,10 +128,10 @@ void ReadButtons(TableReader& t, ButtonsConfig* out) {
       }
       t.Bool("active_low", &out->active_low);
       t.Choice("bias",
-               {{"as-is", GpioBias::kAsIs},
-                {"disable", GpioBias::kDisable},
-                {"pull-up", GpioBias::kPullUp},
-                {"pull-down", GpioBias::kPullDown}},
+               {{hal::GpioBiasName(hal::GpioBias::kAsIs), hal::GpioBias::kAsIs},
+                {hal::GpioBiasName(hal::GpioBias::kDisable), hal::GpioBias::kDisable},
+                {hal::GpioBiasName(hal::GpioBias::kPullUp), hal::GpioBias::kPullUp},
+                {hal::GpioBiasName(hal::GpioBias::kPullDown), hal::GpioBias::kPullDown}},
                &out->bias);
       t.Integer("debounce_ms", 1, 500, &out->debounce_ms);
       t.Integer("long_press_ms", 100, 60000, &out->long_press_ms);
@@ -158,16 +155,18 @@ void ReadRender(TableReader& t, RenderConfig* out) {
   }
   t.RejectKeysOfOtherKinds("sink", RenderSinkKindName(out->sink),
                            {{"none", {}}, {"png", {"png_dir"}}, {"kms", {"kms_device"}}});
+  using render::GlBackend;
   t.Choice("backend",
-           {{RenderBackendName(RenderBackend::kAuto), RenderBackend::kAuto},
-            {RenderBackendName(RenderBackend::kEglDevice), RenderBackend::kEglDevice},
-            {RenderBackendName(RenderBackend::kEglSurfaceless), RenderBackend::kEglSurfaceless},
-            {RenderBackendName(RenderBackend::kOsMesa), RenderBackend::kOsMesa}},
+           {{GlBackendName(GlBackend::kAuto), GlBackend::kAuto},
+            {GlBackendName(GlBackend::kEglDevice), GlBackend::kEglDevice},
+            {GlBackendName(GlBackend::kEglSurfaceless), GlBackend::kEglSurfaceless},
+            {GlBackendName(GlBackend::kOsMesa), GlBackend::kOsMesa}},
            &out->backend);
-  t.Choice(
-      "layout",
-      {{"side-by-side", RenderLayout::kSideBySide}, {"superimposed", RenderLayout::kSuperimposed}},
-      &out->layout);
+  using render::FigureLayout;
+  t.Choice("layout",
+           {{FigureLayoutName(FigureLayout::kSideBySide), FigureLayout::kSideBySide},
+            {FigureLayoutName(FigureLayout::kSuperimposed), FigureLayout::kSuperimposed}},
+           &out->layout);
   t.Integer("width", 16, 7680, &out->width);
   t.Integer("height", 16, 4320, &out->height);
   t.Integer("samples", 0, 16, &out->samples);
@@ -281,20 +280,6 @@ std::string_view ButtonsKindName(ButtonsKind kind) {
   return "unknown";
 }
 
-std::string_view GpioBiasName(GpioBias bias) {
-  switch (bias) {
-    case GpioBias::kAsIs:
-      return "as-is";
-    case GpioBias::kDisable:
-      return "disable";
-    case GpioBias::kPullUp:
-      return "pull-up";
-    case GpioBias::kPullDown:
-      return "pull-down";
-  }
-  return "unknown";
-}
-
 std::string_view RenderSinkKindName(RenderSinkKind kind) {
   switch (kind) {
     case RenderSinkKind::kNone:
@@ -303,20 +288,6 @@ std::string_view RenderSinkKindName(RenderSinkKind kind) {
       return "png";
     case RenderSinkKind::kKms:
       return "kms";
-  }
-  return "unknown";
-}
-
-std::string_view RenderBackendName(RenderBackend backend) {
-  switch (backend) {
-    case RenderBackend::kAuto:
-      return "auto";
-    case RenderBackend::kEglDevice:
-      return "egl-device";
-    case RenderBackend::kEglSurfaceless:
-      return "egl-surfaceless";
-    case RenderBackend::kOsMesa:
-      return "osmesa";
   }
   return "unknown";
 }

@@ -66,10 +66,12 @@
 #include "base/result.h"
 #include "config/exercise_library.h"
 #include "config/program_file.h"
+#include "hal/gpio_options.h"
 #include "motion/adaptation_settings.h"
 #include "motion/compliance_settings.h"
 #include "motion/parameterized_player.h"
 #include "motion/patient_profile.h"
+#include "render/render_options.h"
 
 namespace vt::config {
 
@@ -123,32 +125,13 @@ enum class ButtonsKind {
   kGpiod,     // two GPIO lines through libgpiod
 };
 
-// The GPIO lines' bias: leave as configured, none, pull-up, pull-down ("as-is", "disable",
-// "pull-up", "pull-down").
-enum class GpioBias { kAsIs, kDisable, kPullUp, kPullDown };
-
-// One GPIO line, by name (as the device tree or gpioinfo calls it) or by offset on the chip.
-struct GpioLine {
-  // The line's name; empty when given by offset.
-  std::string name;
-  // The line's offset on the chip, [0, 4095]; -1 when given by name.
-  int offset = -1;
-
-  bool operator==(const GpioLine&) const = default;
-};
-
-// [buttons]: the backend and its settings; only the chosen kind's fields are read.
-struct ButtonsConfig {
+// [buttons]: the backend and its settings; only the chosen kind's fields are read. The gpiod
+// wiring (chip, start_line, stop_line, active_low, bias) is hal's own option type, filled here
+// directly: its ranges and defaults are defined once, in hal/gpio_options.h.
+struct ButtonsConfig : hal::GpioButtonWiring {
   ButtonsKind kind = ButtonsKind::kNone;
   // scripted: the script of presses (absolute; not checked here, the backend reads it).
   std::string script;
-  // gpiod: the chip (name such as "gpiochip0", or a /dev path), and the two buttons' lines.
-  std::string chip = "gpiochip0";
-  GpioLine start_line;
-  GpioLine stop_line;
-  // gpiod: pressed reads as low (a button to ground with a pull-up).
-  bool active_low = true;
-  GpioBias bias = GpioBias::kAsIs;
   // gpiod: debounce time, ms in [1, 500], and the hold that makes a long press, ms in
   // [100, 60000] and above debounce_ms.
   int debounce_ms = 30;
@@ -162,32 +145,17 @@ enum class RenderSinkKind {
   kKms,   // the kiosk display through DRM/KMS
 };
 
-// Which library makes the GL context ([render] backend); render/gl_context.h's GlBackend, named
-// here because config/ does not depend on render/.
-enum class RenderBackend {
-  kAuto,            // the EGL device platform, then EGL surfaceless, then OSMesa
-  kEglDevice,       // "egl-device"
-  kEglSurfaceless,  // "egl-surfaceless"
-  kOsMesa,          // "osmesa"
-};
-
-// Where the patient's figure stands ([render] layout).
-enum class RenderLayout {
-  kSideBySide,    // "side-by-side": beside the therapist
-  kSuperimposed,  // "superimposed": over the therapist, translucent
-};
-
 // [render]: the frame sink, the GL back end, and the frames' size, look and rate.
+// The back end and layout are render's own types (render/render_options.h), filled directly.
 struct RenderConfig {
   RenderSinkKind sink = RenderSinkKind::kNone;
-  RenderBackend backend = RenderBackend::kAuto;
-  RenderLayout layout = RenderLayout::kSideBySide;
+  render::GlBackend backend = render::GlBackend::kAuto;
+  render::FigureLayout layout = render::FigureLayout::kSideBySide;
   // Frame size, pixels: width [16, 7680], height [16, 4320].
-  int width = 1280;
-  int height = 720;
-  // Multisample anti-aliasing samples, [0, 16] (0: none). None by default: 4x triples a frame's
-  // cost on a software rasteriser (BENCHMARKS.md); a kiosk with a GPU sets 4.
-  int samples = 0;
+  int width = render::kKioskWidth;
+  int height = render::kKioskHeight;
+  // Multisample anti-aliasing samples, [0, 16] (0: none): render::kKioskSamples by default.
+  int samples = render::kKioskSamples;
   // png: where frames are written (absolute; default <config dir>/png; created at start).
   // Empty for the other sinks.
   std::string png_dir;
@@ -247,9 +215,7 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path,
 // "simulated", "replay", "openni" and the like: the spellings the file uses.
 std::string_view BodySourceKindName(BodySourceKind kind);
 std::string_view ButtonsKindName(ButtonsKind kind);
-std::string_view GpioBiasName(GpioBias bias);
 std::string_view RenderSinkKindName(RenderSinkKind kind);
 // "auto", "egl-device", "egl-surfaceless", "osmesa".
-std::string_view RenderBackendName(RenderBackend backend);
 
 }  // namespace vt::config

@@ -26,7 +26,6 @@ constexpr unsigned kEventsPerRead = 16;
 // Reads per line per Poll: enough to drain a queue that refills while it is read, few enough
 // that a line stuck signalling cannot hold up the loop.
 constexpr int kMaxReadsPerPoll = 8;
-constexpr unsigned kMaxOffset = 65535;
 constexpr double kMaxRetryIntervalS = 3600.0;
 
 using ChipPtr = CHandle<gpiod_chip, gpiod_chip_close>;
@@ -34,25 +33,9 @@ using LinePtr = CHandle<gpiod_line, gpiod_line_release>;
 
 std::string Quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
 
-// The offset `spec` names when it is all decimal digits.
-std::optional<unsigned> LineOffset(std::string_view spec) {
-  if (spec.empty() || spec.size() > 5) return std::nullopt;
-  unsigned offset = 0;
-  for (char c : spec) {
-    if (c < '0' || c > '9') return std::nullopt;
-    offset = offset * 10 + static_cast<unsigned>(c - '0');
-  }
-  return offset;
-}
-
-bool AllDigits(std::string_view spec) {
-  return !spec.empty() &&
-         std::all_of(spec.begin(), spec.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
 // "line 17" or "line 'BTN_START'".
-std::string LineLabel(std::string_view spec) {
-  return AllDigits(spec) ? "line " + std::string(spec) : "line " + Quoted(spec);
+std::string LineLabel(const GpioLine& line) {
+  return line.offset >= 0 ? "line " + std::to_string(line.offset) : "line " + Quoted(line.name);
 }
 
 std::string ChipLabel(const GpiodButtonsOptions& options) {
@@ -61,8 +44,8 @@ std::string ChipLabel(const GpiodButtonsOptions& options) {
 
 // "GPIO chip 'gpiochip0' line 17 (start button)".
 std::string LineContext(const GpiodButtonsOptions& options, size_t index) {
-  const std::string& spec = index == kStart ? options.start_line : options.stop_line;
-  return ChipLabel(options) + " " + LineLabel(spec) + " (" +
+  const GpioLine& line = index == kStart ? options.start_line : options.stop_line;
+  return ChipLabel(options) + " " + LineLabel(line) + " (" +
          std::string(ButtonName(kButtons[index])) + " button)";
 }
 
@@ -101,12 +84,12 @@ class LibgpiodLines : public GpioButtonLines {
     }
     const int flags = RequestFlags(options);
     for (size_t i : {kStart, kStop}) {
-      const std::string& spec = i == kStart ? options.start_line : options.stop_line;
+      const GpioLine& wanted = i == kStart ? options.start_line : options.stop_line;
       const std::string context = LineContext(options, i);
       errno = 0;
       gpiod_line* line = nullptr;
-      if (const auto offset = LineOffset(spec)) {
-        line = gpiod_chip_get_line(lines->chip_.get(), *offset);
+      if (wanted.offset >= 0) {
+        line = gpiod_chip_get_line(lines->chip_.get(), static_cast<unsigned>(wanted.offset));
         if (line == nullptr) {
           const int error = errno != 0 ? errno : EINVAL;
           return Error{"", 0,
@@ -115,7 +98,7 @@ class LibgpiodLines : public GpioButtonLines {
                            "): " + ErrnoText(error)};
         }
       } else {
-        line = gpiod_chip_find_line(lines->chip_.get(), spec.c_str());
+        line = gpiod_chip_find_line(lines->chip_.get(), wanted.name.c_str());
         if (line == nullptr) {
           const int error = errno != 0 ? errno : ENOENT;
           return Error{"", 0, context + ": no line of that name: " + ErrnoText(error)};
@@ -189,16 +172,17 @@ bool GpiodButtonsOptions::Validate(std::string* reason) const {
   };
   if (chip.empty()) return fail("no GPIO chip given");
   for (size_t i : {kStart, kStop}) {
-    const std::string& spec = i == kStart ? start_line : stop_line;
+    const GpioLine& line = i == kStart ? start_line : stop_line;
     const std::string button(ButtonName(kButtons[i]));
-    if (spec.empty()) return fail("no GPIO line given for the " + button + " button");
-    if (AllDigits(spec) && (!LineOffset(spec) || *LineOffset(spec) > kMaxOffset)) {
-      return fail("GPIO line offset " + spec + " of the " + button + " button is above " +
-                  std::to_string(kMaxOffset));
+    if (line.offset < 0 && line.name.empty()) {
+      return fail("no GPIO line given for the " + button + " button");
+    }
+    if (line.offset > kMaxGpioLineOffset) {
+      return fail("GPIO line offset " + std::to_string(line.offset) + " of the " + button +
+                  " button is above " + std::to_string(kMaxGpioLineOffset));
     }
   }
-  const auto start_offset = LineOffset(start_line);
-  if (start_line == stop_line || (start_offset && start_offset == LineOffset(stop_line))) {
+  if (start_line == stop_line) {
     return fail("the start and stop buttons are on the same GPIO " + LineLabel(start_line));
   }
   std::string debounce_reason;

@@ -12,48 +12,13 @@
 #include "base/result.h"
 #include "hal/button_debouncer.h"
 #include "hal/buttons.h"
+#include "hal/gpio_options.h"
 
 namespace vt::hal {
 
-// The pull resistor a line is requested with. kAsIs keeps whatever the board (device tree,
-// firmware) set up; the others need a kernel of 5.5 or later.
-enum class GpioBias { kAsIs, kDisable, kPullUp, kPullDown };
-
-// "as-is", "disable", "pull-up" or "pull-down", as configuration files spell it.
-constexpr std::string_view GpioBiasName(GpioBias bias) {
-  switch (bias) {
-    case GpioBias::kAsIs:
-      return "as-is";
-    case GpioBias::kDisable:
-      return "disable";
-    case GpioBias::kPullUp:
-      return "pull-up";
-    case GpioBias::kPullDown:
-      return "pull-down";
-  }
-  return "unknown";
-}
-
-// The bias GpioBiasName spells `name`, if any.
-constexpr std::optional<GpioBias> GpioBiasFromName(std::string_view name) {
-  if (name == "as-is") return GpioBias::kAsIs;
-  if (name == "disable") return GpioBias::kDisable;
-  if (name == "pull-up") return GpioBias::kPullUp;
-  if (name == "pull-down") return GpioBias::kPullDown;
-  return std::nullopt;
-}
-
-struct GpiodButtonsOptions {
-  // The chip: its name ("gpiochip0"), its /dev path, its label ("pinctrl-bcm2711") or its number
-  // ("0"), as gpiod_chip_open_lookup() and `gpiodetect` understand it.
-  std::string chip = "gpiochip0";
-  // Each button's line: its name ("BTN_START", as `gpioinfo` lists it), or its offset on the chip
-  // written in decimal digits ("17"), at most 65535. The two must differ.
-  std::string start_line;
-  std::string stop_line;
-  // The button pulls the line low when pushed (a switch to ground with a pull-up).
-  bool active_low = false;
-  GpioBias bias = GpioBias::kAsIs;
+// The wiring (hal/gpio_options.h, which config/ fills) and how the buttons are read. The two
+// lines must differ.
+struct GpiodButtonsOptions : GpioButtonWiring {
   DebounceOptions debounce;
   // How often Poll tries to open the device again while it is gone, seconds, in (0, 3600].
   double retry_interval_s = 1.0;

@@ -329,20 +329,6 @@ Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfi
 
 }  // namespace
 
-std::string_view GlBackendName(GlBackend backend) {
-  switch (backend) {
-    case GlBackend::kAuto:
-      return "auto";
-    case GlBackend::kEglDevice:
-      return "egl-device";
-    case GlBackend::kEglSurfaceless:
-      return "egl-surfaceless";
-    case GlBackend::kOsMesa:
-      return "osmesa";
-  }
-  return "unknown";
-}
-
 Result<GlBackend> ParseGlBackend(std::string_view name) {
   for (const GlBackend each :
        {GlBackend::kAuto, GlBackend::kEglDevice, GlBackend::kEglSurfaceless, GlBackend::kOsMesa}) {

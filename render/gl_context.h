@@ -12,16 +12,9 @@
 
 #include "base/result.h"
 #include "render/gl_api.h"
+#include "render/render_options.h"
 
 namespace vt::render {
-
-// Which library and platform makes the context.
-enum class GlBackend {
-  kAuto,            // kEglDevice, then kEglSurfaceless, then kOsMesa: the first that works
-  kEglDevice,       // EGL_EXT_platform_device: a GPU (or llvmpipe's software device), no display
-  kEglSurfaceless,  // EGL_MESA_platform_surfaceless
-  kOsMesa,          // libOSMesa (loaded at run time), Mesa's software rasteriser in memory
-};
 
 // Which GL flavour the context speaks; the renderer's shaders are written for both.
 enum class GlProfile {
@@ -30,8 +23,6 @@ enum class GlProfile {
   kGles3,   // OpenGL ES 3.0 (EGL only; OSMesa has no ES)
 };
 
-// "auto", "egl-device", "egl-surfaceless", "osmesa".
-std::string_view GlBackendName(GlBackend backend);
 // The inverse of GlBackendName; an error names the unknown word and the known ones.
 Result<GlBackend> ParseGlBackend(std::string_view name);
 

@@ -3,14 +3,10 @@
 
 #include <Eigen/Core>
 
+#include "render/render_options.h"
 #include "render/scene.h"
 
 namespace vt::render {
-
-enum class FigureLayout {
-  kSideBySide,    // therapist on the screen's left, patient on its right
-  kSuperimposed,  // the patient's figure over the therapist's, pelvis on pelvis
-};
 
 // The gap between the two figures' bounding boxes in the side-by-side layout, metres.
 inline constexpr double kSideBySideGapM = 0.3;

@@ -17,16 +17,12 @@
 
 namespace vt::render {
 
-// The kiosk's resolution (issue #6: 1280x720, read from 2 m).
-inline constexpr int kKioskWidth = 1280;
-inline constexpr int kKioskHeight = 720;
-
 struct RendererOptions {
   int width = kKioskWidth;    // pixels, in [16, 8192]
   int height = kKioskHeight;  // pixels, in [16, 8192]
   GlContextOptions context;
   // Multisample anti-aliasing samples, 0 or 1 for none; clamped to what the context offers.
-  int samples = 4;
+  int samples = kPictureSamples;
   // TrueType fonts for TextDrawable (regular and bold).
   std::string font_path = kDejaVuSans;
   std::string bold_font_path = kDejaVuSansBold;

@@ -10,28 +10,6 @@
 
 namespace vt::daemon {
 
-namespace {
-
-hal::GpioBias ToHal(config::GpioBias bias) {
-  switch (bias) {
-    case config::GpioBias::kAsIs:
-      return hal::GpioBias::kAsIs;
-    case config::GpioBias::kDisable:
-      return hal::GpioBias::kDisable;
-    case config::GpioBias::kPullUp:
-      return hal::GpioBias::kPullUp;
-    case config::GpioBias::kPullDown:
-      return hal::GpioBias::kPullDown;
-  }
-  return hal::GpioBias::kAsIs;
-}
-
-std::string LineText(const config::GpioLine& line) {
-  return line.offset >= 0 ? std::to_string(line.offset) : line.name;
-}
-
-}  // namespace
-
 Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
     const config::BodySourceConfig& config,
     std::shared_ptr<const motion::PreparedExercise> exercise) {
@@ -98,11 +76,8 @@ Result<std::unique_ptr<hal::Buttons>> OpenButtons(const config::ButtonsConfig& c
     }
     case config::ButtonsKind::kGpiod: {
       hal::GpiodButtonsOptions options;
-      options.chip = config.chip;
-      options.start_line = LineText(config.start_line);
-      options.stop_line = LineText(config.stop_line);
-      options.active_low = config.active_low;
-      options.bias = ToHal(config.bias);
+      // The wiring as the configuration filled it: one type, no translation.
+      static_cast<hal::GpioButtonWiring&>(options) = config;
       options.debounce = debounce;
       auto buttons = hal::GpiodButtons::OpenOrRetry(options);
       if (!buttons) return buttons.error();

@@ -11,25 +11,6 @@
 namespace vt::daemon {
 namespace {
 
-render::GlBackend ToGlBackend(config::RenderBackend backend) {
-  switch (backend) {
-    case config::RenderBackend::kAuto:
-      return render::GlBackend::kAuto;
-    case config::RenderBackend::kEglDevice:
-      return render::GlBackend::kEglDevice;
-    case config::RenderBackend::kEglSurfaceless:
-      return render::GlBackend::kEglSurfaceless;
-    case config::RenderBackend::kOsMesa:
-      return render::GlBackend::kOsMesa;
-  }
-  return render::GlBackend::kAuto;
-}
-
-render::FigureLayout ToFigureLayout(config::RenderLayout layout) {
-  return layout == config::RenderLayout::kSuperimposed ? render::FigureLayout::kSuperimposed
-                                                       : render::FigureLayout::kSideBySide;
-}
-
 Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& config,
                                                     std::string* description) {
   if (config.sink == config::RenderSinkKind::kPng) {
@@ -66,12 +47,11 @@ Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderCon
   options.width = config.width;
   options.height = config.height;
   options.samples = config.samples;
-  options.context.backend = ToGlBackend(config.backend);
+  options.context.backend = config.backend;
   auto renderer = render::Renderer::TryCreate(options);
   if (!renderer) return Error{"", 0, "renderer: " + renderer.error().Message()};
-  return std::unique_ptr<KioskDisplay>(new KioskDisplay(std::move(*renderer), std::move(*sink),
-                                                        ToFigureLayout(config.layout),
-                                                        std::move(sink_description)));
+  return std::unique_ptr<KioskDisplay>(new KioskDisplay(
+      std::move(*renderer), std::move(*sink), config.layout, std::move(sink_description)));
 }
 
 KioskDisplay::KioskDisplay(render::Renderer renderer, std::unique_ptr<render::FrameSink> sink,

@@ -193,18 +193,18 @@ TEST(DaemonConfig, ReadsEverySectionAndTheExercisesInOrder) {
   EXPECT_EQ(config->body_source.seed, 4u);
   EXPECT_EQ(config->buttons.kind, ButtonsKind::kGpiod);
   EXPECT_EQ(config->buttons.chip, "gpiochip2");
-  EXPECT_EQ(config->buttons.start_line, (GpioLine{"START", -1}));
-  EXPECT_EQ(config->buttons.stop_line, (GpioLine{"", 17}));
+  EXPECT_EQ(config->buttons.start_line, (hal::GpioLine{"START", -1}));
+  EXPECT_EQ(config->buttons.stop_line, (hal::GpioLine{"", 17}));
   EXPECT_FALSE(config->buttons.active_low);
-  EXPECT_EQ(config->buttons.bias, GpioBias::kPullUp);
+  EXPECT_EQ(config->buttons.bias, hal::GpioBias::kPullUp);
   EXPECT_EQ(config->buttons.debounce_ms, 10);
   EXPECT_EQ(config->buttons.long_press_ms, 800);
   EXPECT_EQ(config->render.sink, RenderSinkKind::kPng);
   EXPECT_EQ(config->render.width, 640);
   EXPECT_EQ(config->render.height, 480);
   EXPECT_EQ(config->render.every_n_ticks, 3);
-  EXPECT_EQ(config->render.backend, RenderBackend::kOsMesa);
-  EXPECT_EQ(config->render.layout, RenderLayout::kSuperimposed);
+  EXPECT_EQ(config->render.backend, render::GlBackend::kOsMesa);
+  EXPECT_EQ(config->render.layout, render::FigureLayout::kSuperimposed);
   EXPECT_EQ(config->render.samples, 0);
   EXPECT_EQ(config->render.png_dir, Normal(dir / "png"));
   EXPECT_EQ(config->render.kms_device, "");
@@ -561,7 +561,7 @@ TEST(DaemonConfig, ReturnsTheEarliestErrorAndListsAllInFileOrder) {
 TEST(DaemonConfig, KindNamesMatchTheFilesSpelling) {
   EXPECT_EQ(BodySourceKindName(BodySourceKind::kOpenNi), "openni");
   EXPECT_EQ(ButtonsKindName(ButtonsKind::kScripted), "scripted");
-  EXPECT_EQ(GpioBiasName(GpioBias::kPullDown), "pull-down");
+  EXPECT_EQ(hal::GpioBiasName(hal::GpioBias::kPullDown), "pull-down");
   EXPECT_EQ(RenderSinkKindName(RenderSinkKind::kKms), "kms");
 }
 

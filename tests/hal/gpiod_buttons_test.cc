@@ -23,8 +23,8 @@ constexpr char kMissingChip[] = "vt-test-no-such-gpiochip";
 GpiodButtonsOptions ValidOptions() {
   GpiodButtonsOptions options;
   options.chip = kMissingChip;
-  options.start_line = "17";
-  options.stop_line = "BTN_STOP";
+  options.start_line = {"", 17};
+  options.stop_line = {"BTN_STOP", -1};
   return options;
 }
 
@@ -37,8 +37,8 @@ std::string Invalid(const GpiodButtonsOptions& options) {
 TEST(GpiodButtonsOptions, AcceptsLinesByOffsetOrName) {
   EXPECT_EQ(Invalid(ValidOptions()), "(valid)");
   GpiodButtonsOptions options = ValidOptions();
-  options.start_line = "BTN_START";
-  options.stop_line = "0";
+  options.start_line = {"BTN_START", -1};
+  options.stop_line = {"", 0};
   options.active_low = true;
   options.bias = GpioBias::kPullUp;
   EXPECT_EQ(Invalid(options), "(valid)");
@@ -48,7 +48,7 @@ TEST(GpiodButtonsOptions, AcceptsLinesByOffsetOrName) {
 TEST(GpiodButtonsOptions, NeedsAChipAndBothLines) {
   EXPECT_EQ(Invalid(GpiodButtonsOptions{}), "no GPIO line given for the start button");
   GpiodButtonsOptions options = ValidOptions();
-  options.stop_line.clear();
+  options.stop_line = {};
   EXPECT_EQ(Invalid(options), "no GPIO line given for the stop button");
   options = ValidOptions();
   options.chip.clear();
@@ -58,22 +58,18 @@ TEST(GpiodButtonsOptions, NeedsAChipAndBothLines) {
 
 TEST(GpiodButtonsOptions, RejectsBothButtonsOnOneLine) {
   GpiodButtonsOptions options = ValidOptions();
-  options.stop_line = "17";
+  options.stop_line = {"", 17};
   EXPECT_EQ(Invalid(options), "the start and stop buttons are on the same GPIO line 17");
-  options.stop_line = "0017";  // The same offset, written differently.
-  EXPECT_EQ(Invalid(options), "the start and stop buttons are on the same GPIO line 17");
-  options.start_line = options.stop_line = "BTN";
+  options.start_line = options.stop_line = {"BTN", -1};
   EXPECT_EQ(Invalid(options), "the start and stop buttons are on the same GPIO line 'BTN'");
 }
 
 TEST(GpiodButtonsOptions, RejectsAnOffsetTooLarge) {
   GpiodButtonsOptions options = ValidOptions();
-  options.stop_line = "65536";
-  EXPECT_EQ(Invalid(options), "GPIO line offset 65536 of the stop button is above 65535");
-  options.stop_line = "99999999999999999999";
-  EXPECT_EQ(Invalid(options),
-            "GPIO line offset 99999999999999999999 of the stop button is above 65535");
-  options.stop_line = "65535";
+  // The one range, hal/gpio_options.h's, which the configuration's reader also applies.
+  options.stop_line = {"", kMaxGpioLineOffset + 1};
+  EXPECT_EQ(Invalid(options), "GPIO line offset 4096 of the stop button is above 4095");
+  options.stop_line = {"", kMaxGpioLineOffset};
   EXPECT_EQ(Invalid(options), "(valid)");
 }
 
@@ -105,7 +101,7 @@ TEST(GpioBias, NamesRoundTrip) {
 
 TEST(GpiodButtons, OpenRejectsInvalidOptions) {
   GpiodButtonsOptions options = ValidOptions();
-  options.start_line.clear();
+  options.start_line = {};
   const auto buttons = GpiodButtons::Open(options);
   ASSERT_FALSE(buttons.ok());
   EXPECT_EQ(buttons.error().Message(), "GPIO buttons: no GPIO line given for the start button");

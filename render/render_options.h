@@ -1,0 +1,54 @@
+// The renderer's options that the configuration chooses, vendor-free (no GL header): the one
+// place their values, names and defaults are defined. config/ fills its [render] table with
+// these types directly; render/ uses them.
+#pragma once
+
+#include <string_view>
+
+namespace vt::render {
+
+// Which library and platform makes the GL context.
+enum class GlBackend {
+  kAuto,            // kEglDevice, then kEglSurfaceless, then kOsMesa: the first that works
+  kEglDevice,       // EGL_EXT_platform_device: a GPU (or llvmpipe's software device), no display
+  kEglSurfaceless,  // EGL_MESA_platform_surfaceless
+  kOsMesa,          // libOSMesa (loaded at run time), Mesa's software rasteriser in memory
+};
+
+// "auto", "egl-device", "egl-surfaceless", "osmesa", as configuration files spell it.
+constexpr std::string_view GlBackendName(GlBackend backend) {
+  switch (backend) {
+    case GlBackend::kAuto:
+      return "auto";
+    case GlBackend::kEglDevice:
+      return "egl-device";
+    case GlBackend::kEglSurfaceless:
+      return "egl-surfaceless";
+    case GlBackend::kOsMesa:
+      return "osmesa";
+  }
+  return "unknown";
+}
+
+// Where the patient's figure stands.
+enum class FigureLayout {
+  kSideBySide,    // "side-by-side": therapist on the screen's left, patient on its right
+  kSuperimposed,  // "superimposed": the patient's figure over the therapist's, pelvis on pelvis
+};
+
+// "side-by-side" or "superimposed".
+constexpr std::string_view FigureLayoutName(FigureLayout layout) {
+  return layout == FigureLayout::kSuperimposed ? "superimposed" : "side-by-side";
+}
+
+// The kiosk's resolution (issue #6: 1280x720, read from 2 m).
+inline constexpr int kKioskWidth = 1280;
+inline constexpr int kKioskHeight = 720;
+
+// Multisample anti-aliasing samples. The kiosk renders without (4x triples a frame's cost on a
+// software rasteriser, BENCHMARKS.md; a kiosk with a GPU sets 4); offline pictures (the
+// renderer's own default, `vtherapist render`) use 4.
+inline constexpr int kKioskSamples = 0;
+inline constexpr int kPictureSamples = 4;
+
+}  // namespace vt::render
