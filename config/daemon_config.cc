@@ -133,8 +133,8 @@ void ReadButtons(TableReader& t, ButtonsConfig* out) {
                 {hal::GpioBiasName(hal::GpioBias::kPullUp), hal::GpioBias::kPullUp},
                 {hal::GpioBiasName(hal::GpioBias::kPullDown), hal::GpioBias::kPullDown}},
                &out->bias);
-      t.Integer("debounce_ms", 1, 500, &out->debounce_ms);
-      t.Integer("long_press_ms", 100, 60000, &out->long_press_ms);
+      t.Integer("debounce_ms", hal::kMinDebounceMs, hal::kMaxDebounceMs, &out->debounce_ms);
+      t.Integer("long_press_ms", hal::kMinLongPressMs, hal::kMaxLongPressMs, &out->long_press_ms);
       if (out->long_press_ms <= out->debounce_ms) {
         t.Fail(t.Has("long_press_ms") ? "long_press_ms" : "debounce_ms",
                "long_press_ms " + std::to_string(out->long_press_ms) +

@@ -66,6 +66,7 @@
 #include "base/result.h"
 #include "config/exercise_library.h"
 #include "config/program_file.h"
+#include "hal/button_debouncer.h"
 #include "hal/gpio_options.h"
 #include "motion/adaptation_settings.h"
 #include "motion/compliance_settings.h"
@@ -132,10 +133,10 @@ struct ButtonsConfig : hal::GpioButtonWiring {
   ButtonsKind kind = ButtonsKind::kNone;
   // scripted: the script of presses (absolute; not checked here, the backend reads it).
   std::string script;
-  // gpiod: debounce time, ms in [1, 500], and the hold that makes a long press, ms in
-  // [100, 60000] and above debounce_ms.
-  int debounce_ms = 30;
-  int long_press_ms = 1500;
+  // Debounce time, ms in [1, 500], and the hold that makes a long press, ms in [100, 60000] and
+  // above debounce_ms: hal/button_debouncer.h's defaults and ranges.
+  int debounce_ms = hal::kDefaultDebounceMs;
+  int long_press_ms = hal::kDefaultLongPressMs;
 };
 
 // Where rendered frames go ([render] sink).

@@ -10,12 +10,22 @@
 
 namespace vt::hal {
 
+// The times a configuration sets ([buttons] debounce_ms and long_press_ms, which config/ reads
+// with these), milliseconds: the one default and the one range of each. Mechanical push buttons
+// settle within 5-20 ms; 30 ms leaves margin yet feels instant. DebounceOptions::Validate's own
+// limits are wider (0 ms is valid there: tests and scripts that want raw presses).
+inline constexpr int kDefaultDebounceMs = 30;
+inline constexpr int kMinDebounceMs = 1;
+inline constexpr int kMaxDebounceMs = 500;
+inline constexpr int kDefaultLongPressMs = 1500;
+inline constexpr int kMinLongPressMs = 100;
+inline constexpr int kMaxLongPressMs = 60000;
+
 struct DebounceOptions {
-  // How long the raw level must stay unchanged to count, seconds, in [0, 1]. Mechanical push
-  // buttons settle within 5-20 ms; 30 ms leaves margin yet feels instant.
-  double debounce_s = 0.030;
+  // How long the raw level must stay unchanged to count, seconds, in [0, 1].
+  double debounce_s = kDefaultDebounceMs / 1000.0;
   // How long a press must be held to be a long press, seconds, in (debounce_s, 60].
-  double long_press_s = 1.5;
+  double long_press_s = kDefaultLongPressMs / 1000.0;
 
   // Whether the ranges above hold (both finite); when not, says why in `reason` (may be null).
   bool Validate(std::string* reason) const;

@@ -15,7 +15,7 @@ set(allowed_vision "base;motion")
 set(allowed_config "base;motion")
 # ... and single headers of a module it may not include otherwise: config fills hal's and render's
 # vendor-free option types directly (README, "Layout").
-set(allowed_files_config "hal/gpio_options.h;render/render_options.h")
+set(allowed_files_config "hal/button_debouncer.h;hal/gpio_options.h;render/render_options.h")
 set(allowed_hal "base;motion;vision")
 set(allowed_render "base;motion")
 set(allowed_daemon/store "base;motion")
