@@ -179,14 +179,10 @@ int HumanBody::JointIndex(const std::string& joint_name) const {
   return -1;
 }
 
-Result<HumanBody> LoadHumanBody(const std::string& path) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string error, warning;
-  const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
-  const bool loaded = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
-                             : loader.LoadASCIIFromFile(&model, &error, &warning, path);
-  if (!loaded) return Error{path, 0, "not a readable glTF file: " + error};
+namespace {
+
+// The body of a model tinygltf read from `path`.
+Result<HumanBody> BodyFromModel(const tinygltf::Model& model, const std::string& path) {
   // The first node with both a mesh and a skin is the body.
   const tinygltf::Node* body_node = nullptr;
   for (const tinygltf::Node& node : model.nodes) {
@@ -223,6 +219,31 @@ Result<HumanBody> LoadHumanBody(const std::string& path) {
     }
   }
   return body;
+}
+
+}  // namespace
+
+Result<HumanBody> LoadHumanBody(const std::string& path) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+  const bool loaded = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
+                             : loader.LoadASCIIFromFile(&model, &error, &warning, path);
+  if (!loaded) return Error{path, 0, "not a readable glTF file: " + error};
+  return BodyFromModel(model, path);
+}
+
+Result<HumanBody> ParseHumanBodyGlb(std::span<const uint8_t> bytes, const std::string& name) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string error, warning;
+  if (bytes.size() > (1u << 30)) return Error{name, 0, "larger than 1 GiB"};
+  if (!loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
+                                   static_cast<unsigned int>(bytes.size()), "")) {
+    return Error{name, 0, "not a readable glTF file: " + error};
+  }
+  return BodyFromModel(model, name);
 }
 
 std::vector<Eigen::Affine3f> SkinningTransforms(const HumanBody& body,

@@ -56,6 +56,9 @@ struct HumanBody {
 // weights that do not sum to 1, a joint listed before its parent.
 Result<HumanBody> LoadHumanBody(const std::string& path);
 
+// The same from the bytes of a .glb file; `name` stands for the file in errors.
+Result<HumanBody> ParseHumanBodyGlb(std::span<const uint8_t> bytes, const std::string& name);
+
 // The skinning transform of every joint (posed world transform times the inverse bind
 // transform) from each joint's rotation relative to its bind orientation, in its parent's frame
 // (`local_rotations`, one per joint; identity everywhere is the bind pose), with the root moved

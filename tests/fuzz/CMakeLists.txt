@@ -11,7 +11,8 @@ set(vt_fuzz_harnesses
     program:config
     patient_profile:config
     exercise_metadata:config
-    oni_file_check:vision)
+    oni_file_check:vision
+    human_body:vision)
 
 foreach(entry ${vt_fuzz_harnesses})
   string(REPLACE ":" ";" parts ${entry})
