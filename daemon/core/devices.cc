@@ -15,7 +15,6 @@ Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
     std::shared_ptr<const motion::PreparedExercise> exercise) {
   switch (config.kind) {
     case config::BodySourceKind::kSimulated: {
-      if (exercise == nullptr) return Error{"", 0, "no exercise for the simulated patient"};
       motion::PatientProfile profile = config.patient;
       profile.seed = config.seed;
       auto source = hal::SimulatedBodySource::Create(std::move(exercise), profile);

@@ -14,14 +14,6 @@ motion::Prescription Once(motion::Prescription p) {
 
 }  // namespace
 
-Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Load(const config::ProgramExercise& program,
-                                                             double rate_hz) {
-  auto prepared =
-      motion::PreparedExercise::Load(program.entry.demonstration, program.entry.correction_percent);
-  if (!prepared) return prepared.error();
-  return Create(program, std::move(*prepared), rate_hz);
-}
-
 Result<std::unique_ptr<ExerciseRunner>> ExerciseRunner::Create(
     const config::ProgramExercise& program,
     std::shared_ptr<const motion::PreparedExercise> prepared, double rate_hz) {

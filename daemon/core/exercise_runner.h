@@ -40,13 +40,9 @@ class ExerciseRunner {
     kFinished,  // every repetition of every set is done
   };
 
-  // Loads the exercise's demonstration, applies its constraint correction (§3.2) and prepares
-  // the first repetition (motion::PreparedExercise). Errors name the demonstration file.
-  // `rate_hz` is the loop's: the prescribed target range of motion is sampled at it.
-  static Result<std::unique_ptr<ExerciseRunner>> Load(const config::ProgramExercise& exercise,
-                                                      double rate_hz);
-  // The same on an exercise prepared already (which must be `exercise`'s demonstration with its
-  // correction); errors name the demonstration.
+  // Prepares the first repetition of `exercise` from `prepared` (its demonstration, loaded and
+  // corrected once: motion::PreparedExercise). `rate_hz` is the loop's: the prescribed target
+  // range of motion is sampled at it. Errors name the demonstration.
   static Result<std::unique_ptr<ExerciseRunner>> Create(
       const config::ProgramExercise& exercise,
       std::shared_ptr<const motion::PreparedExercise> prepared, double rate_hz);

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
-#include <sstream>
 
 #include "daemon/report/report_summary.h"
 #include "daemon/report/svg_plot.h"

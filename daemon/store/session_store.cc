@@ -5,7 +5,6 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <utility>
@@ -126,8 +125,7 @@ Status CreateParentDirectories(const std::string& path) {
     partial /= part;
     if (mkdir(partial.c_str(), 0700) == 0) continue;
     if (errno != EEXIST) {
-      return Error{path, 0,
-                   "cannot create the directory " + partial.string() + ": " + std::strerror(errno)};
+      return Error{path, 0, "cannot create the directory " + partial.string() + ": " + ErrnoText()};
     }
   }
   std::error_code error;
@@ -143,8 +141,7 @@ Status MakeFilesPrivate(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm"}) {
     const std::string file = path + suffix;
     if (chmod(file.c_str(), 0600) != 0 && errno != ENOENT) {
-      return Error{path, 0,
-                   "cannot make " + file + " private (mode 0600): " + std::strerror(errno)};
+      return Error{path, 0, "cannot make " + file + " private (mode 0600): " + ErrnoText()};
     }
   }
   return {};
@@ -223,7 +220,7 @@ Result<SessionStore> SessionStore::Open(const std::string& path, const std::stri
   if (path.empty()) return Error{"", 0, "the session database path is empty"};
   const PrivateUmask private_umask;
   if (auto created = CreateParentDirectories(path); !created) return created.error();
-  auto db = OpenSqlite(path, /*create=*/true, vfs);
+  auto db = OpenSqlite(path, SqliteOpenMode::kCreate, vfs);
   if (!db) return db.error();
   sqlite3* raw = db->get();
   sqlite3_busy_timeout(raw, kBusyTimeoutMs);
@@ -274,12 +271,9 @@ Result<SessionStore> SessionStore::OpenReadOnly(const std::string& path) {
     return Error{path, 0, "cannot open the session database: " + ErrnoText()};
   }
   if (!S_ISREG(info.st_mode)) return Error{path, 0, "not a regular file"};
-  sqlite3* raw = nullptr;
-  const int rc =
-      sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr);
-  SqliteDb db(raw);  // owned even on failure, since it carries the message
-  if (rc != SQLITE_OK) return SqliteError(db.get(), path, "cannot open the session database");
-  sqlite3_extended_result_codes(db.get(), 1);
+  auto opened = OpenSqlite(path, SqliteOpenMode::kReadOnly, "", "cannot open the session database");
+  if (!opened) return opened.error();
+  SqliteDb db = std::move(*opened);
   sqlite3_busy_timeout(db.get(), kBusyTimeoutMs);
   // The first read parses the header: a file that is not SQLite fails here.
   auto application_id = QueryInt(db.get(), path, "PRAGMA application_id");
@@ -307,12 +301,9 @@ Result<SessionStore> SessionStore::OpenReadOnly(const std::string& path) {
   }
   // An older schema: a copy in memory (SQLite's online backup, which reads one consistent
   // snapshot) is migrated, and the file is left as it was.
-  sqlite3* raw_copy = nullptr;
-  const int copy_rc =
-      sqlite3_open_v2(":memory:", &raw_copy, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX, nullptr);
-  SqliteDb copy(raw_copy);
-  if (copy_rc != SQLITE_OK) return SqliteError(copy.get(), path, "cannot make a copy in memory");
-  sqlite3_extended_result_codes(copy.get(), 1);
+  auto copied = OpenSqlite(":memory:", SqliteOpenMode::kReadWrite);
+  if (!copied) return Error{path, 0, "cannot make a copy in memory: " + copied.error().reason};
+  SqliteDb copy = std::move(*copied);
   sqlite3_backup* backup = sqlite3_backup_init(copy.get(), "main", db.get(), "main");
   if (backup == nullptr) return SqliteError(copy.get(), path, "cannot copy the database");
   const int step_rc = sqlite3_backup_step(backup, -1);

@@ -13,14 +13,16 @@ Error SqliteError(sqlite3* db, const std::string& path, const std::string& what)
   return Error{path, 0, what + ": " + message};
 }
 
-Result<SqliteDb> OpenSqlite(const std::string& path, bool create, const std::string& vfs) {
+Result<SqliteDb> OpenSqlite(const std::string& path, SqliteOpenMode mode, const std::string& vfs,
+                            const std::string& what) {
   sqlite3* raw = nullptr;
-  int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
-  if (create) flags |= SQLITE_OPEN_CREATE;
+  int flags = SQLITE_OPEN_NOMUTEX;
+  flags |= mode == SqliteOpenMode::kReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
+  if (mode == SqliteOpenMode::kCreate) flags |= SQLITE_OPEN_CREATE;
   const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, vfs.empty() ? nullptr : vfs.c_str());
   // sqlite3_open_v2 hands back a handle even on failure (it carries the message); own it first.
   SqliteDb db(raw);
-  if (rc != SQLITE_OK) return SqliteError(db.get(), path, "cannot open the database");
+  if (rc != SQLITE_OK) return SqliteError(db.get(), path, what);
   sqlite3_extended_result_codes(db.get(), 1);
   return db;
 }

@@ -25,10 +25,18 @@ using SqliteDb = CHandle<sqlite3, CloseSqlite>;
 // it belongs to, so members are destroyed in the right order).
 using SqliteStatement = CHandle<sqlite3_stmt, FinalizeSqlite>;
 
-// Opens `path` read-write, creating it when `create` is set, with extended result codes on,
-// through the SQLite VFS named `vfs` (empty: the default one). The error names `path` and
-// SQLite's message.
-Result<SqliteDb> OpenSqlite(const std::string& path, bool create, const std::string& vfs = "");
+// How OpenSqlite opens a database.
+enum class SqliteOpenMode {
+  kReadWrite,  // an existing database, read-write
+  kCreate,     // read-write, created when missing
+  kReadOnly,   // an existing database, never written
+};
+
+// Opens `path` as `mode` says, with extended result codes on, through the SQLite VFS named `vfs`
+// (empty: the default one). The error names `path` and reads "`what`: <SQLite's message>".
+Result<SqliteDb> OpenSqlite(const std::string& path, SqliteOpenMode mode,
+                            const std::string& vfs = "",
+                            const std::string& what = "cannot open the database");
 
 // Runs `sql` (one or more statements, no results wanted). The error names `path` (the database
 // file, for the message) and SQLite's message.

@@ -24,7 +24,10 @@ class StoredRomTargetTest : public SessionTest {
   double PrescribedTarget(double percent) {
     config::ProgramExercise exercise = config_.program.exercises[0];
     exercise.entry.correction_percent = percent;
-    auto runner = ExerciseRunner::Load(exercise, config_.loop.rate_hz);
+    auto prepared = motion::PreparedExercise::Load(exercise.entry.demonstration, percent);
+    EXPECT_TRUE(prepared) << prepared.error().Message();
+    if (!prepared) return std::numeric_limits<double>::quiet_NaN();
+    auto runner = ExerciseRunner::Create(exercise, *prepared, config_.loop.rate_hz);
     EXPECT_TRUE(runner) << runner.error().Message();
     return runner ? (*runner)->prescribed_target_rom_deg()
                   : std::numeric_limits<double>::quiet_NaN();
