@@ -3,7 +3,7 @@
 find_package(tomlplusplus 3 REQUIRED)
 file(GLOB config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(config ${config_sources})
-target_link_libraries(config PUBLIC motion)
+target_link_libraries(config PUBLIC motion vision)
 if(VT_FUZZ)
   # The fuzz build compiles toml++ from its headers into this library: Debian's
   # libtomlplusplus3 carries no coverage counters or sanitizer checks, so linking it would leave

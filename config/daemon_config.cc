@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "config/avatar_keys.h"
 #include "config/error_log.h"
 #include "config/patient_profile_file.h"
 #include "config/prescription_reader.h"
@@ -171,6 +172,14 @@ void ReadRender(TableReader& t, RenderConfig* out) {
   t.Integer("height", 16, 4320, &out->height);
   t.Integer("samples", 0, 16, &out->samples);
   t.Integer("every_n_ticks", 1, 1000, &out->every_n_ticks);
+  using render::FigureStyle;
+  t.Choice("figure",
+           {{FigureStyleName(FigureStyle::kHuman), FigureStyle::kHuman},
+            {FigureStyleName(FigureStyle::kCapsules), FigureStyle::kCapsules}},
+           &out->figure);
+  if (t.Has("bodies")) t.Path("bodies", PathKind::kAny, &out->bodies_dir);
+  ReadBodyName(t, "therapist_body", &out->therapist_body);
+  ReadSkinTone(t, "skin_tone", &out->therapist_skin_tone);
   if (out->sink == RenderSinkKind::kPng) {
     out->png_dir = (t.document().dir / "png").lexically_normal().string();
     t.Path("png_dir", PathKind::kAny, &out->png_dir);
@@ -197,7 +206,7 @@ void ReadProgram(TableReader& t, ProgramConfig* out, std::string* patient_id) {
     ReadProgramTable(t, out);
     return;
   }
-  for (std::string_view key : {"name", "library", "exercise"}) {
+  for (std::string_view key : {"name", "library", "exercise", "patient"}) {
     if (!t.Has(key)) continue;
     t.Fail(key, "not with program.file (the program file holds the program)");
     t.Node(key);
@@ -236,6 +245,7 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Error
     return log.Conclude(std::move(config), all_errors);
   }
   TableReader root(document->root, "", *document, &log);
+  config.render.bodies_dir = (document->dir / "bodies").lexically_normal().string();
   ReadSection(root, "loop", &ReadLoop, &config.loop);
   ReadSection(root, "session", &ReadSession, &config.session);
   ReadSection(root, "body_source", &ReadBodySource, &config.body_source);
@@ -243,6 +253,7 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Error
   ReadSection(root, "render", &ReadRender, &config.render);
   ReadSection(root, "store", &ReadStore, &config.store);
   ReadSection(root, "record", &ReadRecord, &config.record);
+  ReadSection(root, "uplink", &ReadUplinkTable, &config.uplink);
   if (root.Has("program")) {
     std::optional<TableReader> program = root.Table("program");
     if (program) {

@@ -26,11 +26,16 @@
 //   [render]       sink = "none" (default) | "png" | "kms", backend = "auto" | "egl-device" |
 //                  "egl-surfaceless" | "osmesa", layout = "side-by-side" | "superimposed",
 //                  width [16, 7680] = 1280, height [16, 4320] = 720, samples [0, 16] = 0,
-//                  every_n_ticks [1, 1000] = 1; png only: png_dir = "png"; kms only:
-//                  kms_device = "" (the first card with a display)
+//                  every_n_ticks [1, 1000] = 1, figure = "human" | "capsules", bodies =
+//                  "bodies" (folder of the avatars' <name>_lowpoly.glb), therapist_body =
+//                  "female_average", skin_tone = "light" | "medium-light" (default) | "medium" |
+//                  "medium-dark" | "dark" (the therapist's); png only: png_dir = "png"; kms only:
+//                  kms_device = "" (the first card with a display). The patient's body and skin
+//                  tone come from the program's [patient] table (config/program_file.h).
 //   [store]        database = "/var/lib/vtherapist/sessions.db" (the daemon's --db overrides)
 //   [record]       enabled = true, library = "/var/lib/vtherapist/exercises", countdown_s
 //                  [0, 60] = 3, seconds (0, 120] = 20, result_s [0, 600] = 10
+//   [uplink]       results to the clinic, off by default: config/uplink_config.h
 //   [program]      required; either file = a program file (config/program_file.h: the
 //                  patient's program, with its own name, library and exercises; its patient_id,
 //                  when given, replaces [session] patient_id) and no other key, or the program
@@ -66,6 +71,7 @@
 #include "base/result.h"
 #include "config/exercise_library.h"
 #include "config/program_file.h"
+#include "config/uplink_config.h"
 #include "hal/button_debouncer.h"
 #include "hal/gpio_options.h"
 #include "motion/adaptation_settings.h"
@@ -164,6 +170,12 @@ struct RenderConfig {
   std::string kms_device;
   // Render one tick in this many, [1, 1000] (1: every tick).
   int every_n_ticks = 1;
+  // The therapist and the patient as human bodies (issue #20) or as capsules.
+  render::FigureStyle figure = render::FigureStyle::kHuman;
+  // The avatars' bodies (absolute; default <config dir>/bodies): <name>_lowpoly.glb.
+  std::string bodies_dir;
+  std::string therapist_body = std::string(render::kDefaultTherapistBody);
+  render::SkinTone therapist_skin_tone = render::SkinTone::kMediumLight;
 
   bool operator==(const RenderConfig&) const = default;
 };
@@ -201,6 +213,7 @@ struct DaemonConfig {
   StoreConfig store;
   RecordConfig record;
   ProgramConfig program;
+  UplinkConfig uplink;  // [uplink], config/uplink_config.h
 };
 
 // Reads and validates the configuration at `path`, with the patient profile and the exercise

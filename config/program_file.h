@@ -7,6 +7,10 @@
 //   patient_id   optional, 1..64 bytes: whose program it is (recorded with the session)
 //   name         1..200 bytes, default "program": shown to the patient
 //   library      folder of the exercise library, default "exercises" next to the file
+//   [patient]    optional: how the patient's avatar looks on the screen (issue #20): body =
+//                one of the bodies of [render] bodies (default "male_average"), skin_tone =
+//                "light" | "medium-light" (default) | "medium" | "medium-dark" | "dark". The
+//                daemon's inline [program] takes the same keys as [program.patient].
 //   [[exercise]] at least one, in order, with the keys of [[program.exercise]]
 //                (config/daemon_config.h): exercise (required), sets, amplitude, hold_s,
 //                wait_s, speed, repetitions, [exercise.compliance], [exercise.adaptation.*].
@@ -22,6 +26,7 @@
 #include "motion/adaptation_settings.h"
 #include "motion/compliance_settings.h"
 #include "motion/parameterized_player.h"
+#include "render/render_options.h"
 
 namespace vt::config {
 
@@ -44,6 +49,9 @@ struct ProgramConfig {
   std::string library;
   // At least one.
   std::vector<ProgramExercise> exercises;
+  // The patient's avatar ([patient] body and skin_tone).
+  std::string patient_body = std::string(render::kDefaultPatientBody);
+  render::SkinTone patient_skin_tone = render::SkinTone::kMediumLight;
 };
 
 // A program file as read.

@@ -5,6 +5,7 @@
 #include <system_error>
 #include <utility>
 
+#include "config/avatar_keys.h"
 #include "config/prescription_reader.h"
 
 namespace vt::config {
@@ -71,6 +72,12 @@ void ReadProgramTable(TableReader& t, ProgramConfig* out) {
   if (library_ok && !fs::is_directory(out->library, ec)) {
     t.Fail("library", TableReader::Quote(out->library) + " is not a directory");
     library_ok = false;
+  }
+
+  if (std::optional<TableReader> patient = t.Table("patient")) {
+    ReadBodyName(*patient, "body", &out->patient_body);
+    ReadSkinTone(*patient, "skin_tone", &out->patient_skin_tone);
+    patient->Finish();
   }
 
   bool present = false;

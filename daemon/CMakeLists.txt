@@ -1,12 +1,16 @@
 # daemon: the executables and what they share.
 # - daemon/store: `daemon_store`, the session database (schema, row mapper, writer, read-only
-#   open), shared by the service and the report; SQLite and motion/ only.
+#   open, the outbox of results to send), shared by the service and the report; SQLite and
+#   motion/ only.
+# - daemon/fleet: `daemon_fleet`, the store's records as FHIR R4 resources for the outbox.
 # - daemon/core: `daemon_core`, the service's parts (session store, systemd notification, signals,
 #   loop, session, the kiosk's screen) as a library, so tests link the same code the service runs.
 # - daemon/report: `daemon_report`, the clinician's report (reading the store read-only,
 #   summaries, JSON, SVG plots, HTML), a library so its tests need no process.
 # - daemon/cli: `vtherapist`, the offline command-line tool.
 # - daemon/vtherapistd: `vtherapistd`, the service.
+# - daemon/uplink: `daemon_uplink`, the outbox's MQTT publisher; daemon/vtherapist_uplink:
+#   `vtherapist-uplink`, its program.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 file(GLOB store_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cc)
 add_library(daemon_store ${store_sources})
@@ -14,12 +18,22 @@ target_include_directories(daemon_store PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(daemon_store PUBLIC base motion PRIVATE PkgConfig::SQLITE3)
 vt_warnings(daemon_store)
 
+# The fleet's resources (issue #23): the store's records as FHIR R4 JSON, the patient's pseudonym
+# (HMAC-SHA256, OpenSSL's libcrypto) and the outbox's encoder. No network here: the uplink is
+# its own program.
+pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+file(GLOB fleet_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fleet/*.cc)
+add_library(daemon_fleet ${fleet_sources})
+target_link_libraries(daemon_fleet PUBLIC daemon_store nlohmann_json::nlohmann_json
+                                   PRIVATE PkgConfig::LIBCRYPTO)
+vt_warnings(daemon_fleet)
+
 file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cc)
 if(core_sources)
   pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
   add_library(daemon_core ${core_sources})
   target_include_directories(daemon_core PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(daemon_core PUBLIC daemon_store motion nlohmann_json::nlohmann_json
+  target_link_libraries(daemon_core PUBLIC daemon_store daemon_fleet motion nlohmann_json::nlohmann_json
                                      PRIVATE PkgConfig::SQLITE3 PkgConfig::LIBSYSTEMD)
   foreach(module config hal render)
     if(TARGET ${module})
@@ -66,3 +80,16 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vtherapistd/main.cc)
   target_compile_definitions(vtherapistd PRIVATE VT_VERSION="${PROJECT_VERSION}")
   vt_warnings(vtherapistd)
 endif()
+
+# The uplink (issue #23): the outbox published to the clinic's MQTT broker over TLS. A library
+# (daemon/uplink) so its tests drive the same code, and its own program, with no device, GL or
+# loop code in it: only the store, [uplink] and libmosquitto.
+pkg_check_modules(LIBMOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)
+file(GLOB uplink_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/uplink/*.cc)
+add_library(daemon_uplink ${uplink_sources})
+target_link_libraries(daemon_uplink PUBLIC daemon_store PRIVATE PkgConfig::LIBMOSQUITTO PkgConfig::LIBCRYPTO)
+vt_warnings(daemon_uplink)
+
+add_executable(vtherapist-uplink ${CMAKE_CURRENT_SOURCE_DIR}/vtherapist_uplink/main.cc)
+target_link_libraries(vtherapist-uplink PRIVATE daemon_uplink config CLI11::CLI11)
+vt_warnings(vtherapist-uplink)

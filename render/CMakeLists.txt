@@ -8,5 +8,5 @@
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(render ${render_sources})
 pkg_check_modules(VT_RENDER_DEPS REQUIRED IMPORTED_TARGET egl libpng freetype2 libdrm)
-target_link_libraries(render PUBLIC motion PRIVATE PkgConfig::VT_RENDER_DEPS ${CMAKE_DL_LIBS})
+target_link_libraries(render PUBLIC motion vision PRIVATE PkgConfig::VT_RENDER_DEPS ${CMAKE_DL_LIBS})
 vt_warnings(render)

@@ -49,6 +49,13 @@ Scene BuildExerciseScene(const ExerciseFrame& frame, double aspect) {
       BuildFigure(*frame.therapist_skeleton, *frame.therapist_pose, kTherapistBlue);
   FigureDrawable patient = BuildFigureFromStream(frame.patient_joint_names, frame.patient_positions,
                                                  frame.patient_tracked, kPatientRed);
+  if (frame.therapist_avatar != nullptr) {
+    therapist.body = frame.therapist_avatar->Pose(*frame.therapist_skeleton, *frame.therapist_pose);
+  }
+  if (frame.patient_avatar != nullptr && !patient.joints.empty()) {
+    patient.body = frame.patient_avatar->Pose(vision::KinectFrameOf(
+        frame.patient_joint_names, frame.patient_positions, frame.patient_tracked));
+  }
   const FigurePlacement placement = PlaceFigures(frame.layout, &therapist, &patient);
   if (frame.layout == FigureLayout::kSuperimposed) patient.colour.a = kSuperimposedPatientAlpha;
   const bool has_patient = !patient.joints.empty();

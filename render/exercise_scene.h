@@ -12,6 +12,7 @@
 
 #include "motion/pose.h"
 #include "motion/skeleton.h"
+#include "render/avatar.h"
 #include "render/layout.h"
 #include "render/scene.h"
 
@@ -50,6 +51,10 @@ struct ExerciseFrame {
   std::string_view score;         // "Score 82"; empty: none
   std::string_view score_detail;  // "Elbow bent by 15 degrees"; empty: none
   FigureLayout layout = FigureLayout::kSideBySide;
+  // The human bodies to draw the therapist and the patient as (issue #20); null draws that
+  // figure as capsules. Posing them advances their state (render/avatar.h).
+  Avatar* therapist_avatar = nullptr;
+  Avatar* patient_avatar = nullptr;
 };
 
 // Screen layout of the exercise screen's text, fractions of the screen height (legible from

@@ -25,6 +25,10 @@ Scene BuildRecordingScene(const RecordingFrame& frame, double aspect) {
   FigureDrawable figure =
       BuildFigureFromStream(frame.joint_names, frame.positions, frame.tracked, kTherapistBlue);
   if (!figure.joints.empty()) {
+    if (frame.avatar != nullptr) {
+      figure.body = frame.avatar->Pose(
+          vision::KinectFrameOf(frame.joint_names, frame.positions, frame.tracked));
+    }
     scene.figures.push_back(std::move(figure));
     scene.floor_height_m = FiguresBounds(scene.figures).min().y();
     FramingOptions framing;

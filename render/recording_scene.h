@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "render/avatar.h"
 #include "render/scene.h"
 
 namespace vt::render {
@@ -20,6 +21,8 @@ struct RecordingFrame {
   std::span<const std::string> joint_names;
   std::span<const Eigen::Vector3d> positions;
   std::span<const uint8_t> tracked;
+  // The body to draw the demonstrator as (the therapist's avatar); null: capsules.
+  Avatar* avatar = nullptr;
 };
 
 // Framed for `aspect` (width / height, > 0): the title at the top, the line at the bottom, the

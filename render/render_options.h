@@ -41,6 +41,44 @@ constexpr std::string_view FigureLayoutName(FigureLayout layout) {
   return layout == FigureLayout::kSuperimposed ? "superimposed" : "side-by-side";
 }
 
+// What the therapist and the patient are drawn as ([render] figure).
+enum class FigureStyle {
+  kHuman,     // "human": skinned human bodies (render/avatar.h)
+  kCapsules,  // "capsules": spheres at the joints and capsules along the bones
+};
+
+constexpr std::string_view FigureStyleName(FigureStyle style) {
+  return style == FigureStyle::kCapsules ? "capsules" : "human";
+}
+
+// The avatars' skin tones, light to dark (five steps of the range of human skin, sRGB).
+enum class SkinTone { kLight, kMediumLight, kMedium, kMediumDark, kDark };
+inline constexpr SkinTone kSkinTones[] = {SkinTone::kLight, SkinTone::kMediumLight,
+                                          SkinTone::kMedium, SkinTone::kMediumDark,
+                                          SkinTone::kDark};
+
+// "light", "medium-light", "medium", "medium-dark", "dark".
+constexpr std::string_view SkinToneName(SkinTone tone) {
+  switch (tone) {
+    case SkinTone::kLight:
+      return "light";
+    case SkinTone::kMediumLight:
+      return "medium-light";
+    case SkinTone::kMedium:
+      return "medium";
+    case SkinTone::kMediumDark:
+      return "medium-dark";
+    case SkinTone::kDark:
+      return "dark";
+  }
+  return "unknown";
+}
+
+// The avatars' bodies when the configuration names none (issue #20): the therapist
+// female_average, the patient male_average unless the patient's program names one.
+inline constexpr std::string_view kDefaultTherapistBody = "female_average";
+inline constexpr std::string_view kDefaultPatientBody = "male_average";
+
 // The kiosk's resolution (issue #6: 1280x720, read from 2 m).
 inline constexpr int kKioskWidth = 1280;
 inline constexpr int kKioskHeight = 720;

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "render/body_pass.h"
+#include "render/gl_program.h"
 #include "render/mesh_geometry.h"
 #include "render/shaders.h"
 
@@ -111,12 +113,14 @@ struct Renderer::State {
   // Figures with colour alpha < 1 (the patient over the therapist, superimposed).
   std::vector<float> clear_sphere_data, clear_cylinder_data;
   std::vector<GlyphQuad> quads;
+  BodyPass bodies;
 
   explicit State(GlContext made) : context(std::move(made)) {}
 
   ~State() {
     if (!context.valid() || !context.MakeCurrent().ok()) return;
     const GlApi& gl = context.gl();
+    bodies.Release();
     for (GLuint program : {sphere.id, cylinder.id, floor_program, shadow_program, text_program}) {
       if (program != 0) gl.DeleteProgram(program);
     }
@@ -135,48 +139,8 @@ struct Renderer::State {
 
   const GlApi& gl() const { return context.gl(); }
 
-  Result<GLuint> Compile(GLenum type, std::string_view body, const char* what) {
-    const GlApi& g = gl();
-    const std::string source = ShaderSource(body, context.is_gles());
-    const char* text = source.c_str();
-    GLuint shader = g.CreateShader(type);
-    g.ShaderSource(shader, 1, &text, nullptr);
-    g.CompileShader(shader);
-    GLint ok = 0;
-    g.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok == 0) {
-      std::array<char, 2048> log{};
-      g.GetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
-      g.DeleteShader(shader);
-      return Error{"", 0, std::string("glCompileShader(") + what + ") failed: " + log.data()};
-    }
-    return shader;
-  }
-
   Result<GLuint> Link(std::string_view vertex, std::string_view fragment, const char* what) {
-    const GlApi& g = gl();
-    auto vs = Compile(GL_VERTEX_SHADER, vertex, what);
-    if (!vs.ok()) return vs.error();
-    auto fs = Compile(GL_FRAGMENT_SHADER, fragment, what);
-    if (!fs.ok()) {
-      g.DeleteShader(*vs);
-      return fs.error();
-    }
-    GLuint program = g.CreateProgram();
-    g.AttachShader(program, *vs);
-    g.AttachShader(program, *fs);
-    g.LinkProgram(program);
-    g.DeleteShader(*vs);
-    g.DeleteShader(*fs);
-    GLint ok = 0;
-    g.GetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (ok == 0) {
-      std::array<char, 2048> log{};
-      g.GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
-      g.DeleteProgram(program);
-      return Error{"", 0, std::string("glLinkProgram(") + what + ") failed: " + log.data()};
-    }
-    return program;
+    return LinkProgram(gl(), context.is_gles(), vertex, fragment, what);
   }
 
   Result<Program> LitProgram(std::string_view vertex, std::string_view fragment_main,
@@ -278,6 +242,7 @@ struct Renderer::State {
         LitProgram(kTaperedCylinderVertexShader, kMeshFragmentShader, "tapered cylinder");
     if (!cylinder_program.ok()) return cylinder_program.error();
     cylinder = *cylinder_program;
+    if (auto body_pass = bodies.Init(&g, context.is_gles()); !body_pass.ok()) return body_pass;
     auto floor = Link(kFloorVertexShader, kFloorFragmentShader, "floor");
     if (!floor.ok()) return floor.error();
     floor_program = *floor;
@@ -435,6 +400,7 @@ struct Renderer::State {
     clear_sphere_data.clear();
     clear_cylinder_data.clear();
     for (const FigureDrawable& figure : scene.figures) {
+      if (figure.body) continue;  // drawn by DrawBodies
       const bool translucent = figure.colour.a < 1.0f;
       std::vector<float>* spheres = translucent ? &clear_sphere_data : &sphere_data;
       std::vector<float>* bones = translucent ? &clear_cylinder_data : &cylinder_data;
@@ -472,6 +438,20 @@ struct Renderer::State {
     Eigen::Vector3d eye;
     Eigen::Vector3d to_eye;
   };
+
+  // The figures drawn as human bodies, the opaque or the translucent ones.
+  void DrawBodies(const Scene& scene, const LitView& view, bool translucent) {
+    for (const FigureDrawable& figure : scene.figures) {
+      if (figure.body && (figure.colour.a < 1.0f) == translucent) {
+        bodies.Draw(*figure.body, figure.colour.a, view.view_projection, view.to_eye);
+      }
+    }
+  }
+
+  static bool HasTranslucentBody(const Scene& scene) {
+    return std::any_of(scene.figures.begin(), scene.figures.end(),
+                       [](const FigureDrawable& f) { return f.body && f.colour.a < 1.0f; });
+  }
 
   void DrawLit(const Program& program, GLuint vao, GLsizei index_count, GLsizei instances,
                const LitView& view, float emissive) {
@@ -605,12 +585,13 @@ struct Renderer::State {
     DrawOpaqueSpheres(static_cast<GLsizei>(sphere_data.size() / 8), view);
     DrawLit(cylinder, cylinder_vao, cylinder_index_count,
             static_cast<GLsizei>(cylinder_data.size() / 12), view, 0.0f);
+    DrawBodies(scene, view, false);
 
     // Translucent figures: depth first with colour writes off, then colour only where the
     // nearest surface is, so the figure reads as one see-through body, not overlapping layers.
     g.Enable(GL_BLEND);
     g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    if (!clear_sphere_data.empty() || !clear_cylinder_data.empty()) {
+    if (!clear_sphere_data.empty() || !clear_cylinder_data.empty() || HasTranslucentBody(scene)) {
       Upload(sphere_instances, clear_sphere_data, &sphere_capacity);
       Upload(cylinder_instances, clear_cylinder_data, &cylinder_capacity);
       const auto spheres = static_cast<GLsizei>(clear_sphere_data.size() / 8);
@@ -621,6 +602,7 @@ struct Renderer::State {
         g.DepthFunc(colour_pass ? GL_LEQUAL : GL_LESS);
         DrawSpheres(spheres, view, 0.0f, true);
         DrawLit(cylinder, cylinder_vao, cylinder_index_count, bones, view, 0.0f);
+        DrawBodies(scene, view, true);
       }
       g.DepthMask(GL_TRUE);
       g.DepthFunc(GL_LESS);

@@ -12,6 +12,9 @@ Eigen::AlignedBox3d FigureBounds(const FigureDrawable& figure) {
     box.extend(figure.joints[j] - extent);
     box.extend(figure.joints[j] + extent);
   }
+  if (figure.body) {
+    for (const Eigen::Vector3d& point : figure.body->extremities) box.extend(point);
+  }
   return box;
 }
 
@@ -38,6 +41,12 @@ TextDrawable CentredLine(std::string_view text, double y, double height, bool bo
 
 void TranslateFigure(const Eigen::Vector3d& offset, FigureDrawable* figure) {
   for (Eigen::Vector3d& joint : figure->joints) joint += offset;
+  if (figure->body) {
+    for (Eigen::Matrix<float, 3, 4>& bone : figure->body->bones) {
+      bone.col(3) += offset.cast<float>();
+    }
+    for (Eigen::Vector3d& point : figure->body->extremities) point += offset;
+  }
 }
 
 }  // namespace vt::render

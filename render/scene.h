@@ -9,11 +9,15 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "render/avatar_mesh.h"
 #include "render/camera.h"
 
 namespace vt::render {
@@ -41,6 +45,19 @@ inline constexpr Rgba kViolationAmber{1.00f, 0.70f, 0.05f, 0.6f};
 // Text on the light background.
 inline constexpr Rgba kTextDark{0.12f, 0.14f, 0.18f, 1.0f};
 
+// A skinned human body posed for one frame (render/avatar.h makes it): the mesh, where each of
+// its joints moves the bind pose to, and the colour of each region.
+struct BodyDrawable {
+  std::shared_ptr<const AvatarMesh> mesh;
+  // Per mesh joint: the world-from-bind skinning transform (metres, rows of a 3x4 matrix).
+  std::vector<Eigen::Matrix<float, 3, 4>> bones;
+  // Colour of each AvatarRegion; the figure's alpha multiplies these.
+  std::array<Rgba, kAvatarRegionCount> palette{};
+  // Posed skin points that reach past the joints (fingertips, the crown, toes and heels), so the
+  // figure's bounds hold the whole body: a raised hand stays clear of the text above it.
+  std::vector<Eigen::Vector3d> extremities;
+};
+
 // A figure drawn as spheres at its joints and capsules along its bones, each capsule tapering from
 // one end joint's radius to the other's. Only the joints worth drawing are listed (no zero-length
 // collar joints, no untracked joints), so indices are the figure's own, not a skeleton's.
@@ -55,6 +72,9 @@ struct FigureDrawable {
   // Index into `joints` of the pelvis (the figure's root), or -1 when it is not known or not
   // tracked. Layouts align figures by it.
   int pelvis = -1;
+  // When set, the figure is drawn as this human body instead of its spheres and capsules; the
+  // joints still frame it, place it and carry its arrows and highlights. colour.a applies.
+  std::optional<BodyDrawable> body;
 };
 
 // An arrow from `from` along `direction` (a unit vector) for `length_m` metres: the direction in
@@ -113,7 +133,7 @@ Eigen::AlignedBox3d FigureBounds(const FigureDrawable& figure);
 // The box holding every figure of `figures`; empty when none has a joint.
 Eigen::AlignedBox3d FiguresBounds(const std::vector<FigureDrawable>& figures);
 
-// Moves every joint of `figure` by `offset` (metres).
+// Moves every joint of `figure`, and its body, by `offset` (metres).
 void TranslateFigure(const Eigen::Vector3d& offset, FigureDrawable* figure);
 
 // A line of `text` centred across the screen, its top at `y` (fraction of the screen height),

@@ -93,6 +93,68 @@ layout(location = 0) out vec4 frag_colour;
 void main() { frag_colour = vec4(Shade(normalize(v_normal), v_colour), v_colour.a); }
 )";
 
+const std::string_view kSkinnedVertexShader = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_region;
+layout(location = 3) in vec4 a_joints;  // indices, as floats
+layout(location = 4) in vec4 a_weights;
+uniform mat4 u_view_projection;
+uniform vec4 u_bones[192];  // 3 rows per joint: render/avatar_mesh.h, kMaxAvatarJoints
+out vec3 v_normal;
+// The vertex's region one-hot (regions 0-3, then 4): interpolated, the largest share picks the
+// fragment's colour, so an outfit's edge runs sharp through a triangle instead of smearing
+// across it (the low-poly body's triangles are centimetres wide).
+out vec4 v_region_0123;
+out float v_region_4;
+vec3 Bone(int j, vec4 p) {
+  return vec3(dot(u_bones[3 * j], p), dot(u_bones[3 * j + 1], p), dot(u_bones[3 * j + 2], p));
+}
+void main() {
+  vec4 p = vec4(a_position, 1.0);
+  vec4 n = vec4(a_normal, 0.0);
+  vec3 world = vec3(0.0);
+  vec3 normal = vec3(0.0);
+  for (int k = 0; k < 4; ++k) {
+    int j = int(a_joints[k] + 0.5);
+    world += a_weights[k] * Bone(j, p);
+    // A bone stretched along itself (vision/body_pin.h) tilts normals a little; at the stretches
+    // it allows that is invisible, so the rows serve the normals too.
+    normal += a_weights[k] * Bone(j, n);
+  }
+  v_normal = normal;
+  float r = floor(a_region + 0.5);
+  v_region_0123 = vec4(equal(vec4(r), vec4(0.0, 1.0, 2.0, 3.0)));
+  v_region_4 = r == 4.0 ? 1.0 : 0.0;
+  gl_Position = u_view_projection * vec4(world, 1.0);
+}
+)";
+
+const std::string_view kSkinnedFragmentShader = R"(
+in vec3 v_normal;
+in vec4 v_region_0123;
+in float v_region_4;
+uniform vec4 u_palette[5];
+uniform float u_alpha;
+uniform vec4 u_inside;
+layout(location = 0) out vec4 frag_colour;
+void main() {
+  vec4 w = v_region_0123;
+  vec4 colour = u_palette[4];
+  float best = v_region_4;
+  if (w.x > best) { best = w.x; colour = u_palette[0]; }
+  if (w.y > best) { best = w.y; colour = u_palette[1]; }
+  if (w.z > best) { best = w.z; colour = u_palette[2]; }
+  if (w.w > best) { colour = u_palette[3]; }
+  float alpha = colour.a * u_alpha;
+  if (!gl_FrontFacing) {
+    frag_colour = vec4(u_inside.rgb, alpha);
+    return;
+  }
+  frag_colour = vec4(Shade(normalize(v_normal), colour), alpha);
+}
+)";
+
 const std::string_view kSphereImpostorFragmentShader = R"(
 in vec3 v_world;
 in vec4 v_sphere;

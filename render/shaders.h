@@ -22,6 +22,12 @@ extern const std::string_view kTaperedCylinderVertexShader;
 extern const std::string_view kLitShading;
 // Lit meshes (the bones and arrows).
 extern const std::string_view kMeshFragmentShader;
+// Skinned human bodies (render/avatar_mesh.h): linear blend skinning of position and normal by
+// up to four joints (bones as rows of 3x4 matrices, kMaxAvatarJoints of them), each vertex's
+// colour from its region's palette entry.
+extern const std::string_view kSkinnedVertexShader;
+// Lit like the meshes; a back face (seen through the eye sockets or the mouth) is dark.
+extern const std::string_view kSkinnedFragmentShader;
 // The floor: a large grid, fading into the background far away (colour per vertex).
 extern const std::string_view kFloorVertexShader;
 extern const std::string_view kFloorFragmentShader;

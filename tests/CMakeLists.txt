@@ -15,6 +15,7 @@ std::string TestDataDir() { return \"${CMAKE_CURRENT_SOURCE_DIR}/data\"; }
 std::string SystemdDir() { return \"${CMAKE_SOURCE_DIR}/systemd\"; }
 std::string DaemonBinary() { return \"$<TARGET_FILE:vtherapistd>\"; }
 std::string CliBinary() { return \"$<TARGET_FILE:vtherapist>\"; }
+std::string UplinkBinary() { return \"$<TARGET_FILE:vtherapist-uplink>\"; }
 }  // namespace vt::test
 ")
 add_library(vt_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cc)
@@ -40,12 +41,14 @@ gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 
 # tests/<folder> tests the library target of the same name (daemon/core is `daemon_core`,
 # daemon/report is `daemon_report`).
-foreach(folder vision config hal render daemon report)
+foreach(folder vision config hal render daemon report uplink)
   set(library ${folder})
   if(folder STREQUAL "daemon")
     set(library daemon_core)
   elseif(folder STREQUAL "report")
     set(library daemon_report)
+  elseif(folder STREQUAL "uplink")
+    set(library daemon_uplink)
   endif()
   file(GLOB module_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(module_test_sources AND TARGET ${library})
@@ -68,6 +71,11 @@ if(TARGET daemon_tests AND TARGET vtherapistd)
   # The report's targets are checked against the loop's (stored_rom_target_test.cc).
   target_link_libraries(daemon_tests PRIVATE nlohmann_json::nlohmann_json daemon_report)
   add_dependencies(daemon_tests vtherapistd)
+endif()
+
+# The uplink's tests run the real vtherapist-uplink too.
+if(TARGET uplink_tests)
+  add_dependencies(uplink_tests vtherapist-uplink)
 endif()
 
 # The modules include one way only (README, "Layout"); this fails on an upward include.

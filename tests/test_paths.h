@@ -15,5 +15,6 @@ std::string TestDataDir();    // tests/data: the project's own test inputs
 std::string SystemdDir();     // systemd/: the shipped unit and udev rule
 std::string DaemonBinary();   // the built vtherapistd
 std::string CliBinary();      // the built vtherapist
+std::string UplinkBinary();   // the built vtherapist-uplink
 
 }  // namespace vt::test

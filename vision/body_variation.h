@@ -18,31 +18,13 @@
 #include <vector>
 
 #include "base/result.h"
+#include "vision/body_name.h"
 #include "vision/human_body.h"
 #include "vision/kinect_frame.h"
 
 namespace vt::vision {
 
 // ---- Blending two bodies of one topology ----
-
-// A body named "A+B@W": W (in [0, 1]) of body B blended into body A. A plain "A" is A with W = 0
-// and an empty B.
-struct BodyBlendName {
-  std::string a;
-  std::string b;  // Empty for a single body.
-  double weight_b = 0;
-
-  bool is_blend() const { return !b.empty(); }
-};
-
-// Parses "A" or "A+B@W" (e.g. "male_average+male_heavy@0.3"): names are [a-z][a-z0-9_]* (so a
-// name cannot reach outside the bodies' folder), A and B differ, W is digits[.digits] in [0, 1].
-// Errors quote the text and say what is wrong. The one parser of body names: the command line
-// and the depth manifest (vision/depth_manifest.h) both read them with it.
-Result<BodyBlendName> ParseBodyName(std::string_view text);
-
-// The text ParseBodyName reads back to `name` exactly (the weight's shortest fixed digits).
-std::string FormatBodyName(const BodyBlendName& name);
 
 // The linear blend (1 - weight_b) * a + weight_b * b of two bodies of one topology (the same
 // vertex count, triangles, rig and influence joints; assets/human/PROVENANCE.md says which files

@@ -7,8 +7,11 @@
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #include <tiny_gltf.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <utility>
 
 namespace vt::vision {
@@ -221,16 +224,24 @@ Result<HumanBody> BodyFromModel(const tinygltf::Model& model, const std::string&
   return body;
 }
 
+// tinygltf's message without the line breaks it ends with.
+std::string Trimmed(std::string text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  return text;
+}
+
 }  // namespace
 
 Result<HumanBody> LoadHumanBody(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return Error{path, 0, "no such file"};
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string error, warning;
   const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
   const bool loaded = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
                              : loader.LoadASCIIFromFile(&model, &error, &warning, path);
-  if (!loaded) return Error{path, 0, "not a readable glTF file: " + error};
+  if (!loaded) return Error{path, 0, "not a readable glTF file: " + Trimmed(error)};
   return BodyFromModel(model, path);
 }
 
@@ -241,7 +252,7 @@ Result<HumanBody> ParseHumanBodyGlb(std::span<const uint8_t> bytes, const std::s
   if (bytes.size() > (1u << 30)) return Error{name, 0, "larger than 1 GiB"};
   if (!loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
                                    static_cast<unsigned int>(bytes.size()), "")) {
-    return Error{name, 0, "not a readable glTF file: " + error};
+    return Error{name, 0, "not a readable glTF file: " + Trimmed(error)};
   }
   return BodyFromModel(model, name);
 }

@@ -1,6 +1,7 @@
 // Skeleton-stream frames as KinectFrames (kinect_frame.h).
 #include "vision/kinect_frame.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,6 +16,33 @@ KinectFrame KinectFrameOf(const motion::SkeletonStream& stream, int frame) {
     if (kinect < 0 || !stream.is_tracked(frame, j)) continue;
     const Eigen::Vector3d& p = stream.position(frame, j);
     if (p.allFinite()) out[static_cast<size_t>(kinect)] = p;
+  }
+  return out;
+}
+
+KinectFrame KinectFrameOf(std::span<const std::string> joint_names,
+                          std::span<const Eigen::Vector3d> positions,
+                          std::span<const uint8_t> tracked) {
+  KinectFrame out;
+  const size_t n = std::min({joint_names.size(), positions.size(), tracked.size()});
+  for (size_t j = 0; j < n; ++j) {
+    const int kinect = motion::KinectJointIndex(joint_names[j]);
+    if (kinect < 0 || tracked[j] == 0 || !positions[j].allFinite()) continue;
+    out[static_cast<size_t>(kinect)] = positions[j];
+  }
+  return out;
+}
+
+KinectFrame KinectFrameOf(const motion::JointRoles& roles, const motion::ModelPose& pose) {
+  KinectFrame out;
+  for (int r = 0; r < motion::kJointRoleCount; ++r) {
+    const auto role = static_cast<motion::JointRole>(r);
+    const auto name = motion::KinectNameForRole(role);
+    const int joint = roles.joint(role);
+    if (!name || joint < 0 || static_cast<size_t>(joint) >= pose.positions.size()) continue;
+    const int kinect = motion::KinectJointIndex(*name);
+    const Eigen::Vector3d& p = pose.positions[static_cast<size_t>(joint)];
+    if (kinect >= 0 && p.allFinite()) out[static_cast<size_t>(kinect)] = p;
   }
   return out;
 }

@@ -12,11 +12,14 @@
 
 #include "daemon/cli/command.h"
 #include "daemon/cli/exercise_input.h"
+#include "daemon/cli/shipped_config_dir.h"
 #include "motion/forward_kinematics.h"
 #include "motion/parameterized_player.h"
+#include "render/avatar.h"
 #include "render/exercise_scene.h"
 #include "render/png_sink.h"
 #include "render/renderer.h"
+#include "vision/body_name.h"
 
 namespace vt::cli {
 namespace {
@@ -34,6 +37,8 @@ struct RenderArgs {
   double fps = kDefaultSequenceFps;
   std::string backend = "auto";
   int samples = 4;
+  std::string figure = std::string(render::FigureStyleName(render::FigureStyle::kHuman));
+  std::string body = std::string(render::kDefaultTherapistBody);
 };
 
 // What the patient reads for each playback phase.
@@ -101,6 +106,10 @@ int RunRender(const RenderArgs& args) {
   }
   auto backend = render::ParseGlBackend(args.backend);
   if (!backend.ok()) return Fail(kExitUsage, "render: --backend: " + backend.error().reason);
+  if (auto body = vision::ParseBodyName(args.body); !body || body->is_blend()) {
+    return Fail(kExitUsage, "render: --body: " +
+                                (body ? "\"" + args.body + "\" is a blend" : body.error().reason));
+  }
   if (!args.frames_dir.empty() && !std::filesystem::is_directory(args.frames_dir)) {
     return Fail(kExitCantCreat, args.frames_dir + ": not a folder (create it first)");
   }
@@ -117,6 +126,15 @@ int RunRender(const RenderArgs& args) {
     player = std::move(prepared.value());
   }
   Playback playback(*input, std::move(player));
+
+  // The therapist's body from the shipped bodies; a bad one is a device that cannot be used.
+  std::optional<render::Avatar> avatar;
+  if (args.figure == render::FigureStyleName(render::FigureStyle::kHuman)) {
+    auto loaded = render::Avatar::LoadNamed(ShippedConfigDir() + "/bodies", args.body,
+                                            render::TherapistLook(render::SkinTone::kMediumLight));
+    if (!loaded) return Fail(kExitUnavailable, "render: --body: " + loaded.error().Message());
+    avatar.emplace(std::move(*loaded));
+  }
 
   const auto start = std::chrono::steady_clock::now();
   render::RendererOptions options;
@@ -145,6 +163,7 @@ int RunRender(const RenderArgs& args) {
     frame.instruction = "Follow the therapist";
     frame.repetition = repetition;
     frame.score_detail = phase;
+    frame.therapist_avatar = avatar ? &*avatar : nullptr;
     const render::Scene scene = render::BuildExerciseScene(
         frame, static_cast<double>(renderer->width()) / renderer->height());
     const auto before = std::chrono::steady_clock::now();
@@ -167,6 +186,7 @@ int RunRender(const RenderArgs& args) {
       {"gl", renderer->context().description()},
       {"duration_s", playback.duration()},
       {"parameterized", analysis->parameterizable},
+      {"figure", args.figure},
       {"draw_ms_mean", draw_ms / frame_count},
       {"total_ms", total_ms}};
   if (args.time_s.has_value()) summary["time_s"] = *args.time_s;
@@ -196,6 +216,11 @@ void AddRenderCommand(CLI::App& app, int* exit_status) {
   cmd->add_option("--backend", args->backend,
                   "GL back end: auto, egl-device, egl-surfaceless or osmesa (default auto)");
   cmd->add_option("--samples", args->samples, "multisample anti-aliasing samples (default 4)");
+  cmd->add_option("--figure", args->figure,
+                  "the therapist as a human body or as capsules (default human)")
+      ->check(CLI::IsMember({"human", "capsules"}));
+  cmd->add_option("--body", args->body,
+                  "the therapist's body, one of config/bodies (default female_average)");
   cmd->callback([args, exit_status] { *exit_status = RunRender(*args); });
 }
 

@@ -36,10 +36,32 @@ Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& 
   return std::unique_ptr<render::FrameSink>(std::move(*kms));
 }
 
+// The avatar of body `name`; the error names the file.
+Result<std::unique_ptr<render::Avatar>> OpenAvatar(const std::string& dir, std::string_view name,
+                                                   const render::AvatarLook& look) {
+  auto avatar = render::Avatar::LoadNamed(dir, name, look);
+  if (!avatar)
+    return Error{avatar.error().file, avatar.error().line, "avatar body: " + avatar.error().reason};
+  return std::make_unique<render::Avatar>(std::move(*avatar));
+}
+
 }  // namespace
 
-Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderConfig& config) {
+Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderConfig& config,
+                                                         const config::ProgramConfig& program) {
   if (config.sink == config::RenderSinkKind::kNone) return std::unique_ptr<KioskDisplay>();
+  // The bodies first: a bad body file is reported before a display is taken.
+  std::unique_ptr<render::Avatar> therapist, patient;
+  if (config.figure == render::FigureStyle::kHuman) {
+    auto t = OpenAvatar(config.bodies_dir, config.therapist_body,
+                        render::TherapistLook(config.therapist_skin_tone));
+    if (!t) return t.error();
+    auto p = OpenAvatar(config.bodies_dir, program.patient_body,
+                        render::PatientLook(program.patient_skin_tone));
+    if (!p) return p.error();
+    therapist = std::move(*t);
+    patient = std::move(*p);
+  }
   std::string sink_description;
   auto sink = OpenSink(config, &sink_description);
   if (!sink) return sink.error();
@@ -50,8 +72,11 @@ Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderCon
   options.context.backend = config.backend;
   auto renderer = render::Renderer::TryCreate(options);
   if (!renderer) return Error{"", 0, "renderer: " + renderer.error().Message()};
-  return std::unique_ptr<KioskDisplay>(new KioskDisplay(
+  auto display = std::unique_ptr<KioskDisplay>(new KioskDisplay(
       std::move(*renderer), std::move(*sink), config.layout, std::move(sink_description)));
+  display->therapist_ = std::move(therapist);
+  display->patient_ = std::move(patient);
+  return display;
 }
 
 KioskDisplay::KioskDisplay(render::Renderer renderer, std::unique_ptr<render::FrameSink> sink,

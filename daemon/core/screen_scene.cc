@@ -23,8 +23,8 @@ std::string ScoreLine(double score) {
 // The exercise screen: played while the session runs, including its countdown, pauses and
 // rests, so the therapist stays on the screen and the patient sees where to start from.
 render::Scene ExerciseScreen(const Session& session, const ExerciseRunner& runner,
-                             const PatientView& patient, render::FigureLayout layout,
-                             double aspect) {
+                             const PatientView& patient, render::FigureLayout layout, double aspect,
+                             ScreenAvatars avatars) {
   const bool exercising = session.state() == SessionState::kExercise;
   const motion::TickFeedback& feedback = runner.feedback();
   const motion::ComplianceTracker& tracker = runner.tracker();
@@ -65,6 +65,8 @@ render::Scene ExerciseScreen(const Session& session, const ExerciseRunner& runne
   frame.score = score;
   frame.score_detail = detail;
   frame.layout = layout;
+  frame.therapist_avatar = avatars.therapist;
+  frame.patient_avatar = avatars.patient;
   return render::BuildExerciseScene(frame, aspect);
 }
 
@@ -74,7 +76,7 @@ namespace {
 
 // The screen of the session's state alone.
 render::Scene StateScreen(const Session& session, const PatientView& patient,
-                          render::FigureLayout layout, double aspect) {
+                          render::FigureLayout layout, double aspect, ScreenAvatars avatars) {
   switch (session.state()) {
     case SessionState::kIdle:
       return render::BuildStatusScene(render::StatusScreen::kPressStart);
@@ -93,7 +95,7 @@ render::Scene StateScreen(const Session& session, const PatientView& patient,
       break;
   }
   if (const ExerciseRunner* runner = session.runner(); runner != nullptr) {
-    return ExerciseScreen(session, *runner, patient, layout, aspect);
+    return ExerciseScreen(session, *runner, patient, layout, aspect, avatars);
   }
   // In a session there is always an exercise; should that ever fail, the kiosk still greets.
   return render::BuildStatusScene(render::StatusScreen::kPressStart);
@@ -103,8 +105,8 @@ render::Scene StateScreen(const Session& session, const PatientView& patient,
 
 render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
                                render::FigureLayout layout, double aspect,
-                               std::string_view store_notice) {
-  render::Scene scene = StateScreen(session, patient, layout, aspect);
+                               std::string_view store_notice, ScreenAvatars avatars) {
+  render::Scene scene = StateScreen(session, patient, layout, aspect, avatars);
   if (!store_notice.empty()) {
     render::TextDrawable notice =
         render::CentredLine(store_notice, kStoreNoticeY, kStoreNoticeHeight, false);
@@ -115,7 +117,7 @@ render::Scene BuildScreenScene(const Session& session, const PatientView& patien
 }
 
 render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,
-                                double aspect) {
+                                double aspect, render::Avatar* avatar) {
   render::RecordingFrame frame;
   frame.title = record.title();
   frame.detail = record.detail();
@@ -124,6 +126,7 @@ render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& dem
     frame.joint_names = demonstrator.joint_names;
     frame.positions = demonstrator.positions;
     frame.tracked = demonstrator.tracked;
+    frame.avatar = avatar;
   }
   return render::BuildRecordingScene(frame, aspect);
 }

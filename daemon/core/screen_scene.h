@@ -13,6 +13,7 @@
 
 #include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
+#include "render/avatar.h"
 #include "render/layout.h"
 #include "render/scene.h"
 
@@ -25,19 +26,26 @@ struct PatientView {
   std::span<const uint8_t> tracked;
 };
 
+// The human bodies the figures are drawn as (issue #20); a null one is drawn as capsules.
+struct ScreenAvatars {
+  render::Avatar* therapist = nullptr;
+  render::Avatar* patient = nullptr;
+};
+
 // The scene for `session`'s state, framed for `aspect` (width / height). `store_notice`, when
 // not empty, is a line about the results ("Results not saved yet: disk full") on a light panel
 // under the screen's top line, on every screen.
 render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
                                render::FigureLayout layout, double aspect,
-                               std::string_view store_notice = {});
+                               std::string_view store_notice = {}, ScreenAvatars avatars = {});
 
 // Where the store's notice goes, fractions of the screen height: its top and its line height.
 inline constexpr double kStoreNoticeY = 0.12;
 inline constexpr double kStoreNoticeHeight = 0.05;
 
 // The scene while `record` is active: its title and line over the demonstrator's live figure.
+// `avatar`, when set, draws the demonstrator (as the therapist).
 render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,
-                                double aspect);
+                                double aspect, render::Avatar* avatar = nullptr);
 
 }  // namespace vt::daemon

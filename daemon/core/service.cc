@@ -7,6 +7,7 @@
 
 #include "daemon/core/devices.h"
 #include "daemon/core/screen_scene.h"
+#include "daemon/fleet/fhir_outbox_encoder.h"
 
 namespace vt::daemon {
 
@@ -37,6 +38,15 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   auto store = SessionStore::Open(db, options_.store_vfs);
   if (!store) throw StartupError(kExitCantCreate, store.error().Message());
   store_.emplace(std::move(*store));
+  if (config_.uplink.enabled) {
+    // Results leave the unit (issue #23): every record also goes into the outbox, in its
+    // transaction, for vtherapist-uplink to send. The identity is the one at start; a reload
+    // that changes [uplink] takes effect at the next start.
+    const config::UplinkConfig& uplink = config_.uplink;
+    store_->SetOutboxEncoder(std::make_shared<fleet::FhirOutboxEncoder>(fleet::FleetIdentity{
+                                 uplink.site_id, uplink.unit_id, uplink.pseudonym_key}),
+                             uplink.outbox_max_rows);
+  }
   if (auto interrupted = store_->EndOpenSessionsAsInterrupted(Timestamp(ClockKind::kMonotonic, 0));
       interrupted && *interrupted > 0) {
     std::fprintf(stderr,
@@ -48,8 +58,9 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   recorder_ = std::make_unique<StoreRecorder>(&*store_, options_.clock == ClockKind::kVirtual
                                                             ? StoreWriting::kInline
                                                             : StoreWriting::kBackground);
+  if (config_.uplink.enabled) recorder_->WatchOutbox();
   OpenDevices(config_);
-  auto display = KioskDisplay::Open(config_.render);
+  auto display = KioskDisplay::Open(config_.render, config_.program);
   if (!display) throw StartupError(kExitUnavailable, "render: " + display.error().Message());
   display_ = std::move(*display);
   if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
@@ -182,7 +193,12 @@ void Service::ApplyPendingConfig(double now_s) {
   }
   session_->Reconfigure(*pending_config_);
   record_->Reconfigure(pending_config_->record);
-  if (!(pending_config_->render == config_.render)) ReopenDisplay(pending_config_->render);
+  const config::ProgramConfig& program = pending_config_->program;
+  if (!(pending_config_->render == config_.render) ||
+      program.patient_body != config_.program.patient_body ||
+      program.patient_skin_tone != config_.program.patient_skin_tone) {
+    ReopenDisplay(*pending_config_);
+  }
   if (pending_config_->loop.rate_hz != config_.loop.rate_hz) {
     schedule_ = StartSchedule(now_s, pending_config_->loop.rate_hz);
   }
@@ -190,15 +206,15 @@ void Service::ApplyPendingConfig(double now_s) {
   pending_config_.reset();
 }
 
-void Service::ReopenDisplay(const config::RenderConfig& config) {
+void Service::ReopenDisplay(const config::DaemonConfig& config) {
   // The old display goes first: a KMS card has one master, and one GL context is current.
   display_.reset();
-  auto display = KioskDisplay::Open(config);
+  auto display = KioskDisplay::Open(config.render, config.program);
   if (!display) {
     std::fprintf(stderr,
                  "vtherapistd: the reloaded [render] failed, reopening the running one: %s\n",
                  display.error().Message().c_str());
-    display = KioskDisplay::Open(config_.render);
+    display = KioskDisplay::Open(config_.render, config_.program);
     if (!display) {
       std::fprintf(stderr, "vtherapistd: no display: %s\n", display.error().Message().c_str());
       return;
@@ -218,9 +234,10 @@ void Service::Render() {
   }
   const render::Scene scene =
       record_->active()
-          ? BuildRecordScreen(*record_, patient, display_->aspect())
+          ? BuildRecordScreen(*record_, patient, display_->aspect(), display_->therapist_avatar())
           : BuildScreenScene(*session_, patient, display_->layout(), display_->aspect(),
-                             recorder_->ScreenNotice(clock_->Now()));
+                             recorder_->ScreenNotice(clock_->Now()),
+                             {display_->therapist_avatar(), display_->patient_avatar()});
   if (auto shown = display_->Show(scene); !shown) {
     ++render_failures_;
     const double now = clock_->Now();

@@ -107,7 +107,7 @@ class Service {
   void Reload(double now_s);
   void ApplyPendingConfig(double now_s);
   void OpenDevices(const config::DaemonConfig& config);
-  void ReopenDisplay(const config::RenderConfig& config);
+  void ReopenDisplay(const config::DaemonConfig& config);
   void Render();
   void RecordDemonstration(double now_s);
   // The write stage: what the tick sends to the devices (the cue of a repetition that started).

@@ -79,6 +79,7 @@ void Session::BeginSession(double now_s) {
     record.patient_id = config_.session.patient_id;
     record.program = config_.program.name;
     record.started = Timestamp(clock_, now_s);
+    record.start_s = now_s;
     record.clock = clock_;
     record.config_path = config_.file;
     recorder_->SessionStarted(record);

@@ -1,6 +1,7 @@
 #include "daemon/core/session_recorder.h"
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -116,6 +117,7 @@ void StoreRecorder::StopWriter() {
 void StoreRecorder::Flush() {
   StoreFault before = StoreFault::kNone;
   bool forget_keys = false;
+  bool watch_outbox = false;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     for (PendingWrite& write : inbox_) {
@@ -125,12 +127,19 @@ void StoreRecorder::Flush() {
     queued_ = pending_.size();
     before = fault_;
     forget_keys = session_over_;
+    watch_outbox = watch_outbox_;
     last_try_s_ = now_s_;
   }
   // The slow part, outside the lock: each write is a transaction synced to disk.
   const FlushResult result = pending_.Flush(store_);
   if (forget_keys && pending_.empty()) pending_.ForgetKeys();
+  std::optional<OutboxCounts> outbox;
+  if (watch_outbox) {
+    // Read where the store is owned (this thread); a failed read keeps the last counts.
+    if (auto counts = store_->Outbox()) outbox = std::move(*counts);
+  }
   const std::lock_guard<std::mutex> lock(mutex_);
+  if (outbox) outbox_ = std::move(*outbox);
   session_row_id_ = pending_.RowId(session_key_);
   UpdateAfterFlush(result, before, pending_.size());
 }
@@ -179,9 +188,12 @@ void StoreRecorder::Retry(double now_s) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     now_s_ = now_s;
-    if (WaitingLocked() == 0 || now_s - last_try_s_ < kRetryIntervalS) return;
+    const bool outbox_due = watch_outbox_ && now_s - last_outbox_read_s_ >= kOutboxReadIntervalS;
+    if (outbox_due) last_outbox_read_s_ = now_s;
+    const bool retry_due = WaitingLocked() > 0 && now_s - last_try_s_ >= kRetryIntervalS;
+    if (!retry_due && !outbox_due) return;
     // Due: counted from now, so a slow write is not asked for again while it runs.
-    last_try_s_ = now_s;
+    if (retry_due) last_try_s_ = now_s;
   }
   RequestFlush();
 }
@@ -197,6 +209,19 @@ size_t StoreRecorder::FlushAtShutdown() {
             std::string(StoreFaultText(fault_)) + ") and are lost as the service stops");
   }
   return waiting;
+}
+
+void StoreRecorder::WatchOutbox() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    watch_outbox_ = true;
+  }
+  RequestFlush();  // the first read
+}
+
+OutboxCounts StoreRecorder::outbox() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return outbox_;
 }
 
 StoreFault StoreRecorder::fault() const {
@@ -235,14 +260,27 @@ std::string StoreRecorder::ScreenNotice(double now_s) const {
     return "Results not saved yet: " + std::string(StoreFaultText(fault_));
   }
   if (now_s - saved_at_s_ < kSavedNoticeS) return "All results saved";
+  if (outbox_.refused > 0) return "Results outbox full: new results stay on this unit";
+  if (outbox_.pending >= kOutboxScreenRows) {
+    return std::to_string(outbox_.pending) + " results waiting to be sent to the clinic";
+  }
   return "";
 }
 
 std::string StoreRecorder::StatusText() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (fault_ == StoreFault::kNone) return "";
-  return "results not saved: " + std::string(StoreFaultText(fault_)) + " (" +
-         std::to_string(WaitingLocked()) + " waiting)";
+  std::string text;
+  if (fault_ != StoreFault::kNone) {
+    text = "results not saved: " + std::string(StoreFaultText(fault_)) + " (" +
+           std::to_string(WaitingLocked()) + " waiting)";
+  }
+  if (watch_outbox_ && (outbox_.pending > 0 || outbox_.refused > 0)) {
+    if (!text.empty()) text += "; ";
+    text += "outbox: " + std::to_string(outbox_.pending) + " to send";
+    if (!outbox_.oldest_created.empty()) text += " (since " + outbox_.oldest_created + ")";
+    if (outbox_.refused > 0) text += ", " + std::to_string(outbox_.refused) + " refused (full)";
+  }
+  return text;
 }
 
 void StoreRecorder::SessionStarted(const SessionRecord& session) {

@@ -78,8 +78,20 @@ class StoreRecorder : public SessionRecorder {
   void SessionEnded(const SessionEnd& end) override;
 
   // Called every tick with the session's clock (seconds): tries the waiting records again once
-  // kRetryIntervalS has passed since the last try. Nothing to do while none waits.
+  // kRetryIntervalS has passed since the last try; re-reads the outbox's counts every
+  // kOutboxReadIntervalS when it is watched.
   void Retry(double now_s);
+
+  // Seconds between two reads of the outbox's counts (the uplink empties it meanwhile).
+  static constexpr double kOutboxReadIntervalS = 10.0;
+  // Rows waiting to be sent from which the kiosk says so: about a day of results.
+  static constexpr int64_t kOutboxScreenRows = 200;
+  // From now on the recorder reads the store's outbox counts (SessionStore::Outbox) after each
+  // write and every kOutboxReadIntervalS, for ScreenNotice and StatusText. For a store with an
+  // outbox encoder (the uplink is enabled).
+  void WatchOutbox();
+  // The outbox as last read (zeros when not watched).
+  OutboxCounts outbox() const;
   // The last try, as the service stops: writes what it can (a background recorder's thread
   // finishes its writes and ends) and says in the journal how many records could not be saved.
   // Returns that number (0: everything is in the store). Later records are written inline.
@@ -100,10 +112,13 @@ class StoreRecorder : public SessionRecorder {
   int64_t session_id() const;
 
   // The kiosk's line about the results at `now_s`: "Results not saved yet: disk full" while
-  // records wait, "All results saved" for kSavedNoticeS after; empty otherwise.
+  // records wait, "All results saved" for kSavedNoticeS after; else, with a watched outbox,
+  // "Results outbox full: new results stay on this unit" once it refused any, or "N results
+  // waiting to be sent to the clinic" from kOutboxScreenRows; empty otherwise.
   std::string ScreenNotice(double now_s) const;
   // The part of STATUS= about the store: "results not saved: disk full (12 waiting)" while
-  // records wait; empty otherwise.
+  // records wait; with a watched outbox "outbox: 12 to send (since <created>)", and ", 3 refused
+  // (full)" when it refused any; empty when none of these applies.
   std::string StatusText() const;
 
  private:
@@ -159,6 +174,9 @@ class StoreRecorder : public SessionRecorder {
   int64_t lost_ = 0;
   int64_t dropped_past_capacity_ = 0;
   int64_t failed_tries_ = 0;
+  bool watch_outbox_ = false;
+  double last_outbox_read_s_ = -1e9;
+  OutboxCounts outbox_;
   // Set when a session ends, cleared when the next starts: the row ids of its keys may be
   // forgotten once nothing waits (PendingWrites::ForgetKeys).
   bool session_over_ = false;

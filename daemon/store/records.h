@@ -68,6 +68,10 @@ struct SessionRecord {
   ClockKind clock = ClockKind::kMonotonic;
   // The configuration file the service ran with.
   std::string config_path;
+  // The session's clock (`clock`) when it began, seconds: what its repetitions' start_s and
+  // end_s are read against to place them on the wall clock (`started` plus the difference). NaN
+  // when unknown (stored before schema version 5).
+  double start_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // How a session ended.

@@ -135,11 +135,38 @@ ALTER TABLE repetitions DROP COLUMN violations;
 ALTER TABLE repetitions DROP COLUMN adaptation_log;
 )sql";
 
-constexpr std::array<SchemaMigration, 4> kMigrations = {{
+// Results leave the unit (issue #23). The session's clock at its start, so a repetition's times
+// (on that clock) can be placed on the wall clock. The outbox: one row per resource to send,
+// written in the transaction of its record; AUTOINCREMENT so a sequence number is never reused
+// once the uplink has deleted a row. outbox_state counts what waits (kept by triggers, so neither
+// the service nor the uplink counts a table of many large rows) and what was refused when full.
+constexpr const char* kVersion5 = R"sql(
+ALTER TABLE sessions ADD COLUMN start_s REAL;
+CREATE TABLE outbox (
+  seq INTEGER PRIMARY KEY AUTOINCREMENT,
+  resource_type TEXT NOT NULL,
+  resource_id TEXT NOT NULL,
+  payload TEXT NOT NULL,
+  created TEXT NOT NULL
+) STRICT;
+CREATE TABLE outbox_state (
+  id INTEGER PRIMARY KEY CHECK (id = 1),
+  pending INTEGER NOT NULL,
+  refused INTEGER NOT NULL
+) STRICT;
+INSERT INTO outbox_state (id, pending, refused) VALUES (1, 0, 0);
+CREATE TRIGGER outbox_row_added AFTER INSERT ON outbox
+  BEGIN UPDATE outbox_state SET pending = pending + 1 WHERE id = 1; END;
+CREATE TRIGGER outbox_row_sent AFTER DELETE ON outbox
+  BEGIN UPDATE outbox_state SET pending = pending - 1 WHERE id = 1; END;
+)sql";
+
+constexpr std::array<SchemaMigration, 5> kMigrations = {{
     {1, kVersion1},
     {2, kVersion2},
     {3, kVersion3},
     {4, kVersion4},
+    {5, kVersion5},
 }};
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "base/errno_text.h"
 #include "daemon/store/row_mapper.h"
 #include "daemon/store/schema.h"
+#include "daemon/store/statement_use.h"
 
 namespace vt::daemon {
 namespace {
@@ -23,16 +24,21 @@ constexpr std::string_view kBeginRead = "BEGIN";
 constexpr std::string_view kCommit = "COMMIT";
 constexpr std::string_view kRollback = "ROLLBACK";
 constexpr std::string_view kInsertSession =
-    "INSERT INTO sessions (patient_id, program, started, clock, config_path) "
-    "VALUES (?1, ?2, ?3, ?4, ?5)";
+    "INSERT INTO sessions (patient_id, program, started, clock, config_path, start_s) "
+    "VALUES (?1, ?2, ?3, ?4, ?5, ?6)";
 constexpr std::string_view kEndSession =
     "UPDATE sessions SET ended = ?2, status = ?3, summary = ?4 WHERE id = ?1 AND status IS NULL";
 constexpr std::string_view kEndOpenSessions =
     "UPDATE sessions SET ended = ?1, status = 'interrupted', "
     "summary = 'the service stopped during the session' WHERE status IS NULL";
 constexpr std::string_view kSelectSessions =
-    "SELECT id, patient_id, program, started, clock, config_path, ended, status, summary "
+    "SELECT id, patient_id, program, started, clock, config_path, start_s, ended, status, summary "
     "FROM sessions WHERE ?1 = '' OR patient_id = ?1 ORDER BY id";
+constexpr std::string_view kSelectSession =
+    "SELECT id, patient_id, program, started, clock, config_path, start_s, ended, status, summary "
+    "FROM sessions WHERE id = ?1";
+constexpr std::string_view kSelectOpenSessionIds =
+    "SELECT id FROM sessions WHERE status IS NULL ORDER BY id";
 
 // The column lists as callables (row_mapper.h).
 constexpr auto kExerciseList = [](auto& v, auto& r) { rows::ExerciseColumns(v, r); };
@@ -51,6 +57,8 @@ const std::string kInsertChange = rows::InsertSql<ChangeRow>("adaptation_changes
 const std::string kInsertEvent = rows::InsertSql<EventRecord>("events", kEventList);
 const std::string kSelectExercises =
     rows::SelectSql<ExerciseRecord>("exercises", kExerciseList, "session_id = ?1", "position, id");
+const std::string kSelectExercise =
+    rows::SelectSql<ExerciseRecord>("exercises", kExerciseList, "id = ?1", "id");
 const std::string kSelectRepetitions = rows::SelectSql<RepetitionRecord>(
     "repetitions", kRepetitionList, "exercise_id = ?1", "position, id");
 const std::string kSelectChecks = rows::SelectSql<CheckRow>("constraint_checks", kCheckList,
@@ -74,23 +82,28 @@ class PrivateUmask {
   mode_t previous_;
 };
 
-// Resets a cached statement and clears its bindings when the scope ends, so it holds no read
-// lock and no pointer into the caller's strings afterwards.
-class StatementUse {
- public:
-  explicit StatementUse(sqlite3_stmt* statement) : statement_(statement) {}
-  ~StatementUse() {
-    sqlite3_reset(statement_);
-    sqlite3_clear_bindings(statement_);
-  }
-  StatementUse(const StatementUse&) = delete;
-  StatementUse& operator=(const StatementUse&) = delete;
-
- private:
-  sqlite3_stmt* statement_;
-};
-
 using Binder = rows::BindColumns;
+
+// The current row of kSelectSessions or kSelectSession.
+StoredSession ReadSessionRow(sqlite3_stmt* s) {
+  rows::ReadColumns row(s, 0);
+  StoredSession session;
+  session.id = row.Int();
+  session.record.patient_id = row.Text();
+  session.record.program = row.Text();
+  session.record.started = row.Text();
+  session.record.clock = ParseClockKind(row.Text()).value_or(ClockKind::kMonotonic);
+  session.record.config_path = row.Text();
+  session.record.start_s = row.Real();
+  SessionEnd end;
+  end.ended = row.Text();
+  if (!row.IsNull()) {
+    end.status = ParseSessionStatus(row.Text()).value_or(SessionStatus::kInterrupted);
+    end.summary = row.Text();
+    session.end = std::move(end);
+  }
+  return session;
+}
 
 std::string ColumnText(sqlite3_stmt* statement, int column) {
   return rows::ReadColumns(statement, column).Text();
@@ -391,7 +404,8 @@ Result<int64_t> SessionStore::BeginSession(const SessionRecord& session) {
         .Text(session.program)
         .Text(session.started)
         .Text(ClockKindName(session.clock))
-        .Text(session.config_path);
+        .Text(session.config_path)
+        .Real(session.start_s);
     if (!bind.ok()) return DbError("cannot bind the session");
     if (auto done = StepDone(*statement, "add the session"); !done) return done.error();
     return static_cast<int64_t>(sqlite3_last_insert_rowid(db_.get()));
@@ -410,7 +424,19 @@ Result<int64_t> SessionStore::BeginExercise(const ExerciseRecord& exercise) {
         !done) {
       return done.error();
     }
-    return static_cast<int64_t>(sqlite3_last_insert_rowid(db_.get()));
+    const auto id = static_cast<int64_t>(sqlite3_last_insert_rowid(db_.get()));
+    if (outbox_encoder_) {
+      auto session = ReadSession(exercise.session_id);
+      if (!session) return session.error();
+      const Stored<ExerciseRecord> stored{id, exercise};
+      if (auto queued = Enqueue([&](const OutboxEncoder& encoder) {
+            return encoder.ExerciseBegun(*session, stored);
+          });
+          !queued) {
+        return queued.error();
+      }
+    }
+    return id;
   });
 }
 
@@ -430,6 +456,19 @@ Result<int64_t> SessionStore::AddRepetition(const RepetitionRecord& repetition) 
     const auto id = static_cast<int64_t>(sqlite3_last_insert_rowid(db_.get()));
     if (auto children = AddRepetitionChildren(id, repetition); !children) {
       return children.error();
+    }
+    if (outbox_encoder_) {
+      auto exercise = ReadExercise(repetition.exercise_id);
+      if (!exercise) return exercise.error();
+      auto session = ReadSession(exercise->record.session_id);
+      if (!session) return session.error();
+      const Stored<RepetitionRecord> stored{id, repetition};
+      if (auto queued = Enqueue([&](const OutboxEncoder& encoder) {
+            return encoder.RepetitionAdded(*session, *exercise, stored);
+          });
+          !queued) {
+        return queued.error();
+      }
     }
     return id;
   });
@@ -494,6 +533,7 @@ Status SessionStore::EndSession(int64_t session_id, const SessionEnd& end) {
                    "cannot end session " + std::to_string(session_id) +
                        ": no such session, or it has already ended"};
     }
+    if (auto queued = EnqueueSessionEnd(session_id); !queued) return queued.error();
     return session_id;
   });
   if (!ended) return ended.error();
@@ -502,13 +542,29 @@ Status SessionStore::EndSession(int64_t session_id, const SessionEnd& end) {
 
 Result<int> SessionStore::EndOpenSessionsAsInterrupted(const std::string& found_at) {
   auto count = InTransaction("end open sessions", [&]() -> Result<int64_t> {
+    // Their ids first, for the outbox, in the same transaction as the update.
+    std::vector<int64_t> open;
+    if (outbox_encoder_) {
+      auto select = Statement(kSelectOpenSessionIds);
+      if (!select) return select.error();
+      const StatementUse use(*select);
+      int rc;
+      while ((rc = sqlite3_step(*select)) == SQLITE_ROW) {
+        open.push_back(sqlite3_column_int64(*select, 0));
+      }
+      if (rc != SQLITE_DONE) return DbError("cannot read the open sessions");
+    }
     auto statement = Statement(kEndOpenSessions);
     if (!statement) return statement.error();
     Binder bind(*statement);
     bind.Text(found_at);
     if (!bind.ok()) return DbError("cannot bind the time");
     if (auto done = StepDone(*statement, "end the open sessions"); !done) return done.error();
-    return static_cast<int64_t>(sqlite3_changes(db_.get()));
+    const auto changed = static_cast<int64_t>(sqlite3_changes(db_.get()));
+    for (int64_t id : open) {
+      if (auto queued = EnqueueSessionEnd(id); !queued) return queued.error();
+    }
+    return changed;
   });
   if (!count) return count.error();
   return static_cast<int>(*count);
@@ -522,26 +578,28 @@ Result<std::vector<StoredSession>> SessionStore::Sessions(const std::string& pat
   if (!Binder(s).Text(patient).ok()) return DbError("cannot bind the patient");
   std::vector<StoredSession> out;
   int rc;
-  while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    rows::ReadColumns row(s, 0);
-    StoredSession session;
-    session.id = row.Int();
-    session.record.patient_id = row.Text();
-    session.record.program = row.Text();
-    session.record.started = row.Text();
-    session.record.clock = ParseClockKind(row.Text()).value_or(ClockKind::kMonotonic);
-    session.record.config_path = row.Text();
-    SessionEnd end;
-    end.ended = row.Text();
-    if (!row.IsNull()) {
-      end.status = ParseSessionStatus(row.Text()).value_or(SessionStatus::kInterrupted);
-      end.summary = row.Text();
-      session.end = std::move(end);
-    }
-    out.push_back(std::move(session));
-  }
+  while ((rc = sqlite3_step(s)) == SQLITE_ROW) out.push_back(ReadSessionRow(s));
   if (rc != SQLITE_DONE) return DbError("cannot read the sessions");
   return out;
+}
+
+Result<StoredSession> SessionStore::ReadSession(int64_t id) {
+  auto statement = Statement(kSelectSession);
+  if (!statement) return statement.error();
+  sqlite3_stmt* s = *statement;
+  const StatementUse use(s);
+  if (!Binder(s).Int(id).ok()) return DbError("cannot bind the session's id");
+  const int rc = sqlite3_step(s);
+  if (rc == SQLITE_ROW) return ReadSessionRow(s);
+  if (rc == SQLITE_DONE) return Error{path_, 0, "no session " + std::to_string(id)};
+  return DbError("cannot read session " + std::to_string(id));
+}
+
+Status SessionStore::EnqueueSessionEnd(int64_t session_id) {
+  if (!outbox_encoder_) return {};
+  auto session = ReadSession(session_id);
+  if (!session) return session.error();
+  return Enqueue([&](const OutboxEncoder& encoder) { return encoder.SessionEnded(*session); });
 }
 
 // Reads every row of `statement` (bound to its parent's id) into Stored<Record>s through `list`.
@@ -569,6 +627,17 @@ Result<std::vector<Stored<ExerciseRecord>>> SessionStore::Exercises(int64_t sess
   return ReadRows<ExerciseRecord>(*statement, session_id, kExerciseList, [&] {
     return DbError("cannot read the exercises of session " + std::to_string(session_id));
   });
+}
+
+Result<Stored<ExerciseRecord>> SessionStore::ReadExercise(int64_t id) {
+  auto statement = Statement(kSelectExercise);
+  if (!statement) return statement.error();
+  auto exercises = ReadRows<ExerciseRecord>(*statement, id, kExerciseList, [&] {
+    return DbError("cannot read exercise " + std::to_string(id));
+  });
+  if (!exercises) return exercises.error();
+  if (exercises->empty()) return Error{path_, 0, "no exercise " + std::to_string(id)};
+  return std::move(exercises->front());
 }
 
 Result<std::vector<Stored<RepetitionRecord>>> SessionStore::Repetitions(int64_t exercise_id) {

@@ -12,12 +12,15 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
 #include "base/result.h"
+#include "daemon/store/outbox.h"
 #include "daemon/store/records.h"
 #include "daemon/store/sqlite_handle.h"
 
@@ -76,6 +79,26 @@ class SessionStore {
   // session the service is writing meanwhile is seen whole or as it was).
   Status ReadConsistently(const std::function<Status()>& reads);
 
+  // The outbox (outbox.h). Rows kept at most by default: weeks offline of a unit that records a
+  // few hundred repetitions a day, at a few KiB each.
+  static constexpr int64_t kDefaultOutboxCapacity = 50000;
+  // From now on, BeginExercise, AddRepetition, EndSession and EndOpenSessionsAsInterrupted also
+  // write what `encoder` makes of their records into the outbox, in their transaction; null
+  // stops it (the default: a unit without an uplink keeps no outbox). `capacity` >= 1 rows: an
+  // entry that would go past it is refused and counted (OutboxCounts::refused), so the oldest
+  // rows are kept and the record itself is still stored.
+  void SetOutboxEncoder(std::shared_ptr<const OutboxEncoder> encoder,
+                        int64_t capacity = kDefaultOutboxCapacity);
+  // Appends `entries` to the outbox in one transaction, under the same capacity (the tests', and
+  // a tool's, way in; the service's rows come through the encoder). Returns how many were taken.
+  Result<int64_t> AddToOutbox(std::span<const OutboxEntry> entries);
+  // Up to `limit` (>= 1) rows with a sequence number above `after_seq`, oldest first.
+  Result<std::vector<OutboxRow>> OutboxAfter(int64_t after_seq, int limit);
+  // Deletes the rows `seqs` (acknowledged by the broker), in one transaction; a sequence number
+  // not in the outbox is ignored. Returns how many were deleted.
+  Result<int64_t> DeleteFromOutbox(std::span<const int64_t> seqs);
+  Result<OutboxCounts> Outbox();
+
   // PRAGMA integrity_check's answer, its lines joined with '\n': "ok" for a sound database.
   Result<std::string> IntegrityCheck();
 
@@ -106,6 +129,19 @@ class SessionStore {
                                 const std::function<Result<int64_t>()>& body);
   // Inserts `repetition`'s checks and changes under its new id, inside its transaction.
   Status AddRepetitionChildren(int64_t repetition_id, const RepetitionRecord& repetition);
+  // The session and the exercise with row id `id`, inside a write's transaction (for the
+  // encoder); an error when missing.
+  Result<StoredSession> ReadSession(int64_t id);
+  Result<Stored<ExerciseRecord>> ReadExercise(int64_t id);
+  // Enqueues what the encoder makes of session `session_id` as it now stands (ended).
+  Status EnqueueSessionEnd(int64_t session_id);
+  // Writes what the encoder makes of a record (`encode` calls it) into the outbox, inside the
+  // record's transaction; nothing without an encoder. An exception from the encoder, or an
+  // outbox that is full, counts the entries as refused; only a database error fails the write.
+  Status Enqueue(const std::function<std::vector<OutboxEntry>(const OutboxEncoder&)>& encode);
+  // Inserts `entries` up to the capacity and counts the others as refused; returns how many
+  // were inserted. Inside a transaction.
+  Result<int64_t> InsertOutboxEntries(std::span<const OutboxEntry> entries);
   // Reads the checks and changes of a repetition read back.
   Status ReadRepetitionChildren(Stored<RepetitionRecord>* repetition);
   // Steps `statement` (an INSERT or UPDATE, already bound) to completion.
@@ -123,6 +159,8 @@ class SessionStore {
   int file_schema_version_ = 0;
   bool read_only_ = false;
   int last_error_code_ = 0;
+  std::shared_ptr<const OutboxEncoder> outbox_encoder_;
+  int64_t outbox_capacity_ = kDefaultOutboxCapacity;
 };
 
 }  // namespace vt::daemon

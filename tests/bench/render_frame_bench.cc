@@ -1,6 +1,7 @@
 // The renderer's cost on each GL back end: ms per 1280x720 frame with both characters, a
-// correction arrow, a highlight and four lines of text (issue #6 goal: <= 6 ms), the start-up
-// time to the first frame, and the process's resident memory after drawing.
+// correction arrow, a highlight and four lines of text (issue #6 goal: <= 6 ms), drawn as human
+// bodies (issue #20) and as capsules in the same run; the cost of posing the two avatars; the
+// start-up time to the first frame (bodies loaded); the process's resident memory after drawing.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -12,8 +13,10 @@
 
 #include "motion/forward_kinematics.h"
 #include "motion/motion_file.h"
+#include "render/avatar.h"
 #include "render/exercise_scene.h"
 #include "render/renderer.h"
+#include "test_paths.h"
 #include "test_support.h"
 
 namespace vt::render {
@@ -37,8 +40,32 @@ struct BenchTick {
   std::vector<Eigen::Vector3d> positions;
   std::vector<uint8_t> tracked;
   std::vector<std::string> violated{"ElbowLeft", "ElbowRight"};
-  Scene scene;
+  Scene scene;        // capsules
+  Scene human_scene;  // human bodies
+  ExerciseFrame frame;
 };
+
+std::string BodiesDir() { return test::ConfigDir() + "/bodies"; }
+
+Avatar LoadAvatar(std::string_view name, const AvatarLook& look) {
+  auto avatar = Avatar::LoadNamed(BodiesDir(), name, look);
+  if (!avatar) {
+    std::fprintf(stderr, "%s\n", avatar.error().Message().c_str());
+    std::abort();
+  }
+  return std::move(*avatar);
+}
+
+// The default pair: the therapist female_average, the patient male_average.
+struct Avatars {
+  Avatar therapist = LoadAvatar(kDefaultTherapistBody, TherapistLook(SkinTone::kMediumLight));
+  Avatar patient = LoadAvatar(kDefaultPatientBody, PatientLook(SkinTone::kMedium));
+};
+
+Avatars& SharedAvatars() {
+  static Avatars* avatars = new Avatars;
+  return *avatars;
+}
 
 const BenchTick& Tick() {
   static BenchTick* tick = [] {
@@ -71,6 +98,10 @@ const BenchTick& Tick() {
     frame.score = "Score 72";
     frame.score_detail = "Wrist 25 cm below the target";
     t->scene = BuildExerciseScene(frame);
+    t->frame = frame;
+    t->frame.therapist_avatar = &SharedAvatars().therapist;
+    t->frame.patient_avatar = &SharedAvatars().patient;
+    t->human_scene = BuildExerciseScene(t->frame);
     return t;
   }();
   return *tick;
@@ -83,20 +114,22 @@ RendererOptions Options(GlBackend backend, int samples) {
   return options;
 }
 
+// Args: MSAA samples, then the figures (0: capsules, 1: human bodies).
 void DrawFrame(benchmark::State& state, GlBackend backend) {
   const BenchTick& tick = Tick();
+  const Scene& scene = state.range(1) == 1 ? tick.human_scene : tick.scene;
   auto renderer = Renderer::TryCreate(Options(backend, static_cast<int>(state.range(0))));
   if (!renderer.ok()) {
     state.SkipWithError(renderer.error().reason.c_str());
     return;
   }
   Image image;
-  if (!renderer->Draw(tick.scene, &image).ok()) {  // the first frame builds the glyph atlases
+  if (!renderer->Draw(scene, &image).ok()) {  // the first frame builds the glyph atlases
     state.SkipWithError("first frame failed");
     return;
   }
   for (auto _ : state) {
-    auto drawn = renderer->Draw(tick.scene, &image);
+    auto drawn = renderer->Draw(scene, &image);
     benchmark::DoNotOptimize(image.rgba.data());
     if (!drawn.ok()) state.SkipWithError(drawn.error().reason.c_str());
   }
@@ -133,37 +166,62 @@ void DrawFrameParts(benchmark::State& state) {
   }
 }
 
+// Posing both avatars and building the frame's scene: the CPU work a human frame adds before it
+// is drawn (the capsule scene's build in the same run, Arg 0, for the ratio).
+void BuildScene(benchmark::State& state) {
+  const BenchTick& tick = Tick();
+  ExerciseFrame frame = tick.frame;
+  if (state.range(0) == 0) {
+    frame.therapist_avatar = nullptr;
+    frame.patient_avatar = nullptr;
+  }
+  for (auto _ : state) {
+    Scene scene = BuildExerciseScene(frame);
+    benchmark::DoNotOptimize(scene.figures.data());
+  }
+}
+
+// From nothing to the first human frame: both bodies read, the context and the renderer made,
+// the avatars posed and the frame drawn.
 void StartupToFirstFrame(benchmark::State& state, GlBackend backend) {
   const BenchTick& tick = Tick();
   for (auto _ : state) {
+    Avatars avatars;
     auto renderer = Renderer::TryCreate(Options(backend, 0));
     if (!renderer.ok()) {
       state.SkipWithError(renderer.error().reason.c_str());
       return;
     }
+    ExerciseFrame frame = tick.frame;
+    frame.therapist_avatar = &avatars.therapist;
+    frame.patient_avatar = &avatars.patient;
     Image image;
-    auto drawn = renderer->Draw(tick.scene, &image);
+    auto drawn = renderer->Draw(BuildExerciseScene(frame), &image);
     if (!drawn.ok()) state.SkipWithError(drawn.error().reason.c_str());
     benchmark::DoNotOptimize(image.rgba.data());
   }
   state.counters["rss_mib"] = ResidentMiB();
 }
 
-// Arg: MSAA samples (0: none, the daemon's default on llvmpipe; 4: the docs' pictures).
+// Args: MSAA samples (0: none, the daemon's default on llvmpipe; 4: the docs' pictures), figures
+// (0 capsules, 1 human).
 BENCHMARK_CAPTURE(DrawFrame, egl_surfaceless, GlBackend::kEglSurfaceless)
-    ->Arg(0)
-    ->Arg(4)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({4, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(DrawFrame, egl_device, GlBackend::kEglDevice)
-    ->Arg(0)
+    ->Args({0, 0})
+    ->Args({0, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(DrawFrame, osmesa, GlBackend::kOsMesa)
-    ->Arg(0)
-    ->Arg(4)
+    ->Args({0, 0})
+    ->Args({0, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BuildScene)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(DrawFrameParts)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(StartupToFirstFrame, egl_surfaceless, GlBackend::kEglSurfaceless)
     ->Unit(benchmark::kMillisecond)

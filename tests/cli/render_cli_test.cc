@@ -61,6 +61,49 @@ TEST(CliRender, WritesTheWholeRepetitionAsANumberedSequence) {
   EXPECT_FALSE(std::filesystem::exists(dir / last));
 }
 
+// The therapist as a human body (the default) or as capsules, and another body.
+TEST(CliRender, DrawsTheTherapistAsTheChosenFigure) {
+  const auto dir = test::TempDir("cli_render_figures");
+  auto skin = [](const render::Image& image) {
+    int n = 0;
+    for (int y = 0; y < image.height; y += 2) {
+      for (int x = 0; x < image.width; x += 2) {
+        const uint8_t* p = image.Pixel(x, y);
+        n += p[0] > p[2] + 40 && p[1] > p[2] + 10 && p[0] > p[1] ? 1 : 0;  // warm skin
+      }
+    }
+    return n;
+  };
+  for (const auto& [flags, human] : {std::pair{std::string(""), true},
+                                     {" --figure human --body male_heavy", true},
+                                     {" --figure capsules", false}}) {
+    SCOPED_TRACE(flags);
+    const std::string out = (dir / "frame.png").string();
+    const auto run =
+        RunCli("render " + kExercise + " --time 1.0 --png " + out + " --samples 0" + flags);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(json::parse(run.out)["figure"], human ? "human" : "capsules");
+    auto image = render::ReadPng(out);
+    ASSERT_TRUE(image.ok()) << image.error().Message();
+    if (human) {
+      EXPECT_GT(skin(*image), 300) << "a face, forearms and hands";
+    } else {
+      EXPECT_EQ(skin(*image), 0) << "a capsule figure is all blue";
+    }
+  }
+  // A body that is not shipped is a device that cannot be used, named; a bad name is usage.
+  auto run = RunCli("render " + kExercise + " --time 1 --png " + (dir / "x.png").string() +
+                    " --body nobody");
+  EXPECT_EQ(run.status, 69);
+  EXPECT_NE(run.err.find("nobody_lowpoly.glb"), std::string::npos) << run.err;
+  run = RunCli("render " + kExercise + " --time 1 --png " + (dir / "x.png").string() +
+               " --body ../bodies/male_average");
+  EXPECT_EQ(run.status, 64);
+  run = RunCli("render " + kExercise + " --time 1 --png " + (dir / "x.png").string() +
+               " --figure stick");
+  EXPECT_EQ(run.status, 64);
+}
+
 TEST(CliRender, RejectsBadUsageAndMissingFiles) {
   const auto dir = test::TempDir("cli_render_errors");
   const std::string out = (dir / "x.png").string();

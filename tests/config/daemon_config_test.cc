@@ -138,6 +138,11 @@ TEST(DaemonConfig, SilentFileGivesTheStructDefaults) {
   EXPECT_EQ(config->render.height, 720);
   EXPECT_EQ(config->render.every_n_ticks, 1);
   EXPECT_EQ(config->render.png_dir, "");
+  EXPECT_EQ(config->render.figure, render::FigureStyle::kHuman);
+  EXPECT_EQ(config->render.bodies_dir, Normal(dir / "bodies"));
+  EXPECT_EQ(config->render.therapist_body, "female_average");
+  EXPECT_EQ(config->render.therapist_skin_tone, render::SkinTone::kMediumLight);
+  EXPECT_EQ(config->program.patient_body, "male_average");
   EXPECT_EQ(config->store.database, "/var/lib/vtherapist/sessions.db");
 
   EXPECT_EQ(config->program.name, ProgramConfig{}.name);
@@ -170,8 +175,12 @@ TEST(DaemonConfig, ReadsEverySectionAndTheExercisesInOrder) {
                                 "[render]\nsink = \"png\"\nwidth = 640\nheight = 480\n"
                                 "every_n_ticks = 3\nbackend = \"osmesa\"\n"
                                 "layout = \"superimposed\"\nsamples = 0\n"
+                                "figure = \"capsules\"\nbodies = \"people\"\n"
+                                "therapist_body = \"male_tall_muscular\"\nskin_tone = \"dark\"\n"
                                 "[store]\ndatabase = \"/tmp/x.db\"\n"
                                 "[program]\nname = \"Morning\"\n"
+                                "[program.patient]\nbody = \"female_thin\"\n"
+                                "skin_tone = \"medium-dark\"\n"
                                 "[[program.exercise]]\nexercise = \"raise\"\nsets = 3\n"
                                 "amplitude = 0.8\nhold_s = 1.5\nwait_s = 2\nspeed = 0.5\n"
                                 "repetitions = 8\n"
@@ -208,6 +217,12 @@ TEST(DaemonConfig, ReadsEverySectionAndTheExercisesInOrder) {
   EXPECT_EQ(config->render.samples, 0);
   EXPECT_EQ(config->render.png_dir, Normal(dir / "png"));
   EXPECT_EQ(config->render.kms_device, "");
+  EXPECT_EQ(config->render.figure, render::FigureStyle::kCapsules);
+  EXPECT_EQ(config->render.bodies_dir, Normal(dir / "people"));
+  EXPECT_EQ(config->render.therapist_body, "male_tall_muscular");
+  EXPECT_EQ(config->render.therapist_skin_tone, render::SkinTone::kDark);
+  EXPECT_EQ(config->program.patient_body, "female_thin");
+  EXPECT_EQ(config->program.patient_skin_tone, render::SkinTone::kMediumDark);
   EXPECT_EQ(config->store.database, "/tmp/x.db");
   EXPECT_EQ(config->program.name, "Morning");
   ASSERT_EQ(config->program.exercises.size(), 2u);
@@ -401,6 +416,13 @@ TEST(DaemonConfig, UnknownEnumValuesAreErrors) {
        "body_source.kind: \"kinect\" is not one of \"simulated\", \"replay\", \"openni\""},
       {With("[buttons]\nkind = \"usb\"\n"), 2,
        "buttons.kind: \"usb\" is not one of \"none\", \"scripted\", \"gpiod\""},
+      {With("[render]\nfigure = \"stick\"\n"), 2,
+       "render.figure: \"stick\" is not one of \"human\", \"capsules\""},
+      {With("[render]\nskin_tone = \"olive\"\n"), 2,
+       "render.skin_tone: \"olive\" is not one of \"light\", \"medium-light\", \"medium\", "
+       "\"medium-dark\", \"dark\""},
+      {With("[render]\ntherapist_body = \"male_average+male_heavy@0.5\"\n"), 2,
+       "render.therapist_body: \"male_average+male_heavy@0.5\" is a blend; an avatar is one body"},
       {With("[buttons]\nkind = \"gpiod\"\nstart_line = 1\nstop_line = 2\nbias = \"up\"\n"), 5,
        "buttons.bias: \"up\" is not one of \"as-is\", \"disable\", \"pull-up\", \"pull-down\""},
       {With("[render]\nsink = \"x11\"\n"), 2,

@@ -19,17 +19,17 @@ using test::WriteConfig;
 using test::WriteFile;
 
 constexpr char kProgram[] =
-    "patient_id = \"p-017\"\n"     // 1
-    "name = \"Morning\"\n"         // 2
+    "patient_id = \"p-017\"\n"      // 1
+    "name = \"Morning\"\n"          // 2
     "library = \"../exercises\"\n"  // 3
-    "[[exercise]]\n"               // 4
-    "exercise = \"raise\"\n"       // 5
-    "repetitions = 8\n"            // 6
-    "[exercise.compliance]\n"      // 7
-    "mirror = true\n"              // 8
-    "[[exercise]]\n"               // 9
-    "exercise = \"raise\"\n"       // 10
-    "amplitude = 0.7\n";           // 11
+    "[[exercise]]\n"                // 4
+    "exercise = \"raise\"\n"        // 5
+    "repetitions = 8\n"             // 6
+    "[exercise.compliance]\n"       // 7
+    "mirror = true\n"               // 8
+    "[[exercise]]\n"                // 9
+    "exercise = \"raise\"\n"        // 10
+    "amplitude = 0.7\n";            // 11
 
 TEST(ProgramFile, ReadsAPatientsProgram) {
   const auto dir = ConfigTestDir();
@@ -46,6 +46,27 @@ TEST(ProgramFile, ReadsAPatientsProgram) {
   EXPECT_EQ(file->program.exercises[1].prescription.amplitude, 0.7);
 }
 
+// The patient's avatar: the defaults, and a [patient] table's body and skin tone.
+TEST(ProgramFile, ReadsThePatientsAvatar) {
+  const auto dir = ConfigTestDir();
+  WriteConfig(dir, "");
+  const std::string plain = WriteFile(dir, "programs/plain.toml",
+                                      "library = \"../exercises\"\n[[exercise]]\nexercise = "
+                                      "\"raise\"\n");
+  auto defaults = LoadProgramFile(plain);
+  ASSERT_TRUE(defaults.ok()) << defaults.error().Message();
+  EXPECT_EQ(defaults->program.patient_body, "male_average");
+  EXPECT_EQ(defaults->program.patient_skin_tone, render::SkinTone::kMediumLight);
+  const std::string chosen =
+      WriteFile(dir, "programs/chosen.toml",
+                "library = \"../exercises\"\n[patient]\nbody = \"female_elderly_short\"\n"
+                "skin_tone = \"dark\"\n[[exercise]]\nexercise = \"raise\"\n");
+  auto file = LoadProgramFile(chosen);
+  ASSERT_TRUE(file.ok()) << file.error().Message();
+  EXPECT_EQ(file->program.patient_body, "female_elderly_short");
+  EXPECT_EQ(file->program.patient_skin_tone, render::SkinTone::kDark);
+}
+
 TEST(ProgramFile, ErrorsNameTheProgramFileAndLine) {
   const auto dir = ConfigTestDir();
   WriteConfig(dir, "");
@@ -58,8 +79,24 @@ TEST(ProgramFile, ErrorsNameTheProgramFileAndLine) {
        "exercise[0].amplitude: 2 is outside (0, 1]"},
       {"library = \"../exercises\"\nname = \"x\"\n", 0,
        "exercise: the program has no exercises (add a [[exercise]] table)"},
+      {"library = \"../exercises\"\ntherapist = \"p\"\n[[exercise]]\nexercise = \"raise\"\n", 2,
+       "therapist: unknown key"},
       {"library = \"../exercises\"\npatient = \"p\"\n[[exercise]]\nexercise = \"raise\"\n", 2,
-       "patient: unknown key"},
+       "patient: expected a table, got a string"},
+      {"library = \"../exercises\"\n[patient]\nbody = \"../male_average\"\n[[exercise]]\n"
+       "exercise = \"raise\"\n",
+       3, "patient.body: body name '../male_average' must start with a lowercase letter"},
+      {"library = \"../exercises\"\n[patient]\nbody = \"male_average+male_heavy@0.5\"\n"
+       "[[exercise]]\nexercise = \"raise\"\n",
+       3, "patient.body: \"male_average+male_heavy@0.5\" is a blend; an avatar is one body"},
+      {"library = \"../exercises\"\n[patient]\nskin_tone = \"olive\"\n[[exercise]]\n"
+       "exercise = \"raise\"\n",
+       3,
+       "patient.skin_tone: \"olive\" is not one of \"light\", \"medium-light\", \"medium\", "
+       "\"medium-dark\", \"dark\""},
+      {"library = \"../exercises\"\n[patient]\nhair = \"grey\"\n[[exercise]]\n"
+       "exercise = \"raise\"\n",
+       3, "patient.hair: unknown key"},
       {"library = \"../exercises\"\n[[exercise]]\nexercise = \"lower\"\n", 3,
        "exercise[0].exercise: no exercise \"lower\" in the library \"" +
            (dir / "exercises").lexically_normal().string() + "\" (no such folder)"},
@@ -74,8 +111,9 @@ TEST(ProgramFile, ErrorsNameTheProgramFileAndLine) {
 TEST(ProgramFile, TheDaemonReadsItsProgramFromTheFile) {
   const auto dir = ConfigTestDir();
   WriteFile(dir, "programs/p-017.toml", kProgram);
-  const std::string path = WriteConfig(dir, "[session]\npatient_id = \"someone\"\n"
-                                            "[program]\nfile = \"programs/p-017.toml\"\n");
+  const std::string path = WriteConfig(dir,
+                                       "[session]\npatient_id = \"someone\"\n"
+                                       "[program]\nfile = \"programs/p-017.toml\"\n");
   auto config = LoadDaemonConfig(path);
   ASSERT_TRUE(config.ok()) << config.error().Message();
   EXPECT_EQ(config->session.patient_id, "p-017");  // the program file's
@@ -89,8 +127,8 @@ TEST(ProgramFile, TheDaemonReportsTheProgramFilesErrorsAndMixedKeys) {
       WriteFile(dir, "programs/bad.toml",
                 "library = \"../exercises\"\n[[exercise]]\nexercise = \"raise\"\nsets = 0\n");
   const std::string path = WriteConfig(dir, "[program]\nfile = \"programs/bad.toml\"\n");
-  EXPECT_TRUE(FailsWith(LoadDaemonConfig(path), program, 4,
-                        "exercise[0].sets: 0 is outside [1, 20]"));
+  EXPECT_TRUE(
+      FailsWith(LoadDaemonConfig(path), program, 4, "exercise[0].sets: 0 is outside [1, 20]"));
   WriteFile(dir, "programs/good.toml",
             "library = \"../exercises\"\n[[exercise]]\nexercise = \"raise\"\n");
   const std::string mixed =

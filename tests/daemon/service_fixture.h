@@ -17,6 +17,9 @@ namespace vt::daemon::test_fixture {
 
 // A [program] of the shipped abduction exercise with `exercise_keys` added to its table
 // ("hold_s = 1\nrepetitions = 2\n").
+// The [render] line that draws the avatars from the shipped bodies (a test's own folder has none).
+inline std::string ShippedBodies() { return "bodies = \"" + vt::test::ConfigDir() + "/bodies\"\n"; }
+
 inline std::string ShippedProgram(const std::string& exercise_keys = "") {
   return "[program]\nname = \"test\"\nlibrary = \"" + vt::test::ConfigDir() +
          "/exercises\"\n[[program.exercise]]\nexercise = \"shoulder-abduction-right\"\n" +

@@ -6,9 +6,9 @@
 
 #include "daemon/core/devices.h"
 #include "daemon/store/session_store.h"
+#include "daemon_process.h"
 #include "hal/openni_depth_reader.h"
 #include "render/png_io.h"
-#include "daemon_process.h"
 #include "service_fixture.h"
 #include "test_support.h"
 
@@ -75,7 +75,6 @@ TEST(Service, ABodySourceThatFailsMidSessionPausesItAndNothingIsLost) {
   EXPECT_TRUE(lost);
 }
 
-
 // Counts the pixels of `image` for which `is` holds.
 template <typename Predicate>
 int CountPixels(const render::Image& image, Predicate is) {
@@ -95,6 +94,7 @@ TEST(Service, DrawsTheKioskScreenIntoPngFilesEveryNthTick) {
       "[session]\ncountdown_s = 1\nauto_start = true\ndone_s = 60\n"
       "[render]\nsink = \"png\"\npng_dir = \"frames\"\nwidth = 320\nheight = 180\n"
       "samples = 0\nevery_n_ticks = 15\n" +
+          test_fixture::ShippedBodies() +
           test_fixture::ShippedProgram("hold_s = 1\nwait_s = 1\nrepetitions = 2\n"),
       30 * 40);
   Service service(options, nullptr);
@@ -117,11 +117,49 @@ TEST(Service, DrawsTheKioskScreenIntoPngFilesEveryNthTick) {
   EXPECT_EQ(CountPixels(*done, IsPatientRed), 0);
 }
 
+// A body file that is missing, cut short or not glTF stops the start with "a device cannot be
+// used" (69), naming the file; "capsules" needs no body file at all.
+TEST(Service, ABadAvatarBodyStopsTheStartNamingTheFile) {
+  const auto dir = test::TempDir("service_bad_body");
+  std::filesystem::create_directories(dir / "people");
+  test::WriteText((dir / "people/text_lowpoly.glb").string(), "glTF? no\n");
+  test::WriteText((dir / "people/female_average_lowpoly.glb").string(), "glTF");
+  for (const auto& [keys, file] :
+       {std::pair{std::string("therapist_body = \"male_average\"\n"), "male_average_lowpoly.glb"},
+        {"therapist_body = \"text\"\n", "text_lowpoly.glb"},
+        {"", "female_average_lowpoly.glb"}}) {
+    SCOPED_TRACE(keys);
+    const ServiceOptions options = test_fixture::VirtualService(
+        dir,
+        "[render]\nsink = \"png\"\nwidth = 64\nheight = 64\nbodies = \"people\"\n" + keys +
+            test_fixture::ShippedProgram(),
+        1);
+    try {
+      Service service(options, nullptr);
+      FAIL() << "the service started without its body file";
+    } catch (const StartupError& e) {
+      EXPECT_EQ(e.exit_status(), kExitUnavailable);
+      EXPECT_NE(std::string(e.what()).find((dir / "people" / file).string()), std::string::npos)
+          << e.what();
+    }
+  }
+  const ServiceOptions capsules = test_fixture::VirtualService(
+      dir,
+      "[render]\nsink = \"png\"\nwidth = 64\nheight = 64\nbodies = \"people\"\n"
+      "figure = \"capsules\"\n" +
+          test_fixture::ShippedProgram(),
+      1);
+  Service service(capsules, nullptr);
+  EXPECT_EQ(service.Run(), 0);
+}
+
 TEST(Service, ABadPngFolderStopsTheStartWithItsName) {
   const auto dir = test::TempDir("service_png_bad");
   test::WriteText((dir / "file").string(), "not a folder");
   const ServiceOptions options = test_fixture::VirtualService(
-      dir, "[render]\nsink = \"png\"\npng_dir = \"file/frames\"\n" + test_fixture::ShippedProgram(),
+      dir,
+      "[render]\nsink = \"png\"\npng_dir = \"file/frames\"\n" + test_fixture::ShippedBodies() +
+          test_fixture::ShippedProgram(),
       0);
   try {
     Service service(options, nullptr);
@@ -144,11 +182,12 @@ TEST(Service, AMissingDepthSensorIsSensorDisconnectedNotAFailedStart) {
   ASSERT_TRUE(hal::ListOpenNiDevices(&uris));
   if (!uris.empty()) GTEST_SKIP() << "a sensor is attached";
   const auto dir = test::TempDir("service_openni");
-  const ServiceOptions options = test_fixture::VirtualService(
-      dir,
-      "[session]\nauto_start = true\ncountdown_s = 0\n"
-      "[body_source]\nkind = \"openni\"\nuri = \"\"\n" + test_fixture::ShippedProgram(),
-      30 * 3);
+  const ServiceOptions options =
+      test_fixture::VirtualService(dir,
+                                   "[session]\nauto_start = true\ncountdown_s = 0\n"
+                                   "[body_source]\nkind = \"openni\"\nuri = \"\"\n" +
+                                       test_fixture::ShippedProgram(),
+                                   30 * 3);
   Service service(options, nullptr);
   while (service.Step()) {
   }

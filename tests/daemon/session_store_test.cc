@@ -553,14 +553,19 @@ TEST_F(SessionStoreTest, KeepsFilesPrivateToTheServiceUser) {
 }
 
 TEST_F(SessionStoreTest, SchemaHasNoColumnThatCouldHoldAnImage) {
-  // DESIGN.md: the unit never stores camera images; no BLOB (or untyped) column exists.
+  // DESIGN.md: the unit never stores camera images; no BLOB (or untyped) column exists. SQLite's
+  // own sqlite_sequence (the outbox's AUTOINCREMENT: a name and an integer per table) is not ours.
   const std::string path = DbPath();
   { ASSERT_TRUE(SessionStore::Open(path)); }
   EXPECT_EQ(QueryText(path,
                       "SELECT count(*) FROM sqlite_schema AS t, pragma_table_info(t.name) AS c "
-                      "WHERE t.type = 'table' AND c.type NOT IN ('INTEGER', 'REAL', 'TEXT')"),
+                      "WHERE t.type = 'table' AND t.name NOT LIKE 'sqlite\\_%' ESCAPE '\\' "
+                      "AND c.type NOT IN ('INTEGER', 'REAL', 'TEXT')"),
             "0");
-  EXPECT_EQ(QueryText(path, "SELECT count(*) FROM sqlite_schema WHERE type = 'table'"), "6");
+  EXPECT_EQ(QueryText(path,
+                      "SELECT count(*) FROM sqlite_schema WHERE type = 'table' "
+                      "AND name NOT LIKE 'sqlite\\_%' ESCAPE '\\'"),
+            "8");
 }
 
 TEST_F(SessionStoreTest, MovedFromStoreRefusesCalls) {

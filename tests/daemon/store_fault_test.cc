@@ -615,7 +615,7 @@ TEST(StoreFaultScreen, TheKioskShowsTheFaultWhileItLasts) {
       dir,
       QuickSession() +
           "[render]\nsink = \"png\"\npng_dir = \"frames\"\nwidth = 320\nheight = 180\n"
-          "samples = 0\nevery_n_ticks = 15\n",
+          "samples = 0\nevery_n_ticks = 15\n" + test_fixture::ShippedBodies(),
       30 * 30);
   options.store_vfs = FaultVfs::kName;
   Service service(options, nullptr);

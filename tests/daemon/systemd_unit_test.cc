@@ -1,5 +1,6 @@
-// Checks the shipped unit, systemd/vtherapistd.service, with systemd's own tools: it must
-// verify cleanly and its security exposure must stay at most 2.0 ("OK").
+// Checks the shipped units, systemd/vtherapistd.service and systemd/vtherapist-uplink.service,
+// with systemd's own tools: each must verify cleanly and its security exposure must stay at most
+// 2.0 ("OK").
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -8,8 +9,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "test_support.h"
 
@@ -18,10 +21,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kUnitName = "vtherapistd.service";
-constexpr const char* kShippedExecStart =
+// A shipped unit: its file name, the ExecStart= line it must have (its program's path first),
+// and lines of its contract with the program.
+struct ShippedUnit {
+  const char* name;
+  const char* program;
+  const char* exec_start;
+  std::vector<const char*> contract;
+};
+
+// What a test's name shows of its unit (instead of the struct's bytes).
+void PrintTo(const ShippedUnit& unit, std::ostream* out) { *out << unit.name; }
+
+const ShippedUnit kService = {
+    "vtherapistd.service",
+    "/usr/bin/vtherapistd",
     "ExecStart=/usr/bin/vtherapistd --config /etc/vtherapist/vtherapist.toml "
-    "--db /var/lib/vtherapist/sessions.db";
+    "--db /var/lib/vtherapist/sessions.db",
+    // Type=notify with a watchdog, state in /var/lib/vtherapist, no network.
+    {"Type=notify\n", "WatchdogSec=", "StateDirectory=vtherapist\n", "DynamicUser=yes\n",
+     "ProtectSystem=strict\n", "CapabilityBoundingSet=\n", "DevicePolicy=closed\n",
+     "IPAddressDeny=any\n"}};
+const ShippedUnit kUplink = {
+    "vtherapist-uplink.service",
+    "/usr/bin/vtherapist-uplink",
+    "ExecStart=/usr/bin/vtherapist-uplink --config /etc/vtherapist/vtherapist.toml "
+    "--db /var/lib/vtherapist/sessions.db",
+    // The service's user and database, the network, and no device.
+    {"User=vtherapist\n", "StateDirectory=vtherapist\n", "DynamicUser=yes\n",
+     "PrivateDevices=yes\n", "DevicePolicy=closed\n", "CapabilityBoundingSet=\n",
+     "RestrictAddressFamilies=AF_INET AF_INET6 AF_UNIX\n"}};
 // The most exposure the unit may have (systemd-analyze security: up to 2.0 is "OK").
 constexpr double kMaxExposure = 2.0;
 
@@ -49,26 +78,30 @@ std::string ReadFile(const fs::path& path) {
   return buffer.str();
 }
 
-class SystemdUnitTest : public ::testing::Test {
+class SystemdUnitTest : public ::testing::TestWithParam<ShippedUnit> {
  protected:
   void SetUp() override {
     if (RunCommand("systemd-analyze --version").exit_status != 0) {
       GTEST_SKIP() << "systemd-analyze is not installed (Debian package systemd)";
     }
-    shipped_ = fs::path(vt::test::SystemdDir()) / kUnitName;
+    const ShippedUnit& unit = GetParam();
+    shipped_ = fs::path(vt::test::SystemdDir()) / unit.name;
     text_ = ReadFile(shipped_);
     ASSERT_FALSE(text_.empty()) << "cannot read " << shipped_;
-    // `systemd-analyze verify` fails a unit whose ExecStart= program does not exist, and
-    // vtherapistd is not installed where the tests run: check a copy that starts /bin/true
+    // `systemd-analyze verify` fails a unit whose ExecStart= program does not exist, and the
+    // programs are not installed where the tests run: check a copy that starts /bin/true
     // instead, every other line unchanged.
-    const size_t at = text_.find(kShippedExecStart);
-    ASSERT_NE(at, std::string::npos) << shipped_ << " lacks the line " << kShippedExecStart;
+    const size_t at = text_.find(unit.exec_start);
+    ASSERT_NE(at, std::string::npos) << shipped_ << " lacks the line " << unit.exec_start;
     std::string copy = text_;
-    copy.replace(at, std::string("ExecStart=/usr/bin/vtherapistd").size(), "ExecStart=/bin/true");
-    dir_ = test::TempDir(
-        "unit_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-        "_" + std::to_string(getpid()));
-    unit_ = dir_ / kUnitName;  // the file name is the unit name: keep it
+    copy.replace(at, std::string("ExecStart=").size() + std::string(unit.program).size(),
+                 "ExecStart=/bin/true");
+    std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    for (char& c : test_name) {
+      if (c == '/') c = '_';
+    }
+    dir_ = test::TempDir("unit_" + test_name + "_" + std::to_string(getpid()));
+    unit_ = dir_ / unit.name;  // the file name is the unit name: keep it
     std::ofstream(unit_) << copy;
   }
   void TearDown() override {
@@ -80,7 +113,7 @@ class SystemdUnitTest : public ::testing::Test {
   std::string text_;
 };
 
-TEST_F(SystemdUnitTest, VerifiesWithoutAnyMessage) {
+TEST_P(SystemdUnitTest, VerifiesWithoutAnyMessage) {
   // verify exits 0 on some bad values (an unknown key, a bad device name) and only prints a
   // warning, so any output at all is a failure.
   const CommandResult result = RunCommand("systemd-analyze verify '" + unit_.string() + "'");
@@ -88,7 +121,7 @@ TEST_F(SystemdUnitTest, VerifiesWithoutAnyMessage) {
   EXPECT_EQ(result.output, "");
 }
 
-TEST_F(SystemdUnitTest, SecurityExposureIsAtMostTwo) {
+TEST_P(SystemdUnitTest, SecurityExposureIsAtMostTwo) {
   const CommandResult result =
       RunCommand("systemd-analyze security --offline=yes --no-pager '" + unit_.string() + "'");
   ASSERT_EQ(result.exit_status, 0) << result.output;
@@ -104,14 +137,19 @@ TEST_F(SystemdUnitTest, SecurityExposureIsAtMostTwo) {
   EXPECT_LE(exposure, kMaxExposure) << result.output;
 }
 
-TEST_F(SystemdUnitTest, NotifiesAndRunsTheDaemonWithItsDatabase) {
-  // The contract with daemon/: Type=notify with a watchdog, state in /var/lib/vtherapist.
-  for (const char* line :
-       {"Type=notify\n", "WatchdogSec=", "StateDirectory=vtherapist\n", "DynamicUser=yes\n",
-        "ProtectSystem=strict\n", "CapabilityBoundingSet=\n", "DevicePolicy=closed\n"}) {
+TEST_P(SystemdUnitTest, KeepsItsContractWithTheProgram) {
+  for (const char* line : GetParam().contract) {
     EXPECT_NE(text_.find(line), std::string::npos) << "missing: " << line;
   }
 }
+
+// Named by the unit (gtest names allow only letters, digits and '_').
+std::string UnitTestName(const ::testing::TestParamInfo<ShippedUnit>& unit) {
+  return unit.index == 0 ? "Service" : "Uplink";
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, SystemdUnitTest, ::testing::Values(kService, kUplink),
+                         UnitTestName);
 
 }  // namespace
 }  // namespace vt::daemon

@@ -74,6 +74,40 @@ TEST(Vtherapistd, RunsTheShippedProgramOnTheVirtualClockTheSameTwice) {
   }
 }
 
+TEST(Vtherapistd, WithTheUplinkEnabledEveryResultIsInTheOutbox) {
+  const auto dir = Dir("outbox");
+  test::WriteText(dir / "site.key", "a site secret of at least 16 bytes");
+  const std::string config = (dir / "unit.toml").string();
+  test::WriteText(config, QuickConfig(true) +
+                              "[uplink]\nenabled = true\nbroker_host = \"hub.clinic.lan\"\n"
+                              "ca_file = \"ca.pem\"\ncert_file = \"unit.pem\"\n"
+                              "key_file = \"unit.key\"\nsite_id = \"clinic\"\n"
+                              "unit_id = \"unit-a\"\npseudonym_key_file = \"site.key\"\n");
+  const std::string db = (dir / "s.db").string();
+  const auto run =
+      RunDaemon(dir, {"--config", config, "--clock", "virtual", "--max-ticks", "3000", "--db", db});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto repetitions = AllRepetitions(db);
+  ASSERT_FALSE(repetitions.empty());
+  auto store = SessionStore::OpenReadOnly(db);
+  ASSERT_TRUE(store) << store.error().Message();
+  auto rows = store->OutboxAfter(0, 1000);
+  ASSERT_TRUE(rows);
+  size_t observations = 0, encounters = 0, requests = 0;
+  for (const OutboxRow& row : *rows) {
+    const nlohmann::json resource = nlohmann::json::parse(row.entry.payload);
+    EXPECT_EQ(resource["resourceType"], row.entry.resource_type);
+    EXPECT_EQ(resource["subject"]["identifier"]["system"], "urn:vtherapist:site:clinic:patient");
+    observations += row.entry.resource_type == "Observation";
+    encounters += row.entry.resource_type == "Encounter";
+    requests += row.entry.resource_type == "ServiceRequest";
+  }
+  EXPECT_EQ(observations, repetitions.size());
+  EXPECT_EQ(requests, 1u);
+  EXPECT_EQ(encounters, store->Sessions()->size());
+  EXPECT_EQ(store->Outbox()->pending, static_cast<int64_t>(rows->size()));
+}
+
 TEST(Vtherapistd, EveryCompletedRepetitionSurvivesASigkill) {
   const auto dir = Dir("sigkill");
   const std::string config = (dir / "quick.toml").string();

@@ -14,17 +14,22 @@ set(allowed_motion "base")
 set(allowed_vision "base;motion")
 set(allowed_config "base;motion")
 # ... and single headers of a module it may not include otherwise: config fills hal's and render's
-# vendor-free option types directly (README, "Layout").
-set(allowed_files_config "hal/button_debouncer.h;hal/gpio_options.h;render/render_options.h")
+# vendor-free option types directly (README, "Layout"), and checks body names with the one parser
+# of them (pure text).
+set(allowed_files_config
+    "hal/button_debouncer.h;hal/gpio_options.h;render/render_options.h;vision/body_name.h")
 set(allowed_hal "base;motion;vision")
-set(allowed_render "base;motion")
+set(allowed_render "base;motion;vision")
 set(allowed_daemon/store "base;motion")
-set(allowed_daemon/core "base;motion;vision;config;hal;render;daemon/store")
+set(allowed_daemon/fleet "base;motion;daemon/store")
+set(allowed_daemon/core "base;motion;vision;config;hal;render;daemon/store;daemon/fleet")
+set(allowed_daemon/uplink "base;daemon/store")
+set(allowed_daemon/vtherapist_uplink "base;config;daemon/store;daemon/uplink")
 set(allowed_daemon/report "base;motion;daemon/store")
 set(allowed_daemon/cli "base;motion;vision;config;hal;render;daemon/store;daemon/core;daemon/report")
 set(allowed_daemon/vtherapistd "base;motion;config;hal;render;daemon/store;daemon/core")
-set(modules base motion vision config hal render daemon/store daemon/core daemon/report daemon/cli
-            daemon/vtherapistd)
+set(modules base motion vision config hal render daemon/store daemon/fleet daemon/core daemon/report
+            daemon/cli daemon/vtherapistd daemon/uplink daemon/vtherapist_uplink)
 
 set(violations "")
 foreach(module ${modules})

@@ -1,0 +1,60 @@
+// The store's records as HL7 FHIR R4 resources (issue #23), so any hospital system can take a
+// unit's results: a performed repetition is an Observation with each metric as a component
+// (UCUM units: degrees "deg", metres "m", seconds "s", unitless "1"), a session an Encounter, an
+// exercise's prescription a ServiceRequest. Pure functions of the records and the unit's identity:
+// the same records give the same JSON, ids included, so a resend is idempotent downstream.
+//
+// The patient appears only as a pseudonymous identifier (fleet_identity.h), never by the stored
+// patient id or a name; nothing else patient-identifying is in the records.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "daemon/fleet/fleet_identity.h"
+#include "daemon/store/records.h"
+
+namespace vt::daemon::fleet {
+
+// Where the codes that FHIR's own code systems lack are defined: this project's.
+inline constexpr const char* kMetricCodeSystem = "urn:vtherapist:metric";
+// SNOMED CT 229065009 "Exercise therapy (regime/therapy)": what a session and a prescription are.
+inline constexpr const char* kExerciseTherapySnomed = "229065009";
+// The extension that says how a session ended (completed, stopped, interrupted), which
+// Encounter.status ("finished") cannot.
+inline constexpr const char* kSessionOutcomeExtension = "urn:vtherapist:fhir:session-outcome";
+// The extension carrying an exercise's prescription (amplitude, hold, wait, speed, repetitions,
+// sets, target range of motion), which ServiceRequest has no elements for.
+inline constexpr const char* kPrescriptionExtension = "urn:vtherapist:fhir:prescription";
+
+// The resources' ids: functions of the unit, the session's start time and row id, and the
+// positions of the exercise in the session and the repetition in the exercise.
+std::string EncounterId(const FleetIdentity& identity, const StoredSession& session);
+std::string ServiceRequestId(const FleetIdentity& identity, const StoredSession& session,
+                             int exercise_index);
+std::string ObservationId(const FleetIdentity& identity, const StoredSession& session,
+                          int exercise_index, int repetition_index);
+
+// The session as an Encounter: "finished" once it has an end (the outcome in
+// kSessionOutcomeExtension), "in-progress" before; class VR (the therapist is virtual), type
+// exercise therapy, period from its start to its end, the program's name as serviceType's text.
+nlohmann::json EncounterResource(const FleetIdentity& identity, const StoredSession& session);
+
+// The exercise's prescription as a ServiceRequest (status active, intent order) of the session's
+// Encounter: code exercise therapy with the exercise's name, quantity the repetitions times the
+// sets, the parameters in kPrescriptionExtension.
+nlohmann::json ServiceRequestResource(const FleetIdentity& identity, const StoredSession& session,
+                                      const Stored<ExerciseRecord>& exercise);
+
+// One performed repetition as a final Observation (category activity, code.text naming the
+// exercise) of the session's Encounter, based on the exercise's ServiceRequest. effectiveDateTime
+// is its start on the wall clock (the session's start plus the repetition's offset on the session's
+// clock; the session's start when that offset is unknown). Components: duration, the played
+// parameters, whether it was tracked, every metric (a metric that was not measured has a
+// dataAbsentReason instead of a value), and two per constraint check (its deviation, interpretation
+// A when violated, and the seconds it was violated). The adaptation's changes are notes.
+nlohmann::json ObservationResource(const FleetIdentity& identity, const StoredSession& session,
+                                   const Stored<ExerciseRecord>& exercise,
+                                   const Stored<RepetitionRecord>& repetition);
+
+}  // namespace vt::daemon::fleet

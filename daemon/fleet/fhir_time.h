@@ -1,0 +1,20 @@
+// The store's wall-clock texts and FHIR's dateTime: a repetition is stored on the session's
+// clock (seconds), the session's start as an ISO-8601 text; FHIR wants the wall-clock time of
+// each repetition.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace vt::daemon::fleet {
+
+// Seconds since the Unix epoch of an ISO-8601 text as the store writes it,
+// "YYYY-MM-DDTHH:MM:SS" then "Z" or "+HH:MM" / "-HH:MM" (daemon/core/clock.h, Timestamp);
+// nullopt for any other text.
+std::optional<double> ParseIsoTimestamp(std::string_view text);
+
+// A FHIR dateTime (with seconds and milliseconds, in UTC): "2024-05-01T07:30:00.250Z".
+std::string FhirDateTime(double epoch_s);
+
+}  // namespace vt::daemon::fleet
