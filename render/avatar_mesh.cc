@@ -108,7 +108,25 @@ Result<AvatarMesh> BuildAvatarMesh(const vision::HumanBody& body) {
       mesh.weights.push_back(valid ? weight : 0.0f);
     }
   }
-  mesh.triangles = body.triangles;
+  // The head's triangles first: those with a vertex the head moves most.
+  const std::vector<uint8_t> dominant = vision::DominantJoints(body);
+  const int head = body.JointIndex("head");
+  auto on_head = [&](size_t t) {
+    for (size_t k = 0; k < 3; ++k) {
+      const uint32_t v = body.triangles[3 * t + k];
+      if (head >= 0 && v < dominant.size() && dominant[v] == head) return true;
+    }
+    return false;
+  };
+  mesh.triangles.reserve(body.triangles.size());
+  for (const bool head_pass : {true, false}) {
+    for (size_t t = 0; t < body.triangle_count(); ++t) {
+      if (on_head(t) != head_pass) continue;
+      mesh.triangles.insert(mesh.triangles.end(), body.triangles.begin() + 3 * t,
+                            body.triangles.begin() + 3 * t + 3);
+    }
+    if (head_pass) mesh.head_triangle_count = mesh.triangles.size() / 3;
+  }
   return mesh;
 }
 

@@ -33,8 +33,11 @@ struct AvatarMesh {
   // Per vertex: four joint indices and their four weights (summing to 1).
   std::vector<uint8_t> joints;
   std::vector<float> weights;
-  // Three vertex indices per triangle, counter-clockwise seen from outside.
+  // Three vertex indices per triangle, counter-clockwise seen from outside; the head's first.
   std::vector<uint32_t> triangles;
+  // How many triangles, from the first, are the head's (the skull's inside shows through the
+  // eye sockets and the mouth, so the renderer draws their back faces too).
+  size_t head_triangle_count = 0;
 
   static constexpr int kFloatsPerVertex = 7;
   size_t vertex_count() const { return vertices.size() / kFloatsPerVertex; }
@@ -46,7 +49,7 @@ struct AvatarMesh {
 // hair, the rest (face, neck, forearms, hands) skin.
 std::vector<AvatarRegion> AvatarRegions(const vision::HumanBody& body);
 
-// The mesh of `body`. Fails (naming the body) when the rig has more than kMaxAvatarJoints joints.
+// The mesh of `body`, its triangles reordered head first. Fails (naming the body) when the rig has more than kMaxAvatarJoints joints.
 Result<AvatarMesh> BuildAvatarMesh(const vision::HumanBody& body);
 
 }  // namespace vt::render

@@ -67,6 +67,7 @@ const BodyPass::Uploaded& BodyPass::Upload(const AvatarMesh& mesh) {
   uploaded.id = mesh.id;
   uploaded.last_used = draws_;
   uploaded.index_count = static_cast<GLsizei>(mesh.triangles.size());
+  uploaded.head_index_count = static_cast<GLsizei>(3 * mesh.head_triangle_count);
   g.GenVertexArrays(1, &uploaded.vao);
   g.BindVertexArray(uploaded.vao);
   g.GenBuffers(4, uploaded.buffers);
@@ -132,10 +133,15 @@ void BodyPass::Draw(const BodyDrawable& body, float alpha, const float* view_pro
   g.Uniform4fv(palette_, kAvatarRegionCount, palette);
   g.Uniform1f(alpha_, alpha);
   g.Uniform4f(inside_, kInside.r, kInside.g, kInside.b, 1.0f);
-  g.Disable(GL_CULL_FACE);
   g.BindVertexArray(mesh.vao);
-  g.DrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, 1);
+  // The skin is closed but for the eye sockets and the mouth: its outside, then the inside of the
+  // head alone (the triangles that come first), which shows only through those openings.
   g.Enable(GL_CULL_FACE);
+  g.CullFace(GL_BACK);
+  g.DrawElementsInstanced(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr, 1);
+  g.CullFace(GL_FRONT);
+  g.DrawElementsInstanced(GL_TRIANGLES, mesh.head_index_count, GL_UNSIGNED_INT, nullptr, 1);
+  g.CullFace(GL_BACK);
 }
 
 }  // namespace vt::render

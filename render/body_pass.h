@@ -26,8 +26,8 @@ class BodyPass {
   void Release();
 
   // Draws `body` at `alpha` (the figure's) into the bound framebuffer, depth state as set by the
-  // caller. Both faces are drawn: the back faces seen through the eye sockets and the mouth are
-  // dark, where culling would show the background through the head.
+  // caller. The inside of the head is drawn dark behind the skin: seen through the eye sockets
+  // and the mouth it fills them, where culling alone would show the background through the head.
   void Draw(const BodyDrawable& body, float alpha, const float* view_projection,
             const Eigen::Vector3d& to_eye);
 
@@ -37,6 +37,7 @@ class BodyPass {
     GLuint vao = 0;
     GLuint buffers[4] = {0, 0, 0, 0};  // vertices, joints, weights, triangles
     GLsizei index_count = 0;
+    GLsizei head_index_count = 0;
     uint64_t last_used = 0;
   };
   const Uploaded& Upload(const AvatarMesh& mesh);

@@ -27,7 +27,7 @@ void OnPngWarning(png_structp, png_const_charp) {}
 
 }  // namespace
 
-Status WritePng(const Image& image, const std::string& path) {
+Status WritePng(const Image& image, const std::string& path, PngCompression compression) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
     return Error{path, 0, "cannot write an empty or inconsistent image"};
@@ -52,12 +52,18 @@ Status WritePng(const Image& image, const std::string& path) {
     return Error{path, 0, std::string("libpng: ") + error_state.message};
   }
   png_init_io(png, file.get());
-  // Fast zlib settings: a 1280x720 frame is written in a few milliseconds rather than tens.
-  png_set_compression_level(png, 3);
+  const bool fast = compression == PngCompression::kFast;
+  png_set_compression_level(png, fast ? 1 : 3);
+  // The adaptive choice tries every filter on every row; Sub alone compresses rendered frames
+  // (flat backgrounds, smooth shading) nearly as well.
+  if (fast) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  // A frame is opaque: the fast encoding drops the alpha byte (a quarter less to compress).
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+               static_cast<png_uint_32>(image.height), 8,
+               fast ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  if (fast) png_set_filler(png, 0, PNG_FILLER_AFTER);
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);

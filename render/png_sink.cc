@@ -10,6 +10,8 @@ namespace vt::render {
 PngSink::PngSink(std::string path, bool sequence, std::string prefix)
     : path_(std::move(path)), sequence_(sequence), prefix_(std::move(prefix)) {}
 
+void PngSink::set_compression(PngCompression compression) { compression_ = compression; }
+
 PngSink PngSink::Snapshot(std::string path) { return PngSink(std::move(path), false, ""); }
 
 PngSink PngSink::Sequence(std::string folder, std::string prefix) {
@@ -23,6 +25,8 @@ std::string PngSink::PathFor(int64_t index) const {
   return path_ + "/" + prefix_ + number + ".png";
 }
 
-Status PngSink::Show(const Image& frame, int64_t index) { return WritePng(frame, PathFor(index)); }
+Status PngSink::Show(const Image& frame, int64_t index) {
+  return WritePng(frame, PathFor(index), compression_);
+}
 
 }  // namespace vt::render

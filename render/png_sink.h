@@ -5,6 +5,7 @@
 #include <string>
 
 #include "render/frame_sink.h"
+#include "render/png_io.h"
 
 namespace vt::render {
 
@@ -20,12 +21,15 @@ class PngSink final : public FrameSink {
   std::string_view name() const override { return "png"; }
   // The file frame `index` goes to.
   std::string PathFor(int64_t index) const;
+  // kSmall by default; the kiosk's sequence writes kFast (render/png_io.h).
+  void set_compression(PngCompression compression);
 
  private:
   PngSink(std::string path, bool sequence, std::string prefix);
   std::string path_;  // the file, or the folder of a sequence
   bool sequence_ = false;
   std::string prefix_;
+  PngCompression compression_ = PngCompression::kSmall;
 };
 
 }  // namespace vt::render

@@ -22,8 +22,10 @@ Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& 
           "cannot create the PNG folder: " + (ec ? ec.message() : std::string("not a folder"))};
     }
     *description = "png " + config.png_dir;
-    return std::unique_ptr<render::FrameSink>(
-        std::make_unique<render::PngSink>(render::PngSink::Sequence(config.png_dir)));
+    // Written as the loop draws them: the fast encoding (render/png_io.h).
+    auto sink = std::make_unique<render::PngSink>(render::PngSink::Sequence(config.png_dir));
+    sink->set_compression(render::PngCompression::kFast);
+    return std::unique_ptr<render::FrameSink>(std::move(sink));
   }
   render::KmsOptions options;
   options.device = config.kms_device;
@@ -48,7 +50,8 @@ Result<std::unique_ptr<render::Avatar>> OpenAvatar(const std::string& dir, std::
 }  // namespace
 
 Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderConfig& config,
-                                                         const config::ProgramConfig& program) {
+                                                         const config::ProgramConfig& program,
+                                                         Drawing drawing) {
   if (config.sink == config::RenderSinkKind::kNone) return std::unique_ptr<KioskDisplay>();
   // The bodies first: a bad body file is reported before a display is taken.
   std::unique_ptr<render::Avatar> therapist, patient;
@@ -70,37 +73,58 @@ Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderCon
   options.height = config.height;
   options.samples = config.samples;
   options.context.backend = config.backend;
-  auto renderer = render::Renderer::TryCreate(options);
-  if (!renderer) return Error{"", 0, "renderer: " + renderer.error().Message()};
-  auto display = std::unique_ptr<KioskDisplay>(new KioskDisplay(
-      std::move(*renderer), std::move(*sink), config.layout, std::move(sink_description)));
+  std::unique_ptr<KioskDisplay> display(new KioskDisplay);
+  if (drawing == Drawing::kOwnThread) {
+    auto thread = RenderThread::Start(options, std::move(*sink));
+    if (!thread) return thread.error();
+    display->thread_ = std::move(*thread);
+    display->gl_description_ = display->thread_->description();
+  } else {
+    auto renderer = render::Renderer::TryCreate(options);
+    if (!renderer) return Error{"", 0, "renderer: " + renderer.error().Message()};
+    display->renderer_.emplace(std::move(*renderer));
+    display->sink_ = std::move(*sink);
+    display->gl_description_ =
+        std::string(render::GlBackendName(display->renderer_->context().backend())) + ": " +
+        display->renderer_->context().description();
+  }
+  display->layout_ = config.layout;
+  display->aspect_ = static_cast<double>(config.width) / config.height;
+  display->sink_description_ = std::move(sink_description);
   display->therapist_ = std::move(therapist);
   display->patient_ = std::move(patient);
   return display;
 }
 
-KioskDisplay::KioskDisplay(render::Renderer renderer, std::unique_ptr<render::FrameSink> sink,
-                           render::FigureLayout layout, std::string sink_description)
-    : renderer_(std::move(renderer)),
-      sink_(std::move(sink)),
-      layout_(layout),
-      sink_description_(std::move(sink_description)) {}
+KioskDisplay::~KioskDisplay() = default;
 
-Status KioskDisplay::Show(const render::Scene& scene) {
-  auto drawn = renderer_.Draw(scene, &image_);
+Status KioskDisplay::Show(render::Scene scene) {
+  if (thread_) {
+    thread_->Submit(std::move(scene));
+    int64_t failed = 0;
+    std::optional<Error> failure = thread_->TakeFailure(&failed);
+    if (failure) return *failure;
+    return {};
+  }
+  auto drawn = renderer_->Draw(scene, &image_);
+  // The index advances even when a frame fails, so a PNG sequence's gaps show the lost frames.
+  const int64_t index = inline_shown_++;
   if (!drawn) return drawn.error();
-  // The index advances even when the sink fails, so a PNG sequence's gaps show the lost frames.
-  return sink_->Show(image_, next_index_++);
+  return sink_->Show(image_, index);
 }
 
-double KioskDisplay::aspect() const {
-  return static_cast<double>(renderer_.width()) / renderer_.height();
+int64_t KioskDisplay::frames_shown() const {
+  return thread_ ? thread_->frames_shown() : inline_shown_;
+}
+
+int64_t KioskDisplay::scenes_replaced() const { return thread_ ? thread_->scenes_replaced() : 0; }
+
+void KioskDisplay::Drain() const {
+  if (thread_) thread_->Drain();
 }
 
 std::string KioskDisplay::Describe() const {
-  return sink_description_ + ", " +
-         std::string(render::GlBackendName(renderer_.context().backend())) + ": " +
-         renderer_.context().description();
+  return sink_description_ + ", " + gl_description_ + (thread_ ? ", own thread" : "");
 }
 
 }  // namespace vt::daemon

@@ -60,7 +60,7 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
                                                             : StoreWriting::kBackground);
   if (config_.uplink.enabled) recorder_->WatchOutbox();
   OpenDevices(config_);
-  auto display = KioskDisplay::Open(config_.render, config_.program);
+  auto display = KioskDisplay::Open(config_.render, config_.program, Drawing());
   if (!display) throw StartupError(kExitUnavailable, "render: " + display.error().Message());
   display_ = std::move(*display);
   if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
@@ -206,15 +206,22 @@ void Service::ApplyPendingConfig(double now_s) {
   pending_config_.reset();
 }
 
+KioskDisplay::Drawing Service::Drawing() const {
+  // On the virtual clock every frame is drawn inline, so a run is the same every time; on the
+  // real clock the display draws on its own thread and a slow frame never delays the loop.
+  return options_.clock == ClockKind::kVirtual ? KioskDisplay::Drawing::kInline
+                                               : KioskDisplay::Drawing::kOwnThread;
+}
+
 void Service::ReopenDisplay(const config::DaemonConfig& config) {
   // The old display goes first: a KMS card has one master, and one GL context is current.
   display_.reset();
-  auto display = KioskDisplay::Open(config.render, config.program);
+  auto display = KioskDisplay::Open(config.render, config.program, Drawing());
   if (!display) {
     std::fprintf(stderr,
                  "vtherapistd: the reloaded [render] failed, reopening the running one: %s\n",
                  display.error().Message().c_str());
-    display = KioskDisplay::Open(config_.render, config_.program);
+    display = KioskDisplay::Open(config_.render, config_.program, Drawing());
     if (!display) {
       std::fprintf(stderr, "vtherapistd: no display: %s\n", display.error().Message().c_str());
       return;
@@ -232,13 +239,13 @@ void Service::Render() {
     patient.positions = frame_.positions;
     patient.tracked = frame_.tracked;
   }
-  const render::Scene scene =
+  render::Scene scene =
       record_->active()
           ? BuildRecordScreen(*record_, patient, display_->aspect(), display_->therapist_avatar())
           : BuildScreenScene(*session_, patient, display_->layout(), display_->aspect(),
                              recorder_->ScreenNotice(clock_->Now()),
                              {display_->therapist_avatar(), display_->patient_avatar()});
-  if (auto shown = display_->Show(scene); !shown) {
+  if (auto shown = display_->Show(std::move(scene)); !shown) {
     ++render_failures_;
     const double now = clock_->Now();
     if (now - last_render_log_s_ >= kOverrunLogIntervalS) {
@@ -278,6 +285,13 @@ void Service::ReportStatus(double now_s) {
                 message.c_str(), static_cast<long long>(schedule_.overruns),
                 static_cast<long long>(render_failures_));
   status_text_ = text;
+  // Frames the display thread could not keep up with (newest wins): a display slower than the
+  // loop, never a slower loop.
+  if (display_ && display_->scenes_replaced() > 0) {
+    std::snprintf(text, sizeof text, "; frames skipped %lld",
+                  static_cast<long long>(display_->scenes_replaced()));
+    status_text_ += text;
+  }
   // Why the patient may be "gone": body frames discarded (daemon/core/frame_plausibility.h), or
   // none coming from a source that still says it works.
   if (const std::string discards = plausibility_.DescribeDiscards(); !discards.empty()) {

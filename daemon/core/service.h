@@ -108,6 +108,7 @@ class Service {
   void ApplyPendingConfig(double now_s);
   void OpenDevices(const config::DaemonConfig& config);
   void ReopenDisplay(const config::DaemonConfig& config);
+  KioskDisplay::Drawing Drawing() const;
   void Render();
   void RecordDemonstration(double now_s);
   // The write stage: what the tick sends to the devices (the cue of a repetition that started).

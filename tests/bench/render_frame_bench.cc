@@ -15,6 +15,7 @@
 #include "motion/motion_file.h"
 #include "render/avatar.h"
 #include "render/exercise_scene.h"
+#include "render/png_io.h"
 #include "render/renderer.h"
 #include "test_paths.h"
 #include "test_support.h"
@@ -203,6 +204,26 @@ void StartupToFirstFrame(benchmark::State& state, GlBackend backend) {
   state.counters["rss_mib"] = ResidentMiB();
 }
 
+// Writing one 1280x720 human frame as PNG (the PNG sink's work per frame). Arg: 0 small (the
+// docs' setting), 1 fast (the sink's).
+void WritePngFrame(benchmark::State& state) {
+  const BenchTick& tick = Tick();
+  auto renderer = Renderer::TryCreate(Options(GlBackend::kEglSurfaceless, 0));
+  Image image;
+  if (!renderer.ok() || !renderer->Draw(tick.human_scene, &image).ok()) {
+    state.SkipWithError("no frame to write");
+    return;
+  }
+  const std::string path = "/tmp/vt_bench_frame_" + std::to_string(getpid()) + ".png";
+  const auto compression = state.range(0) == 1 ? PngCompression::kFast : PngCompression::kSmall;
+  for (auto _ : state) {
+    if (!WritePng(image, path, compression).ok()) state.SkipWithError("write failed");
+  }
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
+  state.counters["kib"] = static_cast<double>(file.tellg()) / 1024.0;
+  std::remove(path.c_str());
+}
+
 // Args: MSAA samples (0: none, the daemon's default on llvmpipe; 4: the docs' pictures), figures
 // (0 capsules, 1 human).
 BENCHMARK_CAPTURE(DrawFrame, egl_surfaceless, GlBackend::kEglSurfaceless)
@@ -222,6 +243,7 @@ BENCHMARK_CAPTURE(DrawFrame, osmesa, GlBackend::kOsMesa)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BuildScene)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(WritePngFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(DrawFrameParts)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(StartupToFirstFrame, egl_surfaceless, GlBackend::kEglSurfaceless)
     ->Unit(benchmark::kMillisecond)

@@ -117,6 +117,29 @@ TEST(Service, DrawsTheKioskScreenIntoPngFilesEveryNthTick) {
   EXPECT_EQ(CountPixels(*done, IsPatientRed), 0);
 }
 
+// On the real clock the kiosk draws on a thread of its own: a second at 30 Hz with every tick
+// rendered into PNG files leaves frames, the loop's render stage only builds and hands over.
+TEST(Service, OnTheRealClockTheKioskDrawsOnItsOwnThread) {
+  const auto dir = test::TempDir("service_render_thread");
+  ServiceOptions options = test_fixture::VirtualService(
+      dir,
+      "[session]\nauto_start = true\n[render]\nsink = \"png\"\npng_dir = \"frames\"\n"
+      "width = 320\nheight = 180\n" +
+          test_fixture::ShippedBodies() + test_fixture::ShippedProgram(),
+      30);
+  options.clock = ClockKind::kMonotonic;
+  Service service(options, nullptr);
+  ASSERT_NE(service.display(), nullptr);
+  EXPECT_NE(service.display()->Describe().find("own thread"), std::string::npos)
+      << service.display()->Describe();
+  ASSERT_EQ(service.Run(), 0);
+  service.display()->Drain();
+  EXPECT_EQ(service.display()->frames_shown() + service.display()->scenes_replaced(), 30);
+  EXPECT_GT(service.display()->frames_shown(), 0);
+  EXPECT_EQ(service.render_failures(), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "frames/frame_00000.png"));
+}
+
 // A body file that is missing, cut short or not glTF stops the start with "a device cannot be
 // used" (69), naming the file; "capsules" needs no body file at all.
 TEST(Service, ABadAvatarBodyStopsTheStartNamingTheFile) {
