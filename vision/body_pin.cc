@@ -18,16 +18,17 @@ using Eigen::Vector3f;
 namespace kinect = motion::kinect;
 
 // A bone and the Kinect point it carries (PROVENANCE.md, "Kinect v2 mapping"), in the order the
-// pins are applied: parents before children, so a child is pinned where its parent put it.
+// pins are applied: parents before children, so a child is pinned where its parent put it. The
+// clavicles are not pinned: a tracker's or a fitted skeleton's shoulder points sit level with
+// the neck's base, and pulling the body's shoulders up to them shrugs it; the upper arm is aimed
+// from where the clavicle put its head, so the elbow and the wrist are still met.
 struct Pin {
   const char* bone;
   int point;
 };
-constexpr std::array<Pin, 10> kPins = {{
-    {"clavicle_l", kinect::kShoulderLeft},
+constexpr std::array<Pin, 8> kPins = {{
     {"upperarm_l", kinect::kElbowLeft},
     {"lowerarm_l", kinect::kWristLeft},
-    {"clavicle_r", kinect::kShoulderRight},
     {"upperarm_r", kinect::kElbowRight},
     {"lowerarm_r", kinect::kWristRight},
     {"thigh_l", kinect::kKneeLeft},

@@ -6,8 +6,8 @@
 //
 // The body is scaled about its SpineBase to the frame's trunk, then each limb bone is turned and
 // stretched along itself about its posed head so that the Kinect point it carries lands on the
-// observed one (clavicle: shoulder, upper arm: elbow, forearm: wrist; thigh: knee, shin: ankle),
-// the bones below it following rigidly. Linear blend skinning then bends the skin smoothly across
+// observed one (upper arm: elbow, forearm: wrist; thigh: knee, shin: ankle), the bones below it
+// following rigidly. The shoulders stay where the poser put them (within a few centimetres). Linear blend skinning then bends the skin smoothly across
 // each joint. Pure Eigen on skinning transforms; no GL.
 #pragma once
 
@@ -30,8 +30,8 @@ struct PinLimits {
 };
 
 // Adjusts `skinning` (SkinningTransforms of a pose of `body`, one per joint) so that
-// PosedKinectJoints(body, *skinning) meets `frame` at the shoulders, elbows, wrists, knees and
-// ankles the frame has (within the limits). Joints the frame lacks leave their bones as posed.
+// PosedKinectJoints(body, *skinning) meets `frame` at the elbows, wrists, knees and ankles the
+// frame has (within the limits). Joints the frame lacks leave their bones as posed.
 void PinToJoints(const HumanBody& body, const KinectFrame& frame,
                  std::vector<Eigen::Affine3f>* skinning, const PinLimits& limits = {});
 

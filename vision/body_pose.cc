@@ -23,6 +23,8 @@ constexpr double Degrees(double d) { return d * std::numbers::pi / 180.0; }
 // protraction reach about 25 degrees; beyond that a Kinect shoulder is noise).
 constexpr double kClavicleLimitRad = Degrees(25.0);
 constexpr double kNeckLimitRad = Degrees(45.0);
+// An observed segment shorter than this share of the body's own is not used to aim a bone.
+constexpr double kShortestSegmentShare = 0.3;
 // Below this bend an elbow or knee gives no usable hinge; above the second it is trusted fully.
 constexpr double kStraightBelowRad = Degrees(10.0);
 constexpr double kBentAboveRad = Degrees(25.0);
@@ -205,10 +207,14 @@ BodyPose BodyPoser::Pose(const KinectFrame& frame) {
     world[static_cast<size_t>(joint)] = q;
     posed[static_cast<size_t>(joint)] = 1;
   };
+  // A segment much shorter than the body's says nothing about its direction: a skeleton fitted
+  // to a stream has zero-length collar joints (its Neck on its SpineShoulder), whose centimetre
+  // of noise would otherwise turn the neck as far as its limit.
   auto difference = [&](int a, int b) -> std::optional<Vector3d> {
     if (!at(a) || !at(b) || !HasBind(body_, a) || !HasBind(body_, b)) return std::nullopt;
     const Vector3d d = *at(a) - *at(b);
-    if (!Usable(d)) return std::nullopt;
+    const double bind = (KinectBindPoint(body_, a) - KinectBindPoint(body_, b)).norm();
+    if (!Usable(d) || d.norm() < kShortestSegmentShare * bind) return std::nullopt;
     return d;
   };
 

@@ -81,7 +81,7 @@ TEST(Avatar, EveryShippedBodyIsCoveredWhereAPersonWouldBe) {
 }
 
 // Recorded joints of a person (UI-PRMD) pose the avatar, pinned: its posed Kinect points are the
-// recording's shoulders, elbows and wrists, frame after frame, and its palette is the look's.
+// recording's elbows and wrists, frame after frame, and its palette is the look's.
 TEST(Avatar, APosedAvatarStandsOnTheTrackedJoints) {
   const auto& recording = test_fixtures::AbductionRecording();
   const motion::SkeletonStream& stream = recording.stream();
@@ -98,8 +98,8 @@ TEST(Avatar, APosedAvatarStandsOnTheTrackedJoints) {
       skinning.push_back(m);
     }
     const vision::KinectFrame posed = vision::PosedKinectJoints(avatar.body(), skinning);
-    for (int k : {kinect::kShoulderLeft, kinect::kElbowLeft, kinect::kWristLeft,
-                  kinect::kShoulderRight, kinect::kElbowRight, kinect::kWristRight}) {
+    for (int k : {kinect::kElbowLeft, kinect::kWristLeft, kinect::kElbowRight,
+                  kinect::kWristRight}) {
       if (!frame[static_cast<size_t>(k)]) continue;
       worst =
           std::max(worst, (*posed[static_cast<size_t>(k)] - *frame[static_cast<size_t>(k)]).norm());

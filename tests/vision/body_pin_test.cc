@@ -1,5 +1,5 @@
 // Pinning a posed body onto the joints it was posed from: on a real recording of another person
-// the posed shoulders, elbows, wrists, knees and ankles land on the recorded ones (they do not
+// the posed elbows, wrists, knees and ankles land on the recorded ones (they do not
 // before pinning), the hand's skin follows the wrist, stretches stay inside their limits, and a
 // frame without those joints leaves the pose as it was.
 #include "vision/body_pin.h"
@@ -30,10 +30,9 @@ const HumanBody& Body() {
   return body;
 }
 
-constexpr int kPinned[] = {kinect::kShoulderLeft,  kinect::kElbowLeft,  kinect::kWristLeft,
-                           kinect::kShoulderRight, kinect::kElbowRight, kinect::kWristRight,
-                           kinect::kKneeLeft,      kinect::kAnkleLeft,  kinect::kKneeRight,
-                           kinect::kAnkleRight};
+constexpr int kPinned[] = {kinect::kElbowLeft, kinect::kWristLeft, kinect::kElbowRight,
+                           kinect::kWristRight, kinect::kKneeLeft,  kinect::kAnkleLeft,
+                           kinect::kKneeRight,  kinect::kAnkleRight};
 
 // The largest distance between a pinned joint of the frame and the posed body's.
 double WorstPinnedError(const KinectFrame& frame, const KinectFrame& posed) {
