@@ -254,6 +254,7 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Error
   ReadSection(root, "store", &ReadStore, &config.store);
   ReadSection(root, "record", &ReadRecord, &config.record);
   ReadSection(root, "uplink", &ReadUplinkTable, &config.uplink);
+  ReadSection(root, "voice", &ReadVoiceTable, &config.voice);
   if (root.Has("program")) {
     std::optional<TableReader> program = root.Table("program");
     if (program) {

@@ -36,6 +36,7 @@
 //   [record]       enabled = true, library = "/var/lib/vtherapist/exercises", countdown_s
 //                  [0, 60] = 3, seconds (0, 120] = 20, result_s [0, 600] = 10
 //   [uplink]       results to the clinic, off by default: config/uplink_config.h
+//   [voice]        spoken guidance, off by default: config/voice_config.h
 //   [program]      required; either file = a program file (config/program_file.h: the
 //                  patient's program, with its own name, library and exercises; its patient_id,
 //                  when given, replaces [session] patient_id) and no other key, or the program
@@ -72,6 +73,7 @@
 #include "config/exercise_library.h"
 #include "config/program_file.h"
 #include "config/uplink_config.h"
+#include "config/voice_config.h"
 #include "hal/button_debouncer.h"
 #include "hal/gpio_options.h"
 #include "motion/adaptation_settings.h"
@@ -214,6 +216,7 @@ struct DaemonConfig {
   RecordConfig record;
   ProgramConfig program;
   UplinkConfig uplink;  // [uplink], config/uplink_config.h
+  VoiceConfig voice;    // [voice], config/voice_config.h
 };
 
 // Reads and validates the configuration at `path`, with the patient profile and the exercise

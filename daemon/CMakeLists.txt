@@ -11,6 +11,8 @@
 # - daemon/vtherapistd: `vtherapistd`, the service.
 # - daemon/uplink: `daemon_uplink`, the outbox's MQTT publisher; daemon/vtherapist_uplink:
 #   `vtherapist-uplink`, its program.
+# - daemon/hub: `daemon_hub`, the clinic's side (the results' checks, PostgreSQL, the shared
+#   subscription); daemon/vtherapist_hub: `vtherapist-hub`, its program.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 file(GLOB store_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cc)
 add_library(daemon_store ${store_sources})
@@ -93,3 +95,17 @@ vt_warnings(daemon_uplink)
 add_executable(vtherapist-uplink ${CMAKE_CURRENT_SOURCE_DIR}/vtherapist_uplink/main.cc)
 target_link_libraries(vtherapist-uplink PRIVATE daemon_uplink config CLI11::CLI11)
 vt_warnings(vtherapist-uplink)
+
+# The hub (issue #23): the units' results from the broker into the clinic's PostgreSQL (libpq,
+# Debian's libpq-dev). A library so its tests drive the same code; the MQTT client is the
+# uplink's, the resources' rules daemon/fleet's.
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
+file(GLOB hub_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hub/*.cc)
+add_library(daemon_hub ${hub_sources})
+target_link_libraries(daemon_hub PUBLIC daemon_uplink daemon_fleet nlohmann_json::nlohmann_json
+                                 PRIVATE PkgConfig::LIBPQ)
+vt_warnings(daemon_hub)
+
+add_executable(vtherapist-hub ${CMAKE_CURRENT_SOURCE_DIR}/vtherapist_hub/main.cc)
+target_link_libraries(vtherapist-hub PRIVATE daemon_hub config CLI11::CLI11)
+vt_warnings(vtherapist-hub)

@@ -120,6 +120,7 @@ Result<PcmAudio> SynthesizeSpeech(std::string_view text, const SpeechOptions& op
   espeak_VOICE spec{};
   const std::string language(options.language);
   spec.languages = language.c_str();
+  spec.gender = options.voice == "male" ? 1 : options.voice == "female" ? 2 : 0;
   if (espeak_SetVoiceByProperties(&spec) != EE_OK) {
     return Error{"espeak-ng", 0, "cannot select a voice for \"" + language + "\""};
   }

@@ -25,6 +25,8 @@ struct SpeechOptions {
   // "en-us". A bare code also takes its regional voices ("pt" finds "pt-br").
   std::string language = "en";
   int rate_wpm = kDefaultSpeechRateWpm;  // kMinSpeechRateWpm..kMaxSpeechRateWpm
+  // "female", "male", or empty for the language's first voice of either.
+  std::string voice;
 };
 
 // Checks the options without synthesising: a rate outside the range or a language no installed

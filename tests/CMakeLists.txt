@@ -16,6 +16,8 @@ std::string SystemdDir() { return \"${CMAKE_SOURCE_DIR}/systemd\"; }
 std::string DaemonBinary() { return \"$<TARGET_FILE:vtherapistd>\"; }
 std::string CliBinary() { return \"$<TARGET_FILE:vtherapist>\"; }
 std::string UplinkBinary() { return \"$<TARGET_FILE:vtherapist-uplink>\"; }
+std::string HubBinary() { return \"$<TARGET_FILE:vtherapist-hub>\"; }
+std::string ScriptsDir() { return \"${CMAKE_SOURCE_DIR}/scripts\"; }
 }  // namespace vt::test
 ")
 add_library(vt_test_paths STATIC ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cc)
@@ -41,7 +43,7 @@ gtest_discover_tests(motion_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "$
 
 # tests/<folder> tests the library target of the same name (daemon/core is `daemon_core`,
 # daemon/report is `daemon_report`).
-foreach(folder vision config hal render daemon report uplink)
+foreach(folder vision config hal render daemon report uplink hub)
   set(library ${folder})
   if(folder STREQUAL "daemon")
     set(library daemon_core)
@@ -49,6 +51,8 @@ foreach(folder vision config hal render daemon report uplink)
     set(library daemon_report)
   elseif(folder STREQUAL "uplink")
     set(library daemon_uplink)
+  elseif(folder STREQUAL "hub")
+    set(library daemon_hub)
   endif()
   file(GLOB module_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(module_test_sources AND TARGET ${library})
@@ -76,6 +80,15 @@ endif()
 # The uplink's tests run the real vtherapist-uplink too.
 if(TARGET uplink_tests)
   add_dependencies(uplink_tests vtherapist-uplink)
+endif()
+
+# The hub's tests run the real vtherapist-hub (killed and restarted, two sharing the stream), and
+# scripts/fleet-demo, which runs every program of the fleet.
+if(TARGET hub_tests)
+  add_dependencies(hub_tests vtherapist-hub vtherapist-uplink vtherapistd)
+  # test_postgres.h queries the test's server through libpq itself.
+  pkg_check_modules(TEST_LIBPQ REQUIRED IMPORTED_TARGET libpq)
+  target_link_libraries(hub_tests PRIVATE PkgConfig::TEST_LIBPQ nlohmann_json::nlohmann_json)
 endif()
 
 # The modules include one way only (README, "Layout"); this fails on an upward include.

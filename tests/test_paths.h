@@ -16,5 +16,7 @@ std::string SystemdDir();     // systemd/: the shipped unit and udev rule
 std::string DaemonBinary();   // the built vtherapistd
 std::string CliBinary();      // the built vtherapist
 std::string UplinkBinary();   // the built vtherapist-uplink
+std::string HubBinary();      // the built vtherapist-hub
+std::string ScriptsDir();     // scripts/: the demonstrations
 
 }  // namespace vt::test

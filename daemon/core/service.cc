@@ -64,6 +64,7 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   if (!display) throw StartupError(kExitUnavailable, "render: " + display.error().Message());
   display_ = std::move(*display);
   if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
+  OpenSpeech(config_.voice);
   session_ =
       std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_, &exercises_);
   record_ = std::make_unique<RecordMode>(config_.record, options_.clock);
@@ -206,6 +207,42 @@ void Service::ApplyPendingConfig(double now_s) {
   pending_config_.reset();
 }
 
+void Service::OpenSpeech(const config::VoiceConfig& voice) {
+  if (!voice.enabled) return;
+  // Never fatal: a unit without speakers, or with a language no voice speaks, goes on silent
+  // after one line in the log.
+  hal::SpeechOptions options;
+  options.language = voice.language;
+  options.voice = voice.voice;
+  options.rate_wpm = voice.rate_wpm;
+  if (auto checked = hal::CheckSpeechOptions(options); !checked.ok()) {
+    std::fprintf(stderr, "vtherapistd: no spoken guidance: %s\n",
+                 checked.error().Message().c_str());
+    return;
+  }
+  auto output = voice.output == config::VoiceOutput::kWav
+                    ? hal::OpenWavSpeechOutput(voice.wav_dir)
+                    : hal::OpenAlsaSpeechOutput(voice.alsa_device);
+  if (!output) {
+    std::fprintf(stderr, "vtherapistd: no spoken guidance: %s\n", output.error().Message().c_str());
+    return;
+  }
+  speech_ = std::make_unique<hal::SpeechPlayer>(std::move(*output), options, voice.volume);
+  std::fprintf(stderr, "vtherapistd: voice: %s, %s\n", speech_->Describe().c_str(),
+               voice.language.c_str());
+}
+
+void Service::Speak() {
+  for (std::string& text : guidance_.Update(*session_)) speech_->Say(std::move(text));
+  if (auto failure = speech_->TakeFailure()) {
+    const double now = clock_->Now();
+    if (now - last_speech_log_s_ >= kOverrunLogIntervalS) {
+      std::fprintf(stderr, "vtherapistd: not spoken: %s\n", failure->Message().c_str());
+      last_speech_log_s_ = now;
+    }
+  }
+}
+
 KioskDisplay::Drawing Service::Drawing() const {
   // On the virtual clock every frame is drawn inline, so a run is the same every time; on the
   // real clock the display draws on its own thread and a slow frame never delays the loop.
@@ -343,6 +380,7 @@ void Service::Tick() {
   const SessionOutputs outputs = session_->Tick(inputs);  // metrics, adaptation, playback
   Write(outputs);
   recorder_->Retry(now);  // results the store could not take yet
+  if (speech_) Speak();
   if (display_ && ticks_ % config_.render.every_n_ticks == 0) Render();
 
   notifier_.MaybeKickWatchdog(now);

@@ -20,6 +20,7 @@
 #include "daemon/core/session.h"
 #include "daemon/core/session_recorder.h"
 #include "daemon/core/signal_watch.h"
+#include "daemon/core/spoken_guidance.h"
 #include "daemon/core/stage_timing.h"
 #include "daemon/core/systemd_notifier.h"
 #include "daemon/core/tick_schedule.h"
@@ -27,6 +28,7 @@
 #include "hal/body_frame.h"
 #include "hal/body_source.h"
 #include "hal/buttons.h"
+#include "hal/speech_player.h"
 #include "hal/usb_hotplug.h"
 #include "motion/body_points.h"
 
@@ -91,6 +93,8 @@ class Service {
   const KioskDisplay* display() const { return display_.get(); }
   // Frames that could not be drawn or shown.
   int64_t render_failures() const { return render_failures_; }
+  // The speech thread, or null when [voice] is off or no output could be opened.
+  hal::SpeechPlayer* speech() const { return speech_.get(); }
   // The body frames discarded as implausible, by reason (daemon/core/frame_plausibility.h).
   const FramePlausibility& frame_checks() const { return plausibility_; }
   // The last STATUS= line (sent once a second, whether or not systemd listens); empty before.
@@ -108,6 +112,8 @@ class Service {
   void ApplyPendingConfig(double now_s);
   void OpenDevices(const config::DaemonConfig& config);
   void ReopenDisplay(const config::DaemonConfig& config);
+  void OpenSpeech(const config::VoiceConfig& voice);
+  void Speak();
   KioskDisplay::Drawing Drawing() const;
   void Render();
   void RecordDemonstration(double now_s);
@@ -137,6 +143,9 @@ class Service {
   std::unique_ptr<hal::Buttons> buttons_;
   std::unique_ptr<hal::UsbHotplugWatch> hotplug_;
   std::unique_ptr<KioskDisplay> display_;
+  // Spoken guidance ([voice]); null when off or when no output could be opened.
+  std::unique_ptr<hal::SpeechPlayer> speech_;
+  SpokenGuidance guidance_;
   std::unique_ptr<motion::StreamBodyPoints> body_points_;
   std::vector<std::string> body_joint_names_;  // what body_points_ was made for
   // The last usable body frame (what metrics, recording and the screen see), and the one the
@@ -160,6 +169,7 @@ class Service {
   double last_overrun_log_s_ = -1e9;
   int64_t render_failures_ = 0;
   double last_render_log_s_ = -1e9;
+  double last_speech_log_s_ = -1e9;
 };
 
 }  // namespace vt::daemon

@@ -15,12 +15,6 @@ using nlohmann::json;
 constexpr const char* kUcum = "http://unitsofmeasure.org";
 constexpr const char* kSnomed = "http://snomed.info/sct";
 
-// The identifier system of a unit's records, whose values name the record in words
-// ("session/12/exercise/0/repetition/3"), for a person reading the hub's data.
-std::string UnitRecordSystem(const FleetIdentity& identity) {
-  return "urn:vtherapist:unit:" + identity.unit_id;
-}
-
 json Identifier(const FleetIdentity& identity, const std::string& value) {
   return json::array({{{"system", UnitRecordSystem(identity)}, {"value", value}}});
 }
@@ -79,21 +73,21 @@ std::string RecordPath(const StoredSession& session) {
 }  // namespace
 
 std::string EncounterId(const FleetIdentity& identity, const StoredSession& session) {
-  return DeterministicResourceId(identity, "enc",
+  return DeterministicResourceId(identity, kEncounterIdPrefix,
                                  {session.record.started, std::to_string(session.id)});
 }
 
 std::string ServiceRequestId(const FleetIdentity& identity, const StoredSession& session,
                              int exercise_index) {
   return DeterministicResourceId(
-      identity, "sr",
+      identity, kServiceRequestIdPrefix,
       {session.record.started, std::to_string(session.id), std::to_string(exercise_index)});
 }
 
 std::string ObservationId(const FleetIdentity& identity, const StoredSession& session,
                           int exercise_index, int repetition_index) {
   return DeterministicResourceId(
-      identity, "obs",
+      identity, kObservationIdPrefix,
       {session.record.started, std::to_string(session.id), std::to_string(exercise_index),
        std::to_string(repetition_index)});
 }

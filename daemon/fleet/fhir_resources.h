@@ -27,6 +27,12 @@ inline constexpr const char* kSessionOutcomeExtension = "urn:vtherapist:fhir:ses
 // sets, target range of motion), which ServiceRequest has no elements for.
 inline constexpr const char* kPrescriptionExtension = "urn:vtherapist:fhir:prescription";
 
+// The prefixes of the resources' ids (DeterministicResourceId's `prefix`): what the hub checks a
+// received id against.
+inline constexpr const char* kEncounterIdPrefix = "enc";
+inline constexpr const char* kServiceRequestIdPrefix = "sr";
+inline constexpr const char* kObservationIdPrefix = "obs";
+
 // The resources' ids: functions of the unit, the session's start time and row id, and the
 // positions of the exercise in the session and the repetition in the exercise.
 std::string EncounterId(const FleetIdentity& identity, const StoredSession& session);

@@ -18,7 +18,39 @@ int Digits(std::string_view text, size_t at, size_t count) {
   return value;
 }
 
+int DaysInMonth(int year, int month) {
+  static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+  return month == 2 && leap ? 29 : kDays[month - 1];
+}
+
 }  // namespace
+
+bool IsFhirDateTimeWithZone(std::string_view text) {
+  if (text.size() < 20 || text[4] != '-' || text[7] != '-' || text[10] != 'T' || text[13] != ':' ||
+      text[16] != ':') {
+    return false;
+  }
+  const int year = Digits(text, 0, 4), month = Digits(text, 5, 2), day = Digits(text, 8, 2);
+  const int hour = Digits(text, 11, 2), minute = Digits(text, 14, 2), second = Digits(text, 17, 2);
+  if (year < 1 || month < 1 || month > 12 || day < 1 || day > DaysInMonth(year, month) ||
+      hour < 0 || hour > 23 || minute < 0 || minute > 59 || second < 0 || second > 59) {
+    return false;
+  }
+  size_t at = 19;
+  if (text[at] == '.') {
+    size_t digits = 0;
+    while (at + 1 + digits < text.size() && Digits(text, at + 1 + digits, 1) >= 0) ++digits;
+    if (digits < 1 || digits > 9) return false;
+    at += 1 + digits;
+  }
+  const std::string_view zone = text.substr(at);
+  if (zone == "Z") return true;
+  const int zone_hour = Digits(zone, 1, 2), zone_minute = Digits(zone, 4, 2);
+  return zone.size() == 6 && (zone[0] == '+' || zone[0] == '-') && zone[3] == ':' &&
+         zone_hour >= 0 && zone_minute >= 0 && zone_minute <= 59 &&
+         zone_hour * 60 + zone_minute <= 14 * 60;
+}
 
 std::optional<double> ParseIsoTimestamp(std::string_view text) {
   // YYYY-MM-DDTHH:MM:SS is 19 characters; the zone follows.

@@ -17,4 +17,10 @@ std::optional<double> ParseIsoTimestamp(std::string_view text);
 // A FHIR dateTime (with seconds and milliseconds, in UTC): "2024-05-01T07:30:00.250Z".
 std::string FhirDateTime(double epoch_s);
 
+// Whether `text` is a FHIR dateTime down to the second with a zone, the form FhirDateTime writes
+// and PostgreSQL's timestamptz reads: "YYYY-MM-DDThh:mm:ss", optionally "." and 1..9 digits, then
+// "Z" or "+hh:mm" / "-hh:mm"; a real calendar day (leap years counted), hour 0..23, minute 0..59,
+// second 0..59 (FHIR allows a leap second 60, which PostgreSQL refuses), a zone within 14:00.
+bool IsFhirDateTimeWithZone(std::string_view text);
+
 }  // namespace vt::daemon::fleet

@@ -26,6 +26,10 @@ std::string PatientIdentifierSystem(const FleetIdentity& identity) {
   return "urn:vtherapist:site:" + identity.site_id + ":patient";
 }
 
+std::string UnitRecordSystem(const FleetIdentity& identity) {
+  return "urn:vtherapist:unit:" + identity.unit_id;
+}
+
 std::string PatientPseudonym(const FleetIdentity& identity, std::string_view patient_id) {
   std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
   unsigned int size = 0;

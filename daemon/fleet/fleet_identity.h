@@ -24,6 +24,11 @@ struct FleetIdentity {
 // The FHIR identifier system of a site's patient pseudonyms: "urn:vtherapist:site:<site>:patient".
 std::string PatientIdentifierSystem(const FleetIdentity& identity);
 
+// The FHIR identifier system of a unit's records, "urn:vtherapist:unit:<unit>", whose values name
+// the record in words ("session/12/exercise/0/repetition/3"), for a person reading the hub's data;
+// the hub checks it against the unit in the message's topic.
+std::string UnitRecordSystem(const FleetIdentity& identity);
+
 // The patient's pseudonym: HMAC-SHA256 of `patient_id` under the site's key, as 64 lowercase hex
 // digits. The same patient id gives the same pseudonym at every unit of the site; the stored
 // patient id itself never leaves the unit.

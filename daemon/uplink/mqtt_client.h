@@ -1,11 +1,12 @@
 // One connection to an MQTT broker through libmosquitto (Debian's libmosquitto-dev): TLS with a
-// client certificate, MQTT 3.1.1, a persistent session (clean_session false, so the broker keeps
-// the session across reconnects of the same client id). The libmosquitto handle is owned here
+// client certificate, MQTT 3.1.1 or 5, a persistent session (clean_session false, so the broker
+// keeps the session across reconnects of the same client id). The libmosquitto handle is owned here
 // (STYLE.md, libgpiod: C handles in std::unique_ptr with a deleter) and never leaks out; its
 // callbacks become std::functions called from Loop, on the caller's thread. A client is made for
 // one connection: after a loss the caller makes a new one (outbox_publisher.h says why).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,18 +30,31 @@ struct MqttSettings {
   std::string ca_file;
   std::string cert_file;
   std::string key_file;
+  // MQTT 5 instead of 3.1.1 (the hub: shared subscriptions are MQTT 5's). An MQTT 5 session
+  // ends with its connection unless CONNECT asks for an expiry: `session_expiry_s` is that
+  // (0xFFFFFFFF: never), so a hub that is away keeps its queue and its unacknowledged messages.
+  bool mqtt5 = false;
+  uint32_t session_expiry_s = 0;
+  // A received QoS 1 message's PUBACK leaves only after the `message` callback has returned, so
+  // a process killed inside it (a hub's database transaction) gets the message again from its
+  // persistent session. libmosquitto 2.0 queues the PUBACK before it calls the callback and,
+  // single-threaded, writes it at once (eclipse-mosquitto/mosquitto#2884); in its threaded mode
+  // queued packets wait for a write, and Loop then reads (callbacks), and writes only when no
+  // callback called WithholdAcknowledgements.
+  bool acknowledge_after_callback = false;
 };
 
 class MqttClient {
  public:
   // Called from Loop: the broker's CONNACK (0: accepted; else MQTT's refusal code, with its
-  // text), the connection's end (0: asked for), a QoS 1 message's PUBACK (its mid), a SUBACK,
-  // and a message on a subscribed topic.
+  // text), the connection's end (0: asked for), a QoS 1 message's PUBACK (its mid), a SUBACK
+  // (the QoS granted, 0..2; 128 and above: refused, as the ACL does), and a message on a
+  // subscribed topic.
   struct Callbacks {
     std::function<void(int code, std::string_view text)> connected;
     std::function<void(int code)> disconnected;
     std::function<void(int mid)> acknowledged;
-    std::function<void()> subscribed;
+    std::function<void(int granted_qos)> subscribed;
     std::function<void(std::string_view topic, std::string_view payload)> message;
   };
 
@@ -59,12 +73,21 @@ class MqttClient {
   // Network I/O for up to `timeout_ms`, calling the callbacks. An error once the connection is
   // lost or was never made.
   Status Loop(int timeout_ms);
+  // From inside the `message` callback (acknowledge_after_callback only): this message could not
+  // be kept, so nothing queued may be written, its PUBACK included. Loop returns without writing
+  // and the caller must Abandon the client; the broker delivers the message again.
+  void WithholdAcknowledgements() { withheld_ = true; }
+  bool acknowledgements_withheld() const { return withheld_; }
   // Sends `payload` on `topic` with QoS 1; returns its mid, which `acknowledged` names later.
   Result<int> Publish(const std::string& topic, std::string_view payload);
   // Subscribes to `pattern` with QoS 1 (the tests' subscriber, the hub).
   Status Subscribe(const std::string& pattern);
   // Sends DISCONNECT.
   void Disconnect();
+  // Closes the connection at once, sending nothing more: with acknowledge_after_callback, the
+  // acknowledgements of messages the callback could not keep (a database that failed) never
+  // leave, and the broker delivers those messages again. The client cannot be used afterwards.
+  void Abandon();
 
   const MqttSettings& settings() const { return settings_; }
 
@@ -72,8 +95,12 @@ class MqttClient {
   MqttClient(MqttSettings settings, Callbacks callbacks);
   Error MosquittoError(std::string_view what, int rc) const;
 
+  // Loop for acknowledge_after_callback: the read and the write as two steps.
+  Status LoopReadThenWrite(int timeout_ms);
+
   MqttSettings settings_;
   Callbacks callbacks_;
+  bool withheld_ = false;
   std::unique_ptr<mosquitto, void (*)(mosquitto*)> handle_;
 };
 

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include "daemon/core/devices.h"
 #include "daemon/store/session_store.h"
 #include "daemon_process.h"
@@ -115,6 +119,48 @@ TEST(Service, DrawsTheKioskScreenIntoPngFilesEveryNthTick) {
   ASSERT_TRUE(done.ok()) << done.error().Message();
   EXPECT_EQ(service.session().state(), SessionState::kDone);
   EXPECT_EQ(CountPixels(*done, IsPatientRed), 0);
+}
+
+// With [voice] on, the session is spoken into WAV files off the loop's thread: the virtual clock
+// runs faster than speech, so most texts are replaced by newer ones, but the last, the session's
+// end with its score, is always spoken.
+TEST(Service, SpeaksTheSessionIntoWavFiles) {
+  const auto dir = test::TempDir("service_voice");
+  const ServiceOptions options = test_fixture::VirtualService(
+      dir,
+      "[session]\ncountdown_s = 1\nauto_start = true\ndone_s = 60\n"
+      "[voice]\nenabled = true\noutput = \"wav\"\nwav_dir = \"speech\"\nrate = 300\n" +
+          test_fixture::ShippedProgram("hold_s = 0\nwait_s = 0\nrepetitions = 1\n"),
+      30 * 20);
+  Service service(options, nullptr);
+  ASSERT_NE(service.speech(), nullptr);
+  ASSERT_EQ(service.Run(), 0);
+  ASSERT_EQ(service.session().state(), SessionState::kDone);
+  service.speech()->Drain();
+  EXPECT_GE(service.speech()->spoken(), 1);
+  EXPECT_FALSE(service.speech()->TakeFailure().has_value());
+  std::string last;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "speech")) {
+    if (entry.path().extension() == ".txt" && entry.path().string() > last) {
+      last = entry.path().string();
+    }
+  }
+  ASSERT_FALSE(last.empty());
+  std::ifstream in(last);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text.rfind("Well done! Your score is ", 0), 0u) << text;
+}
+
+// A unit without a sound card goes on silent after one line: the session is not stopped.
+TEST(Service, NoAudioDeviceLeavesTheUnitSilentNotStopped) {
+  const auto dir = test::TempDir("service_voice_alsa");
+  const ServiceOptions options = test_fixture::VirtualService(
+      dir, "[voice]\nenabled = true\nalsa_device = \"hw:97,0\"\n" + test_fixture::ShippedProgram(),
+      30);
+  Service service(options, nullptr);
+  EXPECT_EQ(service.speech(), nullptr);
+  EXPECT_EQ(service.Run(), 0);
 }
 
 // On the real clock the kiosk draws on a thread of its own: a second at 30 Hz with every tick

@@ -1,6 +1,6 @@
-// Checks the shipped units, systemd/vtherapistd.service and systemd/vtherapist-uplink.service,
-// with systemd's own tools: each must verify cleanly and its security exposure must stay at most
-// 2.0 ("OK").
+// Checks the shipped units, systemd/vtherapistd.service, systemd/vtherapist-uplink.service and
+// systemd/vtherapist-hub.service, with systemd's own tools: each must verify cleanly and its
+// security exposure must stay at most 2.0 ("OK").
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -51,6 +51,15 @@ const ShippedUnit kUplink = {
     {"User=vtherapist\n", "StateDirectory=vtherapist\n", "DynamicUser=yes\n",
      "PrivateDevices=yes\n", "DevicePolicy=closed\n", "CapabilityBoundingSet=\n",
      "RestrictAddressFamilies=AF_INET AF_INET6 AF_UNIX\n"}};
+const ShippedUnit kHub = {
+    "vtherapist-hub.service",
+    "/usr/bin/vtherapist-hub",
+    "ExecStart=/usr/bin/vtherapist-hub --config /etc/vtherapist/hub.toml",
+    // A user of its own (not the units' service's), the network, no device, and no restart
+    // loop on a bad configuration.
+    {"User=vtherapist-hub\n", "DynamicUser=yes\n", "PrivateDevices=yes\n", "DevicePolicy=closed\n",
+     "CapabilityBoundingSet=\n", "RestrictAddressFamilies=AF_INET AF_INET6 AF_UNIX\n",
+     "RestartPreventExitStatus=78\n"}};
 // The most exposure the unit may have (systemd-analyze security: up to 2.0 is "OK").
 constexpr double kMaxExposure = 2.0;
 
@@ -145,10 +154,10 @@ TEST_P(SystemdUnitTest, KeepsItsContractWithTheProgram) {
 
 // Named by the unit (gtest names allow only letters, digits and '_').
 std::string UnitTestName(const ::testing::TestParamInfo<ShippedUnit>& unit) {
-  return unit.index == 0 ? "Service" : "Uplink";
+  return unit.index == 0 ? "Service" : unit.index == 1 ? "Uplink" : "Hub";
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, SystemdUnitTest, ::testing::Values(kService, kUplink),
+INSTANTIATE_TEST_SUITE_P(Shipped, SystemdUnitTest, ::testing::Values(kService, kUplink, kHub),
                          UnitTestName);
 
 }  // namespace

@@ -13,7 +13,8 @@ set(vt_fuzz_harnesses
     exercise_metadata:config
     oni_file_check:vision
     human_body:vision
-    depth_manifest:vision)
+    depth_manifest:vision
+    result_message:daemon_hub)
 
 foreach(entry ${vt_fuzz_harnesses})
   string(REPLACE ":" ";" parts ${entry})

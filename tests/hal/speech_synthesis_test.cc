@@ -38,7 +38,7 @@ int LoudSamples(const PcmAudio& audio) {
 TEST(SpeechSynthesis, EachLanguageSpeaksAShortSentence) {
   for (const Sentence& sentence : kSentences) {
     SCOPED_TRACE(sentence.language);
-    auto audio = SynthesizeSpeech(sentence.text, {sentence.language, kDefaultSpeechRateWpm});
+    auto audio = SynthesizeSpeech(sentence.text, {sentence.language, kDefaultSpeechRateWpm, ""});
     ASSERT_TRUE(audio.ok()) << audio.error().Message();
     EXPECT_GT(audio->sample_rate_hz, 8000);
     EXPECT_LE(audio->sample_rate_hz, 48000);
@@ -54,8 +54,8 @@ TEST(SpeechSynthesis, EachLanguageSpeaksAShortSentence) {
 
 TEST(SpeechSynthesis, FasterRateGivesShorterSpeech) {
   const char* text = "Lower your arm and rest for a moment.";
-  auto slow = SynthesizeSpeech(text, {"en", 120});
-  auto fast = SynthesizeSpeech(text, {"en", 300});
+  auto slow = SynthesizeSpeech(text, {"en", 120, ""});
+  auto fast = SynthesizeSpeech(text, {"en", 300, ""});
   ASSERT_TRUE(slow.ok()) << slow.error().Message();
   ASSERT_TRUE(fast.ok()) << fast.error().Message();
   const double ratio = fast->DurationS() / slow->DurationS();
@@ -66,27 +66,27 @@ TEST(SpeechSynthesis, FasterRateGivesShorterSpeech) {
 }
 
 TEST(SpeechSynthesis, UnknownLanguageIsAnErrorNamingIt) {
-  auto audio = SynthesizeSpeech("Hello.", {"xx-nolang", kDefaultSpeechRateWpm});
+  auto audio = SynthesizeSpeech("Hello.", {"xx-nolang", kDefaultSpeechRateWpm, ""});
   ASSERT_FALSE(audio.ok());
   EXPECT_NE(audio.error().Message().find("xx-nolang"), std::string::npos)
       << audio.error().Message();
-  const Status checked = CheckSpeechOptions({"", kDefaultSpeechRateWpm});
+  const Status checked = CheckSpeechOptions({"", kDefaultSpeechRateWpm, ""});
   EXPECT_FALSE(checked.ok());
 }
 
 TEST(SpeechSynthesis, RateOutsideItsRangeIsAnError) {
   for (int rate : {kMinSpeechRateWpm - 1, kMaxSpeechRateWpm + 1, 0, -5}) {
-    auto audio = SynthesizeSpeech("Hello.", {"en", rate});
+    auto audio = SynthesizeSpeech("Hello.", {"en", rate, ""});
     ASSERT_FALSE(audio.ok()) << rate;
     EXPECT_NE(audio.error().reason.find(std::to_string(rate)), std::string::npos)
         << audio.error().reason;
   }
-  EXPECT_TRUE(CheckSpeechOptions({"en", kMinSpeechRateWpm}).ok());
-  EXPECT_TRUE(CheckSpeechOptions({"en", kMaxSpeechRateWpm}).ok());
+  EXPECT_TRUE(CheckSpeechOptions({"en", kMinSpeechRateWpm, ""}).ok());
+  EXPECT_TRUE(CheckSpeechOptions({"en", kMaxSpeechRateWpm, ""}).ok());
 }
 
 TEST(SpeechSynthesis, EmptyTextIsAnError) {
-  auto audio = SynthesizeSpeech("  ", {"en", kDefaultSpeechRateWpm});
+  auto audio = SynthesizeSpeech("  ", {"en", kDefaultSpeechRateWpm, ""});
   ASSERT_FALSE(audio.ok());
   EXPECT_NE(audio.error().reason.find("empty"), std::string::npos);
 }
@@ -95,7 +95,7 @@ TEST(SpeechSynthesis, ListsTheGuidanceLanguages) {
   auto languages = SpeechLanguages();
   ASSERT_TRUE(languages.ok()) << languages.error().Message();
   for (const char* code : {"en", "de", "es", "fr"}) {
-    EXPECT_TRUE(CheckSpeechOptions({code, kDefaultSpeechRateWpm}).ok()) << code;
+    EXPECT_TRUE(CheckSpeechOptions({code, kDefaultSpeechRateWpm, ""}).ok()) << code;
   }
   EXPECT_GT(languages->size(), 4u);
 }
@@ -106,7 +106,7 @@ TEST(SpeechSynthesis, CallsFromSeveralThreadsEachGetTheirOwnSpeech) {
   std::vector<std::thread> threads;
   for (int i = 0; i < 4; ++i) {
     threads.emplace_back([&results, i] {
-      results[i] = SynthesizeSpeech(kSentences[i].text, {kSentences[i].language, 200});
+      results[i] = SynthesizeSpeech(kSentences[i].text, {kSentences[i].language, 200, ""});
     });
   }
   for (std::thread& t : threads) t.join();

@@ -25,11 +25,14 @@ set(allowed_daemon/fleet "base;motion;daemon/store")
 set(allowed_daemon/core "base;motion;vision;config;hal;render;daemon/store;daemon/fleet")
 set(allowed_daemon/uplink "base;daemon/store")
 set(allowed_daemon/vtherapist_uplink "base;config;daemon/store;daemon/uplink")
+set(allowed_daemon/hub "base;daemon/store;daemon/fleet;daemon/uplink")
+set(allowed_daemon/vtherapist_hub "base;config;daemon/uplink;daemon/hub")
 set(allowed_daemon/report "base;motion;daemon/store")
 set(allowed_daemon/cli "base;motion;vision;config;hal;render;daemon/store;daemon/core;daemon/report")
 set(allowed_daemon/vtherapistd "base;motion;config;hal;render;daemon/store;daemon/core")
 set(modules base motion vision config hal render daemon/store daemon/fleet daemon/core daemon/report
-            daemon/cli daemon/vtherapistd daemon/uplink daemon/vtherapist_uplink)
+            daemon/cli daemon/vtherapistd daemon/uplink daemon/vtherapist_uplink daemon/hub
+            daemon/vtherapist_hub)
 
 set(violations "")
 foreach(module ${modules})

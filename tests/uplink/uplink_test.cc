@@ -39,7 +39,7 @@ class TestSubscriber {
   bool Connect(const test::TestBroker& broker) {
     MqttClient::Callbacks callbacks;
     callbacks.connected = [this](int code, std::string_view) { connected_ = code == 0; };
-    callbacks.subscribed = [this] { subscribed_ = true; };
+    callbacks.subscribed = [this](int granted_qos) { subscribed_ = granted_qos <= 2; };
     callbacks.message = [this](std::string_view topic, std::string_view payload) {
       topics.emplace_back(topic);
       payloads.emplace_back(payload);

@@ -1,0 +1,97 @@
+#include "hal/speech_player.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace vt::hal {
+
+SpeechPlayer::SpeechPlayer(std::unique_ptr<SpeechOutput> output, SpeechOptions options,
+                           double volume)
+    : output_(std::move(output)),
+      options_(std::move(options)),
+      volume_(std::clamp(volume, 0.0, 1.0)),
+      thread_(&SpeechPlayer::Run, this) {}
+
+SpeechPlayer::~SpeechPlayer() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    slot_.reset();
+  }
+  wake_.notify_one();
+  thread_.join();
+}
+
+void SpeechPlayer::Say(std::string text) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (slot_ || speaking_) ++replaced_;
+    slot_ = std::move(text);
+  }
+  wake_.notify_one();
+}
+
+void SpeechPlayer::Run() {
+  for (;;) {
+    std::string text;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stop_ || slot_.has_value(); });
+      if (stop_) break;
+      text = std::move(*slot_);
+      slot_.reset();
+      speaking_ = true;
+    }
+    Status status;
+    auto audio = SynthesizeSpeech(text, options_);
+    if (!audio) {
+      status = audio.error();
+    } else {
+      if (volume_ < 1.0) {
+        for (int16_t& sample : audio->samples) {
+          sample = static_cast<int16_t>(std::lround(sample * volume_));
+        }
+      }
+      // Cut off by a newer text or by stopping.
+      auto interrupted = [this] {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        return stop_ || slot_.has_value();
+      };
+      if (!interrupted()) status = output_->Play(*audio, text, interrupted);
+    }
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      speaking_ = false;
+      if (!status.ok() && !failure_) failure_ = status.error();
+      // A text replaced before or while it was spoken was counted by Say.
+      if (status.ok() && !slot_) ++spoken_;
+    }
+    idle_.notify_all();
+  }
+  idle_.notify_all();
+}
+
+int64_t SpeechPlayer::spoken() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return spoken_;
+}
+
+int64_t SpeechPlayer::replaced() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return replaced_;
+}
+
+std::optional<Error> SpeechPlayer::TakeFailure() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::optional<Error> failure = std::move(failure_);
+  failure_.reset();
+  return failure;
+}
+
+void SpeechPlayer::Drain() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return stop_ || (!slot_ && !speaking_); });
+}
+
+}  // namespace vt::hal

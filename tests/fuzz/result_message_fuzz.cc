@@ -1,0 +1,38 @@
+// The hub's message checks (daemon/hub/result_message.h) on arbitrary bytes from a unit: the
+// first byte picks the topic (the unit's own, another unit's, a bad one), the rest is the
+// payload. Invariants: never a crash; a refusal names the topic and gives a one-line reason; an
+// accepted message has an id of its type's prefix and 32 hex digits, the topic's site and unit, a
+// 64-digit pseudonym and an encounter id.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "daemon/hub/result_message.h"
+#include "fuzz_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  static constexpr std::string_view kTopics[] = {"vtherapist/clinic/unit-a/results",
+                                                 "vtherapist/clinic/unit-b/results",
+                                                 "vtherapist/clinic/results"};
+  const std::string_view topic = kTopics[data[0] % 3];
+  const std::string_view payload(reinterpret_cast<const char*>(data + 1), size - 1);
+  auto message = vt::daemon::hub::ParseResultMessage(topic, payload, 65536);
+  if (!message) {
+    const vt::Error& error = message.error();
+    VT_FUZZ_CHECK(error.file == topic, "the error names " + error.file);
+    VT_FUZZ_CHECK(!error.reason.empty() && error.reason.find('\n') == std::string::npos,
+                  error.reason);
+    return 0;
+  }
+  VT_FUZZ_CHECK(topic != kTopics[2], "accepted on a bad topic");
+  VT_FUZZ_CHECK(message->unit == (data[0] % 3 == 0 ? "unit-a" : "unit-b"), message->unit);
+  VT_FUZZ_CHECK(message->site == "clinic", message->site);
+  VT_FUZZ_CHECK(message->patient.size() == 64, message->patient);
+  VT_FUZZ_CHECK(message->id.size() >= 35 && message->id.size() <= 36, message->id);
+  VT_FUZZ_CHECK(message->encounter.size() == 36 && message->encounter.rfind("enc-", 0) == 0,
+                message->encounter);
+  VT_FUZZ_CHECK(message->payload == payload, "the payload is not the one received");
+  return 0;
+}
