@@ -167,6 +167,17 @@ BodyDrawable Avatar::Pose(const motion::Skeleton& skeleton, const motion::ModelP
   return Pose(roles ? vision::KinectFrameOf(*roles, pose) : vision::KinectFrame{});
 }
 
+vision::KinectFrame Avatar::KinectJointsOf(const BodyDrawable& drawable) const {
+  std::vector<Eigen::Affine3f> skinning;
+  skinning.reserve(drawable.bones.size());
+  for (const auto& rows : drawable.bones) {
+    Eigen::Affine3f m = Eigen::Affine3f::Identity();
+    m.matrix().topRows<3>() = rows;
+    skinning.push_back(m);
+  }
+  return vision::PosedKinectJoints(*body_, skinning);
+}
+
 void Avatar::Reset() { poser_->Reset(); }
 
 }  // namespace vt::render

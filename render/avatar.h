@@ -61,6 +61,9 @@ class Avatar {
   BodyDrawable Pose(const motion::Skeleton& skeleton, const motion::ModelPose& pose);
   void Reset();
 
+  // The Kinect joints of `drawable` (one of this avatar's poses): where its skin puts them.
+  vision::KinectFrame KinectJointsOf(const BodyDrawable& drawable) const;
+
   const vision::HumanBody& body() const { return *body_; }
   const AvatarLook& look() const { return look_; }
 

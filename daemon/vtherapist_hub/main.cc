@@ -9,8 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
 
+#include "base/monotonic_seconds.h"
 #include "config/hub_config.h"
 #include "daemon/hub/result_ingest.h"
 #include "daemon/uplink/certificate_name.h"
@@ -23,12 +23,6 @@ constexpr int kExitConfig = 78;
 constexpr const char* kHubIdentity = "hub";
 
 volatile std::sig_atomic_t stop_signal = 0;
-
-double MonotonicSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
 
 }  // namespace
 
@@ -93,10 +87,10 @@ int main(int argc, char** argv) {
   // A broker that closes the TLS connection while a write is under way must be an error to
   // handle, not the end of the process.
   signal(SIGPIPE, SIG_IGN);
-  double last_activity_s = MonotonicSeconds();
+  double last_activity_s = vt::MonotonicSeconds();
   int64_t last_received = 0;
   while (stop_signal == 0) {
-    const double now_s = MonotonicSeconds();
+    const double now_s = vt::MonotonicSeconds();
     ingest.Step(now_s, 100);
     if (ingest.counts().received != last_received || !ingest.subscribed()) {
       last_received = ingest.counts().received;

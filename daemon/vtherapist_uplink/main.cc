@@ -8,8 +8,8 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
 
+#include "base/monotonic_seconds.h"
 #include "config/uplink_config.h"
 #include "daemon/store/session_store.h"
 #include "daemon/uplink/certificate_name.h"
@@ -22,12 +22,6 @@ constexpr int kExitCantCreate = 73;
 constexpr int kExitConfig = 78;
 
 volatile std::sig_atomic_t stop_signal = 0;
-
-double MonotonicSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
 
 }  // namespace
 
@@ -98,7 +92,7 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &action, nullptr);
   sigaction(SIGINT, &action, nullptr);
   while (stop_signal == 0) {
-    publisher.Step(MonotonicSeconds(), 100);
+    publisher.Step(vt::MonotonicSeconds(), 100);
     if (exit_when_empty && publisher.connected() && publisher.inflight() == 0) {
       auto counts = store->Outbox();
       if (counts && counts->pending == 0) break;

@@ -91,15 +91,9 @@ TEST(Avatar, APosedAvatarStandsOnTheTrackedJoints) {
     const vision::KinectFrame frame = vision::KinectFrameOf(stream, f);
     const BodyDrawable drawable = avatar.Pose(frame);
     ASSERT_EQ(drawable.bones.size(), avatar.body().joints.size());
-    std::vector<Eigen::Affine3f> skinning;
-    for (const auto& rows : drawable.bones) {
-      Eigen::Affine3f m = Eigen::Affine3f::Identity();
-      m.matrix().topRows<3>() = rows;
-      skinning.push_back(m);
-    }
-    const vision::KinectFrame posed = vision::PosedKinectJoints(avatar.body(), skinning);
-    for (int k : {kinect::kElbowLeft, kinect::kWristLeft, kinect::kElbowRight,
-                  kinect::kWristRight}) {
+    const vision::KinectFrame posed = avatar.KinectJointsOf(drawable);
+    for (int k :
+         {kinect::kElbowLeft, kinect::kWristLeft, kinect::kElbowRight, kinect::kWristRight}) {
       if (!frame[static_cast<size_t>(k)]) continue;
       worst =
           std::max(worst, (*posed[static_cast<size_t>(k)] - *frame[static_cast<size_t>(k)]).norm());
@@ -121,13 +115,7 @@ TEST(Avatar, TheTherapistsSkeletonPosesItsAvatar) {
   const motion::Skeleton& skeleton = test_fixtures::AbductionRecording().skeleton();
   Avatar avatar = LoadOrDie("female_average", TherapistLook(SkinTone::kLight));
   const BodyDrawable drawable = avatar.Pose(skeleton, tick.pose);
-  std::vector<Eigen::Affine3f> skinning;
-  for (const auto& rows : drawable.bones) {
-    Eigen::Affine3f m = Eigen::Affine3f::Identity();
-    m.matrix().topRows<3>() = rows;
-    skinning.push_back(m);
-  }
-  const vision::KinectFrame posed = vision::PosedKinectJoints(avatar.body(), skinning);
+  const vision::KinectFrame posed = avatar.KinectJointsOf(drawable);
   for (const char* name : {"WristLeft", "WristRight"}) {
     const int joint = skeleton.Find(name);
     ASSERT_GE(joint, 0) << name;

@@ -51,20 +51,10 @@ bool IsPatientTop(const uint8_t* p) { return p[0] > p[1] + 60 && p[0] > p[2] + 7
 // The marker skin of the follow test: pure green, shaded.
 bool IsMarkerGreen(const uint8_t* p) { return p[1] > p[0] + 60 && p[1] > p[2] + 60; }
 
-template <typename Test>
-int Count(const Image& image, int x0, int y0, int x1, int y1, Test test) {
-  int count = 0;
-  for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y) {
-    for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
-      if (test(image.Pixel(x, y))) ++count;
-    }
-  }
-  return count;
-}
+using test_fixtures::Count;
 
 Eigen::Vector2d ToPixel(const Camera& camera, const Eigen::Vector3d& point, const Image& image) {
-  const Eigen::Vector2d s = camera.ProjectToScreen(point);
-  return {s.x() * image.width, s.y() * image.height};
+  return test_fixtures::ToPixelF(camera, point, image);
 }
 
 // Pixels passing `test` within `radius` pixels of `centre`.
@@ -81,29 +71,8 @@ int CountNear(const Image& image, const Eigen::Vector2d& centre, double radius, 
   return count;
 }
 
-class HumanFigureTest : public ::testing::TestWithParam<GlBackend> {
+class HumanFigureTest : public test_fixtures::BackEndTest {
  protected:
-  Renderer MakeRenderer(int width, int height) {
-    RendererOptions options;
-    options.width = width;
-    options.height = height;
-    options.samples = 0;
-    options.context.backend = GetParam();
-    auto renderer = Renderer::TryCreate(options);
-    if (!renderer.ok()) {
-      ADD_FAILURE() << renderer.error().reason;
-      throw std::runtime_error(renderer.error().reason);
-    }
-    return std::move(renderer.value());
-  }
-
-  Image DrawScene(Renderer* renderer, const Scene& scene) {
-    Image image;
-    auto drawn = renderer->Draw(scene, &image);
-    EXPECT_TRUE(drawn.ok()) << drawn.error().reason;
-    return image;
-  }
-
   Avatar therapist_ = Load("female_average", TherapistLook(SkinTone::kMediumLight));
   Avatar patient_ = Load("male_average", PatientLook(SkinTone::kMedium));
 };
@@ -241,14 +210,7 @@ TEST_P(HumanFigureTest, ThePatientsAvatarFollowsTheTrackedWrist) {
         ToPixel(scene.camera, shown.positions[static_cast<size_t>(wrist_column)] + offset, image);
     // The avatar's own wrist, carried by the bones the GPU skins with, projects within 5 px of
     // the tracked one, and its skin is drawn there.
-    std::vector<Eigen::Affine3f> skinning;
-    for (const auto& rows : figure.body->bones) {
-      Eigen::Affine3f m = Eigen::Affine3f::Identity();
-      m.matrix().topRows<3>() = rows;
-      skinning.push_back(m);
-    }
-    const auto avatar_wrist =
-        vision::PosedKinectJoints(patient.body(), skinning)[static_cast<size_t>(wrist)];
+    const auto avatar_wrist = patient.KinectJointsOf(*figure.body)[static_cast<size_t>(wrist)];
     ASSERT_TRUE(avatar_wrist.has_value());
     EXPECT_LT((ToPixel(scene.camera, *avatar_wrist, image) - wrist_px).norm(), 5.0);
     EXPECT_GT(CountNear(image, wrist_px, 5.0, IsMarkerGreen), 10)
@@ -294,11 +256,7 @@ TEST_P(HumanFigureTest, TheTherapistWearsBlueAndThePatientRedOrange) {
 INSTANTIATE_TEST_SUITE_P(BackEnds, HumanFigureTest,
                          ::testing::Values(GlBackend::kEglSurfaceless, GlBackend::kEglDevice,
                                            GlBackend::kOsMesa),
-                         [](const ::testing::TestParamInfo<GlBackend>& param_info) {
-                           std::string name(GlBackendName(param_info.param));
-                           std::erase(name, '-');
-                           return name;
-                         });
+                         test_fixtures::BackEndTestName);
 
 }  // namespace
 }  // namespace vt::render

@@ -17,6 +17,7 @@
 #include "render/exercise_scene.h"
 #include "render/image.h"
 #include "render/png_io.h"
+#include "render/renderer.h"
 #include "test_support.h"
 
 namespace vt::render::test_fixtures {
@@ -103,6 +104,60 @@ inline ExerciseFrame FrameOf(const ExerciseTick& tick, bool feedback, FigureLayo
     frame.score_detail = "Wrist 25 cm below the target";
   }
   return frame;
+}
+
+// A test run once per GL back end: a renderer of the back end under test, and drawing with it.
+class BackEndTest : public ::testing::TestWithParam<GlBackend> {
+ protected:
+  // References are single-sampled: the cheapest, most stable output.
+  Renderer MakeRenderer(int width, int height) {
+    RendererOptions options;
+    options.width = width;
+    options.height = height;
+    options.samples = 0;
+    options.context.backend = GetParam();
+    auto renderer = Renderer::TryCreate(options);
+    if (!renderer.ok()) {
+      ADD_FAILURE() << renderer.error().reason;
+      throw std::runtime_error(renderer.error().reason);
+    }
+    return std::move(renderer.value());
+  }
+
+  Image DrawScene(Renderer* renderer, const Scene& scene) {
+    Image image;
+    auto drawn = renderer->Draw(scene, &image);
+    EXPECT_TRUE(drawn.ok()) << drawn.error().reason;
+    return image;
+  }
+
+  static double Aspect(int w, int h) { return static_cast<double>(w) / h; }
+};
+
+// "eglsurfaceless", "egldevice", "osmesa": the parameterised tests' names.
+inline std::string BackEndTestName(const ::testing::TestParamInfo<GlBackend>& param_info) {
+  std::string name(GlBackendName(param_info.param));
+  std::erase(name, '-');
+  return name;
+}
+
+// Counts pixels in the rectangle [x0, x1) x [y0, y1) (clamped to the image) passing `test`.
+template <typename Test>
+int Count(const Image& image, int x0, int y0, int x1, int y1, Test test) {
+  int count = 0;
+  for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y) {
+    for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
+      if (test(image.Pixel(x, y))) ++count;
+    }
+  }
+  return count;
+}
+
+// Where `point` lands in `image`, pixels (not rounded).
+inline Eigen::Vector2d ToPixelF(const Camera& camera, const Eigen::Vector3d& point,
+                                const Image& image) {
+  const Eigen::Vector2d s = camera.ProjectToScreen(point);
+  return {s.x() * image.width, s.y() * image.height};
 }
 
 // Per-pixel difference statistics of two same-size images, over the RGB channels.

@@ -36,47 +36,11 @@ bool IsAmber(const uint8_t* p) {
 }
 bool IsInk(const uint8_t* p) { return p[0] < 90 && p[1] < 90 && p[2] < 110; }
 
-class RendererTest : public ::testing::TestWithParam<GlBackend> {
- protected:
-  Renderer MakeRenderer(int width, int height) {
-    RendererOptions options;
-    options.width = width;
-    options.height = height;
-    options.samples = 0;  // references are single-sampled: the cheapest, most stable output
-    options.context.backend = GetParam();
-    auto renderer = Renderer::TryCreate(options);
-    if (!renderer.ok()) {
-      ADD_FAILURE() << renderer.error().reason;
-      throw std::runtime_error(renderer.error().reason);
-    }
-    return std::move(renderer.value());
-  }
-
-  Image DrawScene(Renderer* renderer, const Scene& scene) {
-    Image image;
-    auto drawn = renderer->Draw(scene, &image);
-    EXPECT_TRUE(drawn.ok()) << drawn.error().reason;
-    return image;
-  }
-
-  static double Aspect(int w, int h) { return static_cast<double>(w) / h; }
-};
-
-// Counts pixels in the rectangle [x0, x1) x [y0, y1) (clamped to the image) passing `test`.
-template <typename Test>
-int Count(const Image& image, int x0, int y0, int x1, int y1, Test test) {
-  int count = 0;
-  for (int y = std::max(0, y0); y < std::min(image.height, y1); ++y) {
-    for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x) {
-      if (test(image.Pixel(x, y))) ++count;
-    }
-  }
-  return count;
-}
+using RendererTest = test_fixtures::BackEndTest;
+using test_fixtures::Count;
 
 Eigen::Vector2i ToPixel(const Camera& camera, const Eigen::Vector3d& point, const Image& image) {
-  const Eigen::Vector2d s = camera.ProjectToScreen(point);
-  return {static_cast<int>(s.x() * image.width), static_cast<int>(s.y() * image.height)};
+  return test_fixtures::ToPixelF(camera, point, image).cast<int>();
 }
 
 TEST_P(RendererTest, ContextReportsItsBackEndAndMakesItselfCurrent) {
@@ -257,11 +221,7 @@ TEST_P(RendererTest, MissingFontFailsNamingTheFile) {
 INSTANTIATE_TEST_SUITE_P(BackEnds, RendererTest,
                          ::testing::Values(GlBackend::kEglSurfaceless, GlBackend::kEglDevice,
                                            GlBackend::kOsMesa),
-                         [](const ::testing::TestParamInfo<GlBackend>& param_info) {
-                           std::string name(GlBackendName(param_info.param));
-                           std::erase(name, '-');
-                           return name;
-                         });
+                         test_fixtures::BackEndTestName);
 
 }  // namespace
 }  // namespace vt::render

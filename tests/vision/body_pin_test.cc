@@ -11,6 +11,7 @@
 
 #include "motion/kinect_joints.h"
 #include "motion/skeleton_stream_csv.h"
+#include "shared_body.h"
 #include "test_support.h"
 #include "vision/body_pose.h"
 
@@ -20,17 +21,9 @@ namespace {
 using Eigen::Vector3d;
 namespace kinect = motion::kinect;
 
-const HumanBody& Body() {
-  static const HumanBody body = [] {
-    auto loaded =
-        LoadHumanBody(vt::test::SharedDataDir() + "/../assets/human/female_average_lowpoly.glb");
-    EXPECT_TRUE(loaded) << loaded.error().Message();
-    return loaded ? *loaded : HumanBody{};
-  }();
-  return body;
-}
+const HumanBody& Body() { return test::SharedBody("female_average_lowpoly"); }
 
-constexpr int kPinned[] = {kinect::kElbowLeft, kinect::kWristLeft, kinect::kElbowRight,
+constexpr int kPinned[] = {kinect::kElbowLeft,  kinect::kWristLeft, kinect::kElbowRight,
                            kinect::kWristRight, kinect::kKneeLeft,  kinect::kAnkleLeft,
                            kinect::kKneeRight,  kinect::kAnkleRight};
 

@@ -13,6 +13,7 @@
 
 #include "motion/kinect_joints.h"
 #include "motion/skeleton_stream_csv.h"
+#include "shared_body.h"
 #include "test_support.h"
 
 namespace vt::vision {
@@ -29,15 +30,7 @@ using motion::kinect::kSpineBase;
 using motion::kinect::kWristLeft;
 using motion::kinect::kWristRight;
 
-const HumanBody& Body() {
-  static const HumanBody body = [] {
-    auto loaded =
-        LoadHumanBody(vt::test::SharedDataDir() + "/../assets/human/male_average_lowpoly.glb");
-    EXPECT_TRUE(loaded) << loaded.error().Message();
-    return loaded ? *loaded : HumanBody{};
-  }();
-  return body;
-}
+const HumanBody& Body() { return test::SharedBody("male_average_lowpoly"); }
 
 KinectFrame BindFrame(const HumanBody& body) {
   KinectFrame frame;

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "motion/skeleton_stream_csv.h"
+#include "shared_body.h"
 #include "test_support.h"
 #include "vision/depth_sensor_pose.h"
 
@@ -23,15 +24,7 @@ motion::SkeletonStream Kimore() {
   return stream ? *stream : motion::SkeletonStream{};
 }
 
-const HumanBody& Body() {
-  static const HumanBody body = [] {
-    auto loaded =
-        LoadHumanBody(vt::test::SharedDataDir() + "/../assets/human/female_average_lowpoly.glb");
-    EXPECT_TRUE(loaded) << loaded.error().Message();
-    return loaded ? *loaded : HumanBody{};
-  }();
-  return body;
-}
+const HumanBody& Body() { return test::SharedBody("female_average_lowpoly"); }
 
 TEST(RecordingWorld, TheTrunkStandsUpAndTheHipsRunAlongXOverTheOrigin) {
   auto world = RecordingToWorld(Kimore(), 0.95, "kimore");
