@@ -66,7 +66,7 @@ class WavSpeechOutput final : public SpeechOutput {
   explicit WavSpeechOutput(std::string dir) : dir_(std::move(dir)) {}
 
   Status Play(const PcmAudio& audio, std::string_view text, const std::function<bool()>&) override {
-    char name[32];
+    char name[48];
     std::snprintf(name, sizeof name, "utterance_%05d", next_++);
     const std::string base = dir_ + "/" + name;
     if (auto written = WriteWavFile(base + ".wav", audio); !written) return written;

@@ -9,7 +9,7 @@ namespace {
 
 // "Repetition 2 of 5: score 82. Keep your elbow straight."
 std::string RepetitionSentence(int done, int total, double score, const std::string& why) {
-  char text[80];
+  char text[400];  // room for any double: a %.0f of one is at most 309 digits
   std::snprintf(text, sizeof text, "Repetition %d of %d: score %.0f.", done, total, score);
   return why.empty() ? std::string(text) : std::string(text) + " " + why + ".";
 }
@@ -52,7 +52,7 @@ std::vector<std::string> SpokenGuidance::Update(const Session& session) {
     reminders_ = now;
   }
   if (state_changed && state == SessionState::kDone) {
-    char line[64];
+    char line[400];
     std::snprintf(line, sizeof line, "Well done! Your score is %.0f.", session.mean_score());
     say.push_back(session.repetitions_done() > 0 ? std::string(line) : "Well done!");
     exercise_ = nullptr;

@@ -54,7 +54,7 @@ TEST(SpeechPlayer, TheNewestTextReplacesOnesNotYetSpoken) {
   // Whatever was written last is the newest text.
   std::string last;
   for (int i = 0; i < 4; ++i) {
-    char name[32];
+    char name[64];
     std::snprintf(name, sizeof name, "speech/utterance_%05d.txt", i);
     if (std::filesystem::exists(dir / name)) last = ReadText(dir / name);
   }
