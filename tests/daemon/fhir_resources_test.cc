@@ -4,10 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <string>
 
 #include "daemon/fleet/fhir_outbox_encoder.h"
@@ -82,7 +83,12 @@ const json* Component(const json& observation, const std::string& code) {
 }
 
 bool IsFhirId(const std::string& id) {
-  return std::regex_match(id, std::regex("[A-Za-z0-9\\-\\.]{1,64}"));
+  // FHIR R4's id type: [A-Za-z0-9\-\.]{1,64}.
+  if (id.empty() || id.size() > 64) return false;
+  return std::all_of(id.begin(), id.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+           c == '-' || c == '.';
+  });
 }
 
 TEST(FleetIdentity, PseudonymIsHmacSha256OfThePatientIdUnderTheSiteKey) {
