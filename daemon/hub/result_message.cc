@@ -275,6 +275,10 @@ Result<ResultMessage> ParseResultMessage(std::string_view topic, std::string_vie
     resource = json::parse(payload);
   } catch (const json::parse_error& e) {
     return Error{peer, 0, "not JSON (byte " + std::to_string(e.byte) + ")"};
+  } catch (const json::exception&) {
+    // The parser's other refusal: a number too large for a double (out_of_range.406), found by
+    // the fuzzer (RELIABILITY.md).
+    return Error{peer, 0, "not JSON: a number out of range"};
   }
   if (!resource.is_object()) {
     return Error{peer, 0, "expected a FHIR resource (a JSON object), got " + TypeName(&resource)};

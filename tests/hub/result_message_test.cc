@@ -90,6 +90,9 @@ TEST(ResultMessage, RefusesWhatIsNotAResourceOfOurs) {
             "id: \"enc-0123\" is not obs-<32 hex digits> (a Observation of a unit)");
   // Invalid UTF-8 inside a string.
   EXPECT_EQ(Reason("{\"resourceType\": \"\xff\"}").substr(0, 8), "not JSON");
+  // A number beyond a double: nlohmann's parser throws out_of_range, not parse_error (a fuzzer
+  // finding, tests/fuzz/regressions/result_message/).
+  EXPECT_EQ(Reason("{\"resourceType\": -5844569e819}"), "not JSON: a number out of range");
 }
 
 TEST(ResultMessage, RefusesAMessageLargerThanTheLimit) {
