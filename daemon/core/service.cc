@@ -233,7 +233,14 @@ void Service::OpenSpeech(const config::VoiceConfig& voice) {
 }
 
 void Service::Speak() {
-  for (std::string& text : guidance_.Update(*session_)) speech_->Say(std::move(text));
+  // What one tick starts is said as one text: said apart, the newest would cut off the rest (the
+  // instruction, then at once the countdown's first number).
+  std::string text;
+  for (const std::string& part : guidance_.Update(*session_)) {
+    if (!text.empty()) text += (text.back() == '.' || text.back() == '!') ? " " : ". ";
+    text += part;
+  }
+  if (!text.empty()) speech_->Say(std::move(text));
   if (auto failure = speech_->TakeFailure()) {
     const double now = clock_->Now();
     if (now - last_speech_log_s_ >= kOverrunLogIntervalS) {

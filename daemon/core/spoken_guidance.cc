@@ -11,7 +11,9 @@ namespace {
 std::string RepetitionSentence(int done, int total, double score, const std::string& why) {
   char text[400];  // room for any double: a %.0f of one is at most 309 digits
   std::snprintf(text, sizeof text, "Repetition %d of %d: score %.0f.", done, total, score);
-  return why.empty() ? std::string(text) : std::string(text) + " " + why + ".";
+  if (why.empty()) return text;
+  const char last = why.back();
+  return std::string(text) + " " + why + (last == '.' || last == '!' || last == '?' ? "" : ".");
 }
 
 }  // namespace

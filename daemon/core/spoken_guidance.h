@@ -14,7 +14,7 @@ namespace vt::daemon {
 
 class SpokenGuidance {
  public:
-  // The utterances this tick starts, in order (usually none).
+  // The utterances this tick starts, in order (usually none; the service says them as one).
   std::vector<std::string> Update(const Session& session);
 
  private:
