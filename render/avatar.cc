@@ -51,10 +51,6 @@ AvatarLook PatientLook(SkinTone skin) {
 
 namespace {
 
-bool StartsWith(std::string_view text, std::string_view prefix) {
-  return text.substr(0, prefix.size()) == prefix;
-}
-
 // The vertices at the body's ends: each hand's farthest from its wrist, the crown, and each
 // foot's farthest from its ankle forward and back.
 std::vector<size_t> Extremities(const vision::HumanBody& body) {
@@ -78,8 +74,8 @@ std::vector<size_t> Extremities(const vision::HumanBody& body) {
       const char* side = s == 0 ? "_l" : "_r";
       const bool hand_part =
           name.size() > 2 && name.substr(name.size() - 2) == side &&
-          (StartsWith(name, "hand") || StartsWith(name, "index") || StartsWith(name, "middle") ||
-           StartsWith(name, "ring") || StartsWith(name, "pinky") || StartsWith(name, "thumb"));
+          (name.starts_with("hand") || name.starts_with("index") || name.starts_with("middle") ||
+           name.starts_with("ring") || name.starts_with("pinky") || name.starts_with("thumb"));
       if (hand_part && hand[s] >= 0) {
         offer(1 + s, (p - body.joints[static_cast<size_t>(hand[s])].head).norm());
       }
@@ -150,14 +146,7 @@ BodyDrawable Avatar::Pose(const vision::KinectFrame& frame) {
   drawable.palette[static_cast<size_t>(AvatarRegion::kShoes)] = look_.shoes;
   drawable.palette[static_cast<size_t>(AvatarRegion::kHair)] = look_.hair;
   for (const size_t v : extremities_) {
-    Eigen::Vector3f point = Eigen::Vector3f::Zero();
-    for (int k = 0; k < 4; ++k) {
-      const size_t joint = body_->influence_joints[v][static_cast<size_t>(k)];
-      if (joint < skinning.size()) {
-        point += body_->influence_weights[v][k] * (skinning[joint] * body_->positions[v]);
-      }
-    }
-    drawable.extremities.push_back(point.cast<double>());
+    drawable.extremities.push_back(vision::SkinVertex(*body_, skinning, v).cast<double>());
   }
   return drawable;
 }

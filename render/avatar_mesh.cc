@@ -12,17 +12,6 @@
 namespace vt::render {
 namespace {
 
-bool StartsWith(std::string_view text, std::string_view prefix) {
-  return text.substr(0, prefix.size()) == prefix;
-}
-
-// How far along its bone (0 at the head, 1 at the tail) `point` lies.
-double AlongBone(const vision::BodyJoint& joint, const Eigen::Vector3d& point) {
-  const Eigen::Vector3d axis = joint.tail - joint.head;
-  const double length2 = axis.squaredNorm();
-  return length2 > 0 ? (point - joint.head).dot(axis) / length2 : 0.0;
-}
-
 // Where the hair is on a head: its highest part, and its back down to the nape. Heights are
 // fractions of the head from the head bone's root (the skull's base) to its crown.
 constexpr double kHairFromCrown = 0.40;  // the top 40 % of the head all round
@@ -31,10 +20,9 @@ constexpr double kHairBehindM = 0.015;   // "behind": this far behind the head b
 // The upper arm is covered to this fraction of its length (a short sleeve).
 constexpr double kSleeveEnd = 0.5;
 
-}  // namespace
-
-std::vector<AvatarRegion> AvatarRegions(const vision::HumanBody& body) {
-  const std::vector<uint8_t> dominant = vision::DominantJoints(body);
+// The regions, from each vertex's dominant joint (vision::DominantJoints).
+std::vector<AvatarRegion> RegionsOf(const vision::HumanBody& body,
+                                    const std::vector<uint8_t>& dominant) {
   const int head_joint = body.JointIndex("head");
   double head_base = 0.0, crown = 0.0, head_z = 0.0;
   if (head_joint >= 0) {
@@ -63,17 +51,23 @@ std::vector<AvatarRegion> AvatarRegions(const vision::HumanBody& body) {
       if (top || back) region = AvatarRegion::kHair;
     } else if (name == "pelvis") {
       region = p.y() > waist ? AvatarRegion::kTop : AvatarRegion::kTrousers;
-    } else if (StartsWith(name, "spine") || StartsWith(name, "clavicle")) {
+    } else if (name.starts_with("spine") || name.starts_with("clavicle")) {
       region = AvatarRegion::kTop;
-    } else if (StartsWith(name, "upperarm")) {
-      if (AlongBone(joint, p) < kSleeveEnd) region = AvatarRegion::kTop;
-    } else if (StartsWith(name, "thigh") || StartsWith(name, "calf")) {
+    } else if (name.starts_with("upperarm")) {
+      if (vision::AlongBone(joint, p) < kSleeveEnd) region = AvatarRegion::kTop;
+    } else if (name.starts_with("thigh") || name.starts_with("calf")) {
       region = AvatarRegion::kTrousers;
-    } else if (StartsWith(name, "foot") || StartsWith(name, "ball")) {
+    } else if (name.starts_with("foot") || name.starts_with("ball")) {
       region = AvatarRegion::kShoes;
     }
   }
   return regions;
+}
+
+}  // namespace
+
+std::vector<AvatarRegion> AvatarRegions(const vision::HumanBody& body) {
+  return RegionsOf(body, vision::DominantJoints(body));
 }
 
 Result<AvatarMesh> BuildAvatarMesh(const vision::HumanBody& body) {
@@ -87,7 +81,8 @@ Result<AvatarMesh> BuildAvatarMesh(const vision::HumanBody& body) {
   mesh.id = next_id++;
   mesh.name = body.name;
   mesh.joint_count = static_cast<int>(body.joints.size());
-  const std::vector<AvatarRegion> regions = AvatarRegions(body);
+  const std::vector<uint8_t> dominant = vision::DominantJoints(body);
+  const std::vector<AvatarRegion> regions = RegionsOf(body, dominant);
   const size_t n = body.positions.size();
   mesh.vertices.reserve(n * AvatarMesh::kFloatsPerVertex);
   mesh.joints.reserve(n * 4);
@@ -109,7 +104,6 @@ Result<AvatarMesh> BuildAvatarMesh(const vision::HumanBody& body) {
     }
   }
   // The head's triangles first: those with a vertex the head moves most.
-  const std::vector<uint8_t> dominant = vision::DominantJoints(body);
   const int head = body.JointIndex("head");
   auto on_head = [&](size_t t) {
     for (size_t k = 0; k < 3; ++k) {

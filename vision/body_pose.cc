@@ -352,12 +352,8 @@ KinectFrame PosedKinectJoints(const HumanBody& body, std::span<const Eigen::Affi
         const int j = body.JointIndex(name);
         if (j < 0) continue;
         const BodyJoint& joint = body.joints[static_cast<size_t>(j)];
-        const Vector3d axis = joint.tail - joint.head;
-        const double t =
-            axis.squaredNorm() > 0
-                ? std::clamp((point - joint.head).dot(axis) / axis.squaredNorm(), 0.0, 1.0)
-                : 0.0;
-        const double distance = (joint.head + t * axis - point).norm();
+        const double t = AlongBone(joint, point);
+        const double distance = (joint.head + t * (joint.tail - joint.head) - point).norm();
         if (distance < best) {
           best = distance;
           bone = j;

@@ -27,15 +27,6 @@ std::string FormatWeight(double w) {
   return std::string(text, result.ptr);
 }
 
-// Where bone `joint` of `body` puts point `p`, as a fraction of the way from its head to its
-// tail, clamped to [0, 1] (0 for a bone of no length).
-double AlongBone(const BodyJoint& joint, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d axis = joint.tail - joint.head;
-  const double length2 = axis.squaredNorm();
-  if (length2 < 1e-12) return 0;
-  return Clamp01((p - joint.head).dot(axis) / length2);
-}
-
 }  // namespace
 
 // ---- Blending ----

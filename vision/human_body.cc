@@ -7,6 +7,7 @@
 #define TINYGLTF_NO_EXTERNAL_IMAGE
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -283,20 +284,30 @@ std::vector<Eigen::Affine3f> SkinningTransforms(const HumanBody& body,
   return skinning;
 }
 
+Eigen::Vector3f SkinVertex(const HumanBody& body, std::span<const Eigen::Affine3f> skinning,
+                           size_t v) {
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  for (int k = 0; k < 4; ++k) {
+    const float weight = body.influence_weights[v][k];
+    if (weight == 0) continue;
+    const size_t joint = body.influence_joints[v][static_cast<size_t>(k)];
+    if (joint >= skinning.size()) continue;
+    sum += weight * (skinning[joint] * body.positions[v]);
+  }
+  return sum;
+}
+
 void SkinVertices(const HumanBody& body, std::span<const Eigen::Affine3f> skinning,
                   std::vector<Eigen::Vector3f>* out) {
   out->resize(body.positions.size());
-  for (size_t v = 0; v < body.positions.size(); ++v) {
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    for (int k = 0; k < 4; ++k) {
-      const float weight = body.influence_weights[v][k];
-      if (weight == 0) continue;
-      const size_t joint = body.influence_joints[v][static_cast<size_t>(k)];
-      if (joint >= skinning.size()) continue;
-      sum += weight * (skinning[joint] * body.positions[v]);
-    }
-    (*out)[v] = sum;
-  }
+  for (size_t v = 0; v < body.positions.size(); ++v) (*out)[v] = SkinVertex(body, skinning, v);
+}
+
+double AlongBone(const BodyJoint& joint, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d axis = joint.tail - joint.head;
+  const double length2 = axis.squaredNorm();
+  if (length2 < 1e-12) return 0;
+  return std::clamp((point - joint.head).dot(axis) / length2, 0.0, 1.0);
 }
 
 }  // namespace vt::vision

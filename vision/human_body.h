@@ -72,5 +72,12 @@ std::vector<Eigen::Affine3f> SkinningTransforms(const HumanBody& body,
 // skinning). `out` is resized to the vertex count.
 void SkinVertices(const HumanBody& body, std::span<const Eigen::Affine3f> skinning,
                   std::vector<Eigen::Vector3f>* out);
+// The same for vertex `v` alone (a few points of the skin, where skinning all would be waste).
+Eigen::Vector3f SkinVertex(const HumanBody& body, std::span<const Eigen::Affine3f> skinning,
+                           size_t v);
+
+// Where `point` lies along `joint`'s bone in the bind pose: 0 at its head, 1 at its tail,
+// clamped to [0, 1] (0 for a bone of no length).
+double AlongBone(const BodyJoint& joint, const Eigen::Vector3d& point);
 
 }  // namespace vt::vision

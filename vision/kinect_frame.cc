@@ -10,14 +10,11 @@
 namespace vt::vision {
 
 KinectFrame KinectFrameOf(const motion::SkeletonStream& stream, int frame) {
-  KinectFrame out;
-  for (int j = 0; j < stream.joint_count(); ++j) {
-    const int kinect = motion::KinectJointIndex(stream.joint_names[static_cast<size_t>(j)]);
-    if (kinect < 0 || !stream.is_tracked(frame, j)) continue;
-    const Eigen::Vector3d& p = stream.position(frame, j);
-    if (p.allFinite()) out[static_cast<size_t>(kinect)] = p;
-  }
-  return out;
+  const size_t n = stream.joint_names.size();
+  const size_t first = static_cast<size_t>(frame) * n;  // frame-major (skeleton_stream.h)
+  return KinectFrameOf(stream.joint_names,
+                       std::span<const Eigen::Vector3d>(stream.positions).subspan(first, n),
+                       std::span<const uint8_t>(stream.tracked).subspan(first, n));
 }
 
 KinectFrame KinectFrameOf(std::span<const std::string> joint_names,
