@@ -104,4 +104,8 @@ if(TARGET vtherapistd)
           PATTERN "*.cc" EXCLUDE PATTERN "*.h" EXCLUDE PATTERN "CMakeLists.txt" EXCLUDE)
   install(FILES systemd/vtherapistd.service DESTINATION lib/systemd/system)
   install(FILES systemd/60-vtherapist-gpio.rules DESTINATION lib/udev/rules.d)
+  # The kiosk session (systemd/README.md): its unit, its PAM stack and the static user it needs.
+  install(FILES systemd/vtherapist-kiosk.service DESTINATION lib/systemd/system)
+  install(FILES systemd/vtherapist-kiosk.pam DESTINATION /etc/pam.d RENAME vtherapist-kiosk)
+  install(FILES systemd/vtherapist.sysusers DESTINATION lib/sysusers.d RENAME vtherapist.conf)
 endif()

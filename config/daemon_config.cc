@@ -149,13 +149,15 @@ void ReadRender(TableReader& t, RenderConfig* out) {
   if (t.Has("sink") && !t.Choice("sink",
                                  {{"none", RenderSinkKind::kNone},
                                   {"png", RenderSinkKind::kPng},
-                                  {"kms", RenderSinkKind::kKms}},
+                                  {"kms", RenderSinkKind::kKms},
+                                  {"wayland", RenderSinkKind::kWayland}},
                                  &out->sink)) {
     t.SkipAll();
     return;
   }
-  t.RejectKeysOfOtherKinds("sink", RenderSinkKindName(out->sink),
-                           {{"none", {}}, {"png", {"png_dir"}}, {"kms", {"kms_device"}}});
+  t.RejectKeysOfOtherKinds(
+      "sink", RenderSinkKindName(out->sink),
+      {{"none", {}}, {"png", {"png_dir"}}, {"kms", {"kms_device"}}, {"wayland", {}}});
   using render::GlBackend;
   t.Choice("backend",
            {{GlBackendName(GlBackend::kAuto), GlBackend::kAuto},
@@ -163,6 +165,11 @@ void ReadRender(TableReader& t, RenderConfig* out) {
             {GlBackendName(GlBackend::kEglSurfaceless), GlBackend::kEglSurfaceless},
             {GlBackendName(GlBackend::kOsMesa), GlBackend::kOsMesa}},
            &out->backend);
+  if (out->sink == RenderSinkKind::kWayland && out->backend != GlBackend::kAuto) {
+    t.Fail("backend",
+           "only \"auto\" for sink = \"wayland\" (it draws through EGL on the "
+           "compositor's display)");
+  }
   using render::FigureLayout;
   t.Choice("layout",
            {{FigureLayoutName(FigureLayout::kSideBySide), FigureLayout::kSideBySide},
@@ -193,6 +200,10 @@ void ReadRecord(TableReader& t, RecordConfig* out) {
   t.Number("countdown_s", Range::Closed(0, 60), &out->countdown_s);
   t.Number("seconds", Range::OpenClosed(0, 120), &out->seconds);
   t.Number("result_s", Range::Closed(0, 600), &out->result_s);
+}
+
+void ReadTracker(TableReader& t, BodySourceConfig* out) {
+  t.Path("model", PathKind::kExistingFile, &out->tracker_model);
 }
 
 void ReadStore(TableReader& t, StoreConfig* out) {
@@ -251,6 +262,7 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Error
   ReadSection(root, "body_source", &ReadBodySource, &config.body_source);
   ReadSection(root, "buttons", &ReadButtons, &config.buttons);
   ReadSection(root, "render", &ReadRender, &config.render);
+  ReadSection(root, "tracker", &ReadTracker, &config.body_source);
   ReadSection(root, "store", &ReadStore, &config.store);
   ReadSection(root, "record", &ReadRecord, &config.record);
   ReadSection(root, "uplink", &ReadUplinkTable, &config.uplink);
@@ -300,6 +312,8 @@ std::string_view RenderSinkKindName(RenderSinkKind kind) {
       return "png";
     case RenderSinkKind::kKms:
       return "kms";
+    case RenderSinkKind::kWayland:
+      return "wayland";
   }
   return "unknown";
 }

@@ -23,15 +23,20 @@
 //                  or an offset in [0, 4095]; different), active_low = true, bias = "as-is" |
 //                  "disable" | "pull-up" | "pull-down" (default "as-is"), debounce_ms [1, 500]
 //                  = 30, long_press_ms [100, 60000] = 1500 (more than debounce_ms)
-//   [render]       sink = "none" (default) | "png" | "kms", backend = "auto" | "egl-device" |
-//                  "egl-surfaceless" | "osmesa", layout = "side-by-side" | "superimposed",
+//   [render]       sink = "none" (default) | "png" | "kms" | "wayland", backend = "auto" |
+//                  "egl-device" | "egl-surfaceless" | "osmesa" (sink "wayland": "auto" only, it
+//                  draws through EGL on the compositor's display), layout = "side-by-side" |
+//                  "superimposed",
 //                  width [16, 7680] = 1280, height [16, 4320] = 720, samples [0, 16] = 0,
 //                  every_n_ticks [1, 1000] = 1, figure = "human" | "capsules", bodies =
 //                  "bodies" (folder of the avatars' <name>_lowpoly.glb), therapist_body =
 //                  "female_average", skin_tone = "light" | "medium-light" (default) | "medium" |
 //                  "medium-dark" | "dark" (the therapist's); png only: png_dir = "png"; kms only:
-//                  kms_device = "" (the first card with a display). The patient's body and skin
+//                  kms_device = "" (the first card with a display); wayland: no key of its own
+//                  (the compositor is $WAYLAND_DISPLAY). The patient's body and skin
 //                  tone come from the program's [patient] table (config/program_file.h).
+//   [tracker]      model = path of the depth tracker's body-part model (must exist; default
+//                  none: the model fit alone); used by the openni body source
 //   [store]        database = "/var/lib/vtherapist/sessions.db" (the daemon's --db overrides)
 //   [record]       enabled = true, library = "/var/lib/vtherapist/exercises", countdown_s
 //                  [0, 60] = 3, seconds (0, 120] = 20, result_s [0, 600] = 10
@@ -125,6 +130,9 @@ struct BodySourceConfig {
   bool loop = false;
   // openni: the device URI, or an absolute .oni path; empty opens the first device.
   std::string uri;
+  // [tracker] model: the depth tracker's body-part model (absolute; `vtherapist train-parts`),
+  // or empty for the model fit alone. Used by the openni kind.
+  std::string tracker_model;
 };
 
 // Where start and stop presses come from ([buttons] kind).
@@ -149,9 +157,10 @@ struct ButtonsConfig : hal::GpioButtonWiring {
 
 // Where rendered frames go ([render] sink).
 enum class RenderSinkKind {
-  kNone,  // render nothing (headless tests, no display)
-  kPng,   // numbered PNG files in png_dir
-  kKms,   // the kiosk display through DRM/KMS
+  kNone,     // render nothing (headless tests, no display)
+  kPng,      // numbered PNG files in png_dir
+  kKms,      // the kiosk display through DRM/KMS
+  kWayland,  // a fullscreen window under a Wayland compositor (cage: the kiosk session)
 };
 
 // [render]: the frame sink, the GL back end, and the frames' size, look and rate.

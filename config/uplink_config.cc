@@ -64,6 +64,7 @@ void ReadUplinkTable(TableReader& t, UplinkConfig* out) {
   t.Int64("outbox_max_rows", 100, 10000000, &out->outbox_max_rows);
   t.Integer("keepalive_s", 5, 3600, &out->keepalive_s);
   t.Integer("max_inflight", 1, 1000, &out->max_inflight);
+  t.Integer("receipt_wait_s", 1, 3600, &out->receipt_wait_s);
   if (!out->enabled) return;
   for (std::string_view key : {"broker_host", "ca_file", "cert_file", "key_file", "site_id",
                                "unit_id", "pseudonym_key_file"}) {

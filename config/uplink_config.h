@@ -17,6 +17,8 @@
 //   outbox_max_rows [100, 10000000] = 50000: the outbox's bound (the oldest rows are kept)
 //   keepalive_s [5, 3600] = 60, max_inflight [1, 1000] = 20 (messages sent but not yet
 //     acknowledged)
+//   receipt_wait_s [1, 3600] = 30: seconds without any receipt from the hub before the oldest
+//     row without one is offered again (daemon/uplink/outbox_publisher.h)
 #pragma once
 
 #include <cstdint>
@@ -44,6 +46,7 @@ struct UplinkConfig {
   int64_t outbox_max_rows = 50000;
   int keepalive_s = 60;
   int max_inflight = 20;
+  int receipt_wait_s = 30;
 };
 
 // Reads the [uplink] table `t` into `out` (internal to config/: LoadDaemonConfig and

@@ -5,8 +5,8 @@
 # - daemon/fleet: `daemon_fleet`, the store's records as FHIR R4 resources for the outbox.
 # - daemon/core: `daemon_core`, the service's parts (session store, systemd notification, signals,
 #   loop, session, the kiosk's screen) as a library, so tests link the same code the service runs.
-# - daemon/report: `daemon_report`, the clinician's report (reading the store read-only,
-#   summaries, JSON, SVG plots, HTML), a library so its tests need no process.
+# - daemon/report: `daemon_report`, the clinician's report (reading the store read-only, or the
+#   hub's PostgreSQL, summaries, JSON, SVG plots, HTML), a library so its tests need no process.
 # - daemon/cli: `vtherapist`, the offline command-line tool.
 # - daemon/vtherapistd: `vtherapistd`, the service.
 # - daemon/uplink: `daemon_uplink`, the outbox's MQTT publisher; daemon/vtherapist_uplink:
@@ -45,11 +45,17 @@ if(core_sources)
   vt_warnings(daemon_core)
 endif()
 
+# PostgreSQL's client library (Debian's libpq-dev): the hub writes the clinic's database, the
+# report reads it.
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
+
 file(GLOB report_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cc)
 if(report_sources)
-  # The report reads only the store: no GL, GPIO, USB or OpenNI2 in it.
+  # The report reads a unit's store, or the hub's database through the fleet's resources: no GL,
+  # GPIO, USB, OpenNI2 or network other than libpq's in it.
   add_library(daemon_report ${report_sources})
-  target_link_libraries(daemon_report PUBLIC daemon_store motion nlohmann_json::nlohmann_json)
+  target_link_libraries(daemon_report PUBLIC daemon_store daemon_fleet motion nlohmann_json::nlohmann_json
+                                      PRIVATE PkgConfig::LIBPQ)
   vt_warnings(daemon_report)
 endif()
 
@@ -99,7 +105,6 @@ vt_warnings(vtherapist-uplink)
 # The hub (issue #23): the units' results from the broker into the clinic's PostgreSQL (libpq,
 # Debian's libpq-dev). A library so its tests drive the same code; the MQTT client is the
 # uplink's, the resources' rules daemon/fleet's.
-pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 file(GLOB hub_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hub/*.cc)
 add_library(daemon_hub ${hub_sources})
 target_link_libraries(daemon_hub PUBLIC daemon_uplink daemon_fleet nlohmann_json::nlohmann_json

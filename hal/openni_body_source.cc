@@ -60,7 +60,7 @@ SourceStatus OpenNiBodySource::Poll(double now_s, BodyFrame* frame) {
   frame->tracked.resize(joint_names_.size());
   for (size_t j = 0; j < joint_names_.size(); ++j) {
     frame->positions[j] = body.positions[j];
-    frame->tracked[j] = body.tracked ? 1 : 0;
+    frame->tracked[j] = vision::JointReported(body, j) ? 1 : 0;
   }
   return body.tracked ? SourceStatus::kNewFrame : SourceStatus::kNoPerson;
 }

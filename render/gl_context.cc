@@ -138,6 +138,11 @@ struct GlContext::State {
   GlApi gl;
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext egl_context = EGL_NO_CONTEXT;
+  // A window context's surface, and whether the display is its own (a Wayland connection's):
+  // Mesa finds a display by the native display's address, so one left initialised after its
+  // connection closed would be handed to the next connection malloc places there.
+  EGLSurface surface = EGL_NO_SURFACE;
+  bool owns_display = false;
   const OsMesaLibrary* osmesa = nullptr;
   OsMesaContextHandle osmesa_context = nullptr;
   std::vector<uint8_t> osmesa_buffer;
@@ -147,7 +152,14 @@ struct GlContext::State {
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display, egl_context);
     }
-    if (display != EGL_NO_DISPLAY) ReleaseDisplay(display);
+    if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
+    if (display != EGL_NO_DISPLAY) {
+      if (owns_display) {
+        eglTerminate(display);
+      } else {
+        ReleaseDisplay(display);
+      }
+    }
     if (osmesa_context != nullptr) {
       osmesa->make_current(nullptr, nullptr, 0, 0, 0);
       osmesa->destroy_context(osmesa_context);
@@ -157,12 +169,34 @@ struct GlContext::State {
 
 namespace {
 
-// A context on an initialised `display` (which `state` now co-owns), current, GL loaded.
-Status CreateEglContext(EGLDisplay display, GlProfile profile, GlContext::State* state) {
+// The first of `display`'s configs matching `attribs`, preferring one without alpha for a
+// window (an opaque XRGB buffer: the compositor blends nothing under the kiosk).
+Result<EGLConfig> ChooseConfig(EGLDisplay display, const EGLint* attribs, bool opaque) {
+  constexpr EGLint kMaxConfigs = 64;
+  std::array<EGLConfig, kMaxConfigs> configs{};
+  EGLint count = 0;
+  if (eglChooseConfig(display, attribs, configs.data(), opaque ? kMaxConfigs : 1, &count) !=
+          EGL_TRUE ||
+      count < 1) {
+    return Error{"", 0, EglFailure("eglChooseConfig").reason + (count < 1 ? " (no config)" : "")};
+  }
+  for (EGLint i = 0; opaque && i < count; ++i) {
+    EGLint alpha = -1;
+    if (eglGetConfigAttrib(display, configs[i], EGL_ALPHA_SIZE, &alpha) == EGL_TRUE && alpha == 0) {
+      return configs[i];
+    }
+  }
+  return configs[0];
+}
+
+// A context on an initialised `display` (which `state` now co-owns), current, GL loaded: on a
+// surface of `window` when it is set, else on no surface at all.
+Status CreateEglContext(EGLDisplay display, GlProfile profile, const NativeWindow& window,
+                        GlContext::State* state) {
   EGLint major = 0;
   EGLint minor = 0;
   if (eglInitialize(display, &major, &minor) != EGL_TRUE) return EglFailure("eglInitialize");
-  AcquireDisplay(display);
+  if (!state->owns_display) AcquireDisplay(display);
   state->display = display;
 
   std::string failures;
@@ -175,27 +209,25 @@ Status CreateEglContext(EGLDisplay display, GlProfile profile, GlContext::State*
           "; ";
       continue;
     }
-    // Pbuffer-capable configs exist on both platforms; the context is then made current with no
-    // surface at all (EGL_KHR_surfaceless_context) and draws into its own FBO.
-    const std::array<EGLint, 13> config_attribs = {EGL_SURFACE_TYPE,
-                                                   EGL_PBUFFER_BIT,
-                                                   EGL_RENDERABLE_TYPE,
-                                                   gles ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
-                                                   EGL_RED_SIZE,
-                                                   8,
-                                                   EGL_GREEN_SIZE,
-                                                   8,
-                                                   EGL_BLUE_SIZE,
-                                                   8,
-                                                   EGL_DEPTH_SIZE,
-                                                   24,
-                                                   EGL_NONE};
-    EGLConfig config = nullptr;
-    EGLint config_count = 0;
-    if (eglChooseConfig(display, config_attribs.data(), &config, 1, &config_count) != EGL_TRUE ||
-        config_count < 1) {
-      failures +=
-          EglFailure("eglChooseConfig").reason + (config_count < 1 ? " (no config)" : "") + "; ";
+    // Pbuffer-capable configs exist on both offscreen platforms; the context is then made current
+    // with no surface at all (EGL_KHR_surfaceless_context) and draws into its own FBO.
+    const std::array<EGLint, 13> config_attribs = {
+        EGL_SURFACE_TYPE,
+        window.empty() ? EGL_PBUFFER_BIT : EGL_WINDOW_BIT,
+        EGL_RENDERABLE_TYPE,
+        gles ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
+        EGL_RED_SIZE,
+        8,
+        EGL_GREEN_SIZE,
+        8,
+        EGL_BLUE_SIZE,
+        8,
+        EGL_DEPTH_SIZE,
+        24,
+        EGL_NONE};
+    auto config = ChooseConfig(display, config_attribs.data(), !window.empty());
+    if (!config.ok()) {
+      failures += config.error().reason + "; ";
       continue;
     }
     const std::array<EGLint, 7> core_attribs = {EGL_CONTEXT_MAJOR_VERSION,
@@ -206,15 +238,25 @@ Status CreateEglContext(EGLDisplay display, GlProfile profile, GlContext::State*
                                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                                 EGL_NONE};
     const std::array<EGLint, 3> es_attribs = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE};
-    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT,
+    EGLContext context = eglCreateContext(display, *config, EGL_NO_CONTEXT,
                                           gles ? es_attribs.data() : core_attribs.data());
     if (context == EGL_NO_CONTEXT) {
       failures += EglFailure("eglCreateContext").reason + "; ";
       continue;
     }
     state->egl_context = context;
-    if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE) {
-      return EglFailure("eglMakeCurrent (surfaceless)");
+    if (!window.empty()) {
+      state->surface =
+          eglCreatePlatformWindowSurface(display, *config, window.wayland_window, nullptr);
+      if (state->surface == EGL_NO_SURFACE) return EglFailure("eglCreatePlatformWindowSurface");
+    }
+    if (eglMakeCurrent(display, state->surface, state->surface, context) != EGL_TRUE) {
+      return EglFailure(window.empty() ? "eglMakeCurrent (surfaceless)" : "eglMakeCurrent");
+    }
+    // The sink waits for the compositor's frame callbacks itself, with a time limit; Mesa's own
+    // wait in eglSwapBuffers would block for good on a window that is not shown.
+    if (!window.empty() && eglSwapInterval(display, 0) != EGL_TRUE) {
+      return EglFailure("eglSwapInterval(0)");
     }
     state->gles = gles;
     return LoadGlApi(&EglProc, &state->gl);
@@ -247,7 +289,7 @@ Result<std::unique_ptr<GlContext::State>> CreateEglDevice(GlProfile profile) {
     }
     auto state = std::make_unique<GlContext::State>();
     state->backend = GlBackend::kEglDevice;
-    auto made = CreateEglContext(display, profile, state.get());
+    auto made = CreateEglContext(display, profile, NativeWindow{}, state.get());
     if (made.ok()) return state;
     failures += "device " + std::to_string(i) + ": " + made.error().reason + "; ";
   }
@@ -262,7 +304,39 @@ Result<std::unique_ptr<GlContext::State>> CreateEglSurfaceless(GlProfile profile
   }
   auto state = std::make_unique<GlContext::State>();
   state->backend = GlBackend::kEglSurfaceless;
-  auto made = CreateEglContext(display, profile, state.get());
+  auto made = CreateEglContext(display, profile, NativeWindow{}, state.get());
+  if (!made.ok()) return made.error();
+  return state;
+}
+
+// Keeps Mesa's DRI driver loaded for the process's life, as the offscreen displays do: a window
+// context terminates its own display (above), and the last display of a driver unloads it, which
+// leaks the driver's state (LeakSanitizer then reports it from an unknown module) and reloads it
+// on the next window. One surfaceless display, initialised once, never terminated, no context.
+void PinDriver() {
+  static const bool pinned = [] {
+    EGLDisplay display =
+        eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    return display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr) == EGL_TRUE;
+  }();
+  (void)pinned;  // without it the window still works; the driver is then reloaded per window
+}
+
+Result<std::unique_ptr<GlContext::State>> CreateEglWayland(GlProfile profile,
+                                                           const NativeWindow& window) {
+  if (window.empty()) {
+    return Error{"", 0, "egl-wayland draws into a window, and only the wayland sink makes one"};
+  }
+  PinDriver();
+  EGLDisplay display =
+      eglGetPlatformDisplay(EGL_PLATFORM_WAYLAND_KHR, window.wayland_display, nullptr);
+  if (display == EGL_NO_DISPLAY) {
+    return EglFailure("eglGetPlatformDisplay(EGL_PLATFORM_WAYLAND_KHR)");
+  }
+  auto state = std::make_unique<GlContext::State>();
+  state->backend = GlBackend::kEglWayland;
+  state->owns_display = true;
+  auto made = CreateEglContext(display, profile, window, state.get());
   if (!made.ok()) return made.error();
   return state;
 }
@@ -305,7 +379,16 @@ Result<std::unique_ptr<GlContext::State>> CreateOsMesa(GlProfile profile) {
   return state;
 }
 
-Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfile profile) {
+Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfile profile,
+                                                      const NativeWindow& window) {
+  if (!window.empty() && backend != GlBackend::kAuto && backend != GlBackend::kEglWayland) {
+    return Error{"", 0,
+                 "a window is drawn into through egl-wayland only, not " +
+                     std::string(GlBackendName(backend))};
+  }
+  if (!window.empty() || backend == GlBackend::kEglWayland) {
+    return CreateEglWayland(profile, window);
+  }
   switch (backend) {
     case GlBackend::kEglDevice:
       return CreateEglDevice(profile);
@@ -314,12 +397,13 @@ Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfi
     case GlBackend::kOsMesa:
       return CreateOsMesa(profile);
     case GlBackend::kAuto:
+    case GlBackend::kEglWayland:
       break;
   }
   std::string failures;
   for (const GlBackend each :
        {GlBackend::kEglDevice, GlBackend::kEglSurfaceless, GlBackend::kOsMesa}) {
-    auto state = CreateState(each, profile);
+    auto state = CreateState(each, profile, window);
     if (state.ok()) return state;
     failures += std::string(GlBackendName(each)) + ": " + state.error().reason +
                 (each == GlBackend::kOsMesa ? "" : "; ");
@@ -330,13 +414,13 @@ Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfi
 }  // namespace
 
 Result<GlBackend> ParseGlBackend(std::string_view name) {
-  for (const GlBackend each :
-       {GlBackend::kAuto, GlBackend::kEglDevice, GlBackend::kEglSurfaceless, GlBackend::kOsMesa}) {
+  for (const GlBackend each : {GlBackend::kAuto, GlBackend::kEglDevice, GlBackend::kEglSurfaceless,
+                               GlBackend::kOsMesa, GlBackend::kEglWayland}) {
     if (name == GlBackendName(each)) return each;
   }
   return Error{"", 0,
                "unknown GL back end '" + std::string(name) +
-                   "' (expected auto, egl-device, egl-surfaceless or osmesa)"};
+                   "' (expected auto, egl-device, egl-surfaceless, osmesa or egl-wayland)"};
 }
 
 GlContext::GlContext(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -345,7 +429,7 @@ GlContext& GlContext::operator=(GlContext&& other) noexcept = default;
 GlContext::~GlContext() = default;
 
 Result<GlContext> GlContext::TryCreate(const GlContextOptions& options) {
-  auto state = CreateState(options.backend, options.profile);
+  auto state = CreateState(options.backend, options.profile, options.window);
   if (!state.ok()) return state.error();
   return GlContext(std::move(state.value()));
 }
@@ -368,7 +452,7 @@ std::string GlContext::description() const {
 
 Status GlContext::MakeCurrent() const {
   if (state_->egl_context != EGL_NO_CONTEXT) {
-    if (eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state_->egl_context) !=
+    if (eglMakeCurrent(state_->display, state_->surface, state_->surface, state_->egl_context) !=
         EGL_TRUE) {
       return EglFailure("eglMakeCurrent");
     }
@@ -378,6 +462,16 @@ Status GlContext::MakeCurrent() const {
   if (state_->osmesa->make_current(state_->osmesa_context, state_->osmesa_buffer.data(),
                                    kGlUnsignedByte, kOsMesaBufferSide, kOsMesaBufferSide) == 0) {
     return Error{"", 0, "OSMesaMakeCurrent failed"};
+  }
+  return {};
+}
+
+Status GlContext::SwapBuffers() const {
+  if (state_->surface == EGL_NO_SURFACE) {
+    return Error{"", 0, "eglSwapBuffers: the context has no window (it draws offscreen)"};
+  }
+  if (eglSwapBuffers(state_->display, state_->surface) != EGL_TRUE) {
+    return EglFailure("eglSwapBuffers");
   }
   return {};
 }

@@ -3,7 +3,9 @@
 //
 // Nothing needs a window or a display server: the renderer draws into its own framebuffer object
 // and reads the pixels back. Like Magnum's WindowlessEglApplication, it prefers the EGL device
-// platform, falls back to the surfaceless platform and then to OSMesa (STYLE.md, Magnum).
+// platform, falls back to the surfaceless platform and then to OSMesa (STYLE.md, Magnum). The
+// one exception is a window sink's context (the Wayland kiosk window): EGL on the compositor's
+// display, current on a surface of that window, so frames reach it without a read-back.
 #pragma once
 
 #include <memory>
@@ -26,9 +28,19 @@ enum class GlProfile {
 // The inverse of GlBackendName; an error names the unknown word and the known ones.
 Result<GlBackend> ParseGlBackend(std::string_view name);
 
+// A native window for the context to draw into (render/wayland_sink.h makes one); empty for the
+// offscreen contexts. The window and its connection must outlive the context.
+struct NativeWindow {
+  void* wayland_display = nullptr;  // wl_display*: the connection to the compositor
+  void* wayland_window = nullptr;   // wl_egl_window*: on the sink's wl_surface
+  bool empty() const { return wayland_window == nullptr; }
+};
+
 struct GlContextOptions {
+  // kAuto or kEglWayland when `window` is set (the only back end that draws into one).
   GlBackend backend = GlBackend::kAuto;
   GlProfile profile = GlProfile::kAuto;
+  NativeWindow window;
 };
 
 // Move-only owner of one current-able GL context. A moved-from context is empty (valid() false)
@@ -58,6 +70,10 @@ class GlContext {
   std::string description() const;
   // Makes this context current on the calling thread (needed when several exist in one thread).
   Status MakeCurrent() const;
+  // Shows the window's back buffer (eglSwapBuffers: on Wayland, attach, damage and commit). Does
+  // not wait for the compositor (swap interval 0: the sink paces frames with frame callbacks).
+  // Fails for an offscreen context, naming the EGL error otherwise.
+  Status SwapBuffers() const;
 
   // The handles behind the context; defined in gl_context.cc, public only so that its helpers
   // there can fill one in.

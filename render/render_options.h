@@ -13,9 +13,13 @@ enum class GlBackend {
   kEglDevice,       // EGL_EXT_platform_device: a GPU (or llvmpipe's software device), no display
   kEglSurfaceless,  // EGL_MESA_platform_surfaceless
   kOsMesa,          // libOSMesa (loaded at run time), Mesa's software rasteriser in memory
+  // EGL_KHR_platform_wayland: a window on the compositor (the wayland sink's own context; not a
+  // [render] backend choice, since only a window sink can make one).
+  kEglWayland,
 };
 
-// "auto", "egl-device", "egl-surfaceless", "osmesa", as configuration files spell it.
+// "auto", "egl-device", "egl-surfaceless", "osmesa", as configuration files spell it, and
+// "egl-wayland".
 constexpr std::string_view GlBackendName(GlBackend backend) {
   switch (backend) {
     case GlBackend::kAuto:
@@ -26,6 +30,8 @@ constexpr std::string_view GlBackendName(GlBackend backend) {
       return "egl-surfaceless";
     case GlBackend::kOsMesa:
       return "osmesa";
+    case GlBackend::kEglWayland:
+      return "egl-wayland";
   }
   return "unknown";
 }

@@ -11,6 +11,7 @@
 
 #include "render/body_pass.h"
 #include "render/gl_program.h"
+#include "render/letterbox.h"
 #include "render/mesh_geometry.h"
 #include "render/shaders.h"
 
@@ -550,7 +551,8 @@ struct Renderer::State {
     return {};
   }
 
-  Status Draw(const Scene& scene, Image* image) {
+  // Draws `scene` into resolve_fbo (through draw_fbo with MSAA), upside down.
+  Status DrawFrame(const Scene& scene) {
     const GlApi& g = gl();
     g.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo != 0 ? draw_fbo : resolve_fbo);
     g.Viewport(0, 0, width, height);
@@ -628,12 +630,42 @@ struct Renderer::State {
       g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
       g.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
+    g.BindVertexArray(0);
+    return {};
+  }
+
+  Status Draw(const Scene& scene, Image* image) {
+    auto drawn = DrawFrame(scene);
+    if (!drawn.ok()) return drawn;
+    const GlApi& g = gl();
     g.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
     image->Resize(width, height);
     g.PixelStorei(GL_PACK_ALIGNMENT, 4);
     g.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image->rgba.data());
-    g.BindVertexArray(0);
     return CheckGl("Renderer::Draw");
+  }
+
+  Status DrawToWindow(const Scene& scene, int window_width, int window_height) {
+    auto drawn = DrawFrame(scene);
+    if (!drawn.ok()) return drawn;
+    const GlApi& g = gl();
+    const PixelRect fit = FitCentred(width, height, window_width, window_height);
+    g.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+    g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    if (fit.width != window_width || fit.height != window_height) {
+      g.Viewport(0, 0, window_width, window_height);
+      g.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+      g.Clear(GL_COLOR_BUFFER_BIT);
+    }
+    // The frame lies upside down in its framebuffer (row 0 its top, DrawFrame) and the window's
+    // row 0 is its bottom: the blit flips it back. Same size: a plain copy, pixel for pixel.
+    const bool scaled = fit.width != width || fit.height != height;
+    g.BlitFramebuffer(0, 0, width, height, fit.x, window_height - fit.y, fit.x + fit.width,
+                      window_height - fit.y - fit.height, GL_COLOR_BUFFER_BIT,
+                      scaled ? GL_LINEAR : GL_NEAREST);
+    auto checked = CheckGl("Renderer::DrawToWindow");
+    if (!checked.ok()) return checked;
+    return context.SwapBuffers();
   }
 };
 
@@ -674,6 +706,15 @@ Renderer Renderer::Create(const RendererOptions& options) {
 }
 
 Status Renderer::Draw(const Scene& scene, Image* image) { return state_->Draw(scene, image); }
+
+Status Renderer::DrawToWindow(const Scene& scene, int window_width, int window_height) {
+  if (window_width < 1 || window_height < 1) {
+    return Error{"", 0,
+                 "Renderer::DrawToWindow: window size " + std::to_string(window_width) + "x" +
+                     std::to_string(window_height)};
+  }
+  return state_->DrawToWindow(scene, window_width, window_height);
+}
 
 int Renderer::width() const { return state_->width; }
 int Renderer::height() const { return state_->height; }

@@ -84,11 +84,14 @@ endif()
 
 # The hub's tests run the real vtherapist-hub (killed and restarted, two sharing the stream), and
 # scripts/fleet-demo, which runs every program of the fleet.
+# The report from the hub's database is checked against the units' own (hub_report_test.cc),
+# through the library and through the real `vtherapist report`.
 if(TARGET hub_tests)
-  add_dependencies(hub_tests vtherapist-hub vtherapist-uplink vtherapistd)
+  add_dependencies(hub_tests vtherapist-hub vtherapist-uplink vtherapistd vtherapist)
   # test_postgres.h queries the test's server through libpq itself.
   pkg_check_modules(TEST_LIBPQ REQUIRED IMPORTED_TARGET libpq)
-  target_link_libraries(hub_tests PRIVATE PkgConfig::TEST_LIBPQ nlohmann_json::nlohmann_json)
+  target_link_libraries(hub_tests PRIVATE PkgConfig::TEST_LIBPQ nlohmann_json::nlohmann_json
+                                          daemon_report)
 endif()
 
 # The modules include one way only (README, "Layout"); this fails on an upward include.

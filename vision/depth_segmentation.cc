@@ -8,6 +8,17 @@
 
 namespace vt::vision {
 
+namespace {
+
+// A floor candidate must lie at least this far below the sensor, metres.
+constexpr double kMinSensorHeightM = 0.3;
+// Points more than kBelowFloorM under a candidate count against it; more than kMaxBelowShare
+// of its inliers and it is not the floor.
+constexpr double kBelowFloorM = 0.05;
+constexpr double kMaxBelowShare = 0.1;
+
+}  // namespace
+
 FloorPlane FindFloor(const DepthImage& image) {
   const DepthIntrinsics& k = image.intrinsics;
   std::vector<Eigen::Vector3d> points;
@@ -33,8 +44,17 @@ FloorPlane FindFloor(const DepthImage& image) {
     if (n.y() < 0) n = -n;
     if (n.y() < std::cos(30.0 * M_PI / 180.0)) continue;
     const double d = n.dot(a);
-    size_t inliers = 0;
-    for (const auto& p : points) inliers += std::abs(n.dot(p) - d) < 0.02 ? 1 : 0;
+    // The floor lies below the sensor (the origin): forearms held level in front of the body
+    // make a plane too, but one the sensor may look down on from barely above.
+    if (-d < kMinSensorHeightM) continue;
+    size_t inliers = 0, below = 0;
+    for (const auto& p : points) {
+      const double distance = n.dot(p) - d;
+      inliers += std::abs(distance) < 0.02 ? 1 : 0;
+      below += distance < -kBelowFloorM ? 1 : 0;
+    }
+    // Nothing much lies under a floor; under a forearm lie the legs and the real floor.
+    if (static_cast<double>(below) > kMaxBelowShare * static_cast<double>(inliers)) continue;
     if (inliers > best_inliers) {
       best_inliers = inliers;
       best = {true, n, d};
@@ -43,7 +63,8 @@ FloorPlane FindFloor(const DepthImage& image) {
   return best;
 }
 
-PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& options) {
+PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& options,
+                            const PersonRegionScore& score) {
   const DepthIntrinsics& k = image.intrinsics;
   const int w = k.width, h = k.height;
   const size_t n = static_cast<size_t>(w) * h;
@@ -60,8 +81,12 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
       const int d = image.depth_mm[i];
       if (d < min_mm || d > max_mm) continue;
       if (out.floor.found) {
+        // Only what lies on the floor is floor: a hand that dips below the plane (noise, or a
+        // plane a little off) stays the person's.
         const Eigen::Vector3d p = k.Unproject(u, v, d / 1000.0);
-        if (out.floor.normal.dot(p) - out.floor.offset_m < options.floor_margin_m) continue;
+        if (std::abs(out.floor.normal.dot(p) - out.floor.offset_m) < options.floor_margin_m) {
+          continue;
+        }
       }
       label[i] = -1;
     }
@@ -106,12 +131,37 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
   for (int id = 1; id < static_cast<int>(sizes.size()); ++id) {
     if (sizes[id] < min_pixels) continue;
     // Prefer the larger region; a region 20 % smaller but much nearer the centre wins.
-    const double score = sizes[id] / (1.0 + centre_distance[id] / (0.5 * w));
+    const double size_score = sizes[id] / (1.0 + centre_distance[id] / (0.5 * w));
     const double best_score =
         best == 0 ? -1.0 : sizes[best] / (1.0 + centre_distance[best] / (0.5 * w));
-    if (score > best_score) best = id;
+    if (size_score > best_score) best = id;
   }
   if (best == 0) return out;
+  const auto candidates = std::count_if(sizes.begin() + 1, sizes.end(),
+                                        [min_pixels](int size) { return size >= min_pixels; });
+  if (score && candidates > 1) {
+    // The largest region is often not the person: a chair or a table joined to the legs, a wall
+    // within range. Ask which region holds most of a person.
+    std::vector<std::vector<int>> samples(sizes.size());
+    for (int v = 0; v < h; v += kRegionSampleStride) {
+      for (int u = 0; u < w; u += kRegionSampleStride) {
+        const int i = v * w + u;
+        const int id = label[static_cast<size_t>(i)];
+        if (id > 0 && sizes[static_cast<size_t>(id)] >= min_pixels) {
+          samples[static_cast<size_t>(id)].push_back(i);
+        }
+      }
+    }
+    double best_person = 0.0;
+    for (size_t id = 1; id < sizes.size(); ++id) {
+      if (samples[id].empty()) continue;
+      const double person_score = score(samples[id]);
+      if (person_score > best_person) {
+        best_person = person_score;
+        best = static_cast<int>(id);
+      }
+    }
+  }
   out.found = true;
   // Limbs in front of the body are cut off from it by their depth edges (and the holes along
   // them): a region that touches the person across a few pixels and is not behind the body is

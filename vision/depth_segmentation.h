@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "vision/depth_image.h"
@@ -51,13 +52,22 @@ struct PersonSegment {
 };
 
 // Finds the floor by RANSAC over the lower third of the image: the plane with the most inliers
-// (2 cm) whose normal is within 30 degrees of up. Deterministic (a fixed-seed sampler).
+// (2 cm) whose normal is within 30 degrees of up, that lies at least 0.3 m below the sensor, and
+// under which little of the sample lies (forearms held level are a plane with the legs and the
+// real floor under them). Deterministic (a fixed-seed sampler).
 FloorPlane FindFloor(const DepthImage& image);
 
+// How much of a person a candidate region holds, from a sample of its pixels (indices v * width
+// + u, every kRegionSampleStride-th pixel in each direction): the tracker's body-part
+// classifier answers it. Higher is more; 0 or less, none.
+using PersonRegionScore = std::function<double(const std::vector<int>& sample)>;
+inline constexpr int kRegionSampleStride = 4;
+
 // Segments the person: depth range, floor removal (FindFloor), then 4-connected regions of
-// smooth depth; the person is the largest region of at least min_person_pixels, ties to the one
-// nearest the image centre, with the limb regions that touch it (SegmentationOptions). `scratch` is
-// reused between calls to avoid allocation.
-PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& options = {});
+// smooth depth; the person is the region of at least min_person_pixels with the best `score`,
+// or without one (or when no region scores above 0) the largest, ties to the one nearer the
+// image centre; with the limb regions that touch it (SegmentationOptions).
+PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& options = {},
+                            const PersonRegionScore& score = {});
 
 }  // namespace vt::vision

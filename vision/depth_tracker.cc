@@ -18,6 +18,91 @@ constexpr double kFullSupportPoints = 25.0;
 // Frame interval assumed when timestamps are missing or not increasing, seconds (30 fps).
 constexpr double kDefaultFrameS = 1.0 / 30.0;
 
+// A proposal the arm is started from when it is at least this confident.
+constexpr double kMinProposalConfidence = 0.3;
+
+// The arm hypotheses the part proposals give for the arm of `shoulder`: elbow and wrist where
+// both were proposed, and the arm reaching for the proposed hand, straight or bent
+// (ArmHypothesesFromHand). A pair both confident goes first, so the fit keeps it unless tracking
+// explains the points clearly better (FitArm's switch margin).
+void AddProposedArms(const JointProposals& proposals, int shoulder, const UpperBodyPose& pose,
+                     std::vector<ArmHypothesis>* hypotheses) {
+  const int side = shoulder == kUpperShoulderL ? 0 : 1;
+  const int first = side == 0 ? kProposeShoulderLeft : kProposeShoulderRight;
+  const JointProposal& elbow = proposals[static_cast<size_t>(first + 1)];
+  const JointProposal& wrist = proposals[static_cast<size_t>(first + 2)];
+  const bool elbow_ok = elbow.found && elbow.confidence >= kMinProposalConfidence;
+  const bool wrist_ok = wrist.found && wrist.confidence >= kMinProposalConfidence;
+  if (elbow_ok && wrist_ok) {
+    hypotheses->insert(hypotheses->begin(), {elbow.position, wrist.position});
+  }
+  const JointProposal& hand = proposals[static_cast<size_t>(first + 3)];
+  if (hand.found && hand.confidence >= kMinProposalConfidence) {
+    const auto reaching = ArmHypothesesFromHand(pose, shoulder, hand.position);
+    hypotheses->insert(hypotheses->end(), reaching.begin() + 1, reaching.end());
+  }
+}
+
+// The upper body placed from the part proposals, with no previous pose: shoulders where proposed,
+// the spine up from their centre toward the proposed head, the arms through their proposed
+// elbows and wrists (hanging where not proposed), then the model's lengths and limits
+// (EnforceUpperBodyConstraints). False unless the head and both shoulders were proposed
+// confidently; the shape-based detector (DetectTrunk) then has its turn.
+bool PlaceFromProposals(const JointProposals& proposals, UpperBodyPose* pose) {
+  auto confident = [&](int joint) {
+    const JointProposal& p = proposals[static_cast<size_t>(joint)];
+    return p.found && p.confidence >= kMinProposalConfidence;
+  };
+  if (!confident(kProposeHead) || !confident(kProposeShoulderLeft) ||
+      !confident(kProposeShoulderRight)) {
+    return false;
+  }
+  const Eigen::Vector3d left = proposals[kProposeShoulderLeft].position;
+  const Eigen::Vector3d right = proposals[kProposeShoulderRight].position;
+  const Eigen::Vector3d head = proposals[kProposeHead].position;
+  const Eigen::Vector3d centre = 0.5 * (left + right);
+  const Eigen::Vector3d across = Normalised(right - left, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d to_head = head - centre;
+  const Eigen::Vector3d up =
+      Normalised(to_head - to_head.dot(across) * across, Eigen::Vector3d::UnitY());
+  const UpperBodyLengths& len = pose->lengths;
+  auto& j = pose->joints;
+  j[kUpperShoulderL] = left;
+  j[kUpperShoulderR] = right;
+  j[kUpperTop] = centre + len.top_offset_m * up;
+  j[kUpperBase] = j[kUpperTop] - len.spine_m * up;
+  j[kUpperHead] = j[kUpperTop] + len.head_m * Normalised(head - j[kUpperTop], up);
+  for (const int shoulder : {kUpperShoulderL, kUpperShoulderR}) {
+    const int first = shoulder == kUpperShoulderL ? kProposeShoulderLeft : kProposeShoulderRight;
+    const auto s = static_cast<size_t>(shoulder);
+    const auto elbow = static_cast<size_t>(ElbowOf(shoulder));
+    const auto wrist = static_cast<size_t>(WristOf(shoulder));
+    j[elbow] = confident(first + 1) ? proposals[static_cast<size_t>(first + 1)].position
+                                    : j[s] - len.upper_arm_m * up;
+    j[wrist] = confident(first + 2) ? proposals[static_cast<size_t>(first + 2)].position
+                                    : j[elbow] - len.forearm_m * up;
+  }
+  EnforceUpperBodyConstraints(pose);
+  return true;
+}
+
+// Moves each shoulder, elbow and wrist of `pose` toward its proposal by `pull` times the
+// proposal's confidence, where the proposal is confident and within kMaxPullM of the joint (a
+// farther one is more likely a misclassified patch than the joint).
+void PullTowardProposals(const JointProposals& proposals, double pull, UpperBodyPose* pose) {
+  constexpr double kMaxPullM = 0.15;
+  for (const int shoulder : {kUpperShoulderL, kUpperShoulderR}) {
+    const int first = shoulder == kUpperShoulderL ? kProposeShoulderLeft : kProposeShoulderRight;
+    for (int k = 0; k < 3; ++k) {
+      const JointProposal& p = proposals[static_cast<size_t>(first + k)];
+      Eigen::Vector3d& joint = pose->joints[static_cast<size_t>(shoulder + k)];
+      if (!p.found || p.confidence < kMinProposalConfidence) continue;
+      if ((p.position - joint).norm() > kMaxPullM) continue;
+      joint += pull * p.confidence * (p.position - joint);
+    }
+  }
+}
+
 }  // namespace
 
 DepthTracker::DepthTracker(DepthTrackerOptions options)
@@ -38,26 +123,61 @@ std::vector<std::string> DepthTracker::JointNames() {
 
 DepthTrackedBody DepthTracker::Track(const DepthImage& image) {
   SegmentationOptions seg = options_.segmentation;
+  if (options_.parts) {
+    // The classifier tells a wall from a person, so the range may reach as far as a seated
+    // patient sits from the sensor (the depth world places people up to 3.4 m away).
+    seg.max_depth_m = std::max(seg.max_depth_m, kPartSearchMaxDepthM);
+  }
   // About the same number of points at any resolution: the fit's cost follows the cloud.
   seg.cloud_stride = std::max(1, seg.cloud_stride * image.width() / 320);
-  const PersonSegment person = SegmentPerson(image, seg);
+  PersonRegionScore upper_body_mass;
+  std::vector<float> posteriors;
+  if (options_.parts) {
+    upper_body_mass = [&](const std::vector<int>& sample) {
+      options_.parts->ClassifyPixels(image, sample, &posteriors);
+      double mass = 0.0;
+      for (size_t i = 0; i < sample.size(); ++i) {
+        for (int part = kPartHead; part <= kPartHandRight; ++part) {
+          mass += posteriors[i * kBodyPartClassCount + static_cast<size_t>(part)];
+        }
+      }
+      return mass;
+    };
+  }
+  const PersonSegment person = SegmentPerson(image, seg, upper_body_mass);
   if (!person.found) {
     Reset();
     return {};
   }
-  return TrackEvidence({&person.cloud, &image, &person.mask}, image.timestamp_us);
+  if (!options_.parts) {
+    return TrackEvidence({&person.cloud, &image, &person.mask}, nullptr, image.timestamp_us);
+  }
+  const ClassifiedPixels classified =
+      ClassifyPersonPixels(*options_.parts, image, person.mask, seg.cloud_stride);
+  const std::vector<Eigen::Vector3f> upper_body = UpperBodyPoints(classified);
+  // As few upper-body points as a small region has: nobody the model could be fitted to.
+  const size_t min_points = static_cast<size_t>(seg.min_person_pixels / 4);
+  if (upper_body.size() < min_points) {
+    Reset();
+    return {};
+  }
+  const JointProposals proposals = ProposeJoints(classified);
+  return TrackEvidence({&upper_body, &image, &person.mask}, &proposals, image.timestamp_us);
 }
 
 DepthTrackedBody DepthTracker::TrackCloud(const std::vector<Eigen::Vector3f>& cloud,
                                           uint64_t timestamp_us) {
-  return TrackEvidence({&cloud, nullptr, nullptr}, timestamp_us);
+  return TrackEvidence({&cloud, nullptr, nullptr}, nullptr, timestamp_us);
 }
 
-DepthTrackedBody DepthTracker::TrackEvidence(const DepthEvidence& evidence, uint64_t timestamp_us) {
+DepthTrackedBody DepthTracker::TrackEvidence(const DepthEvidence& evidence,
+                                             const JointProposals* proposals,
+                                             uint64_t timestamp_us) {
   DepthTrackedBody out;
   const std::vector<Eigen::Vector3f>& cloud = *evidence.cloud;
   if (!locked_) {
-    if (!DetectTrunk(cloud, &pose_)) {
+    const bool from_parts = proposals && PlaceFromProposals(*proposals, &pose_);
+    if (!from_parts && !DetectTrunk(cloud, &pose_)) {
       Reset();
       return out;
     }
@@ -86,6 +206,7 @@ DepthTrackedBody DepthTracker::TrackEvidence(const DepthEvidence& evidence, uint
     }
     const auto at_rest = ArmHypothesesFromHand(pose_, shoulder, std::nullopt);
     hypotheses.insert(hypotheses.end(), at_rest.begin(), at_rest.end());
+    if (proposals) AddProposedArms(*proposals, shoulder, pose_, &hypotheses);
     for (const Eigen::Vector3d& hand : FindHandCandidates(cloud, pose_, shoulder)) {
       const auto from_hand = ArmHypothesesFromHand(pose_, shoulder, hand);
       hypotheses.insert(hypotheses.end(), from_hand.begin() + 1, from_hand.end());  // Not rest.
@@ -111,7 +232,13 @@ DepthTrackedBody DepthTracker::TrackEvidence(const DepthEvidence& evidence, uint
       conf[static_cast<size_t>(joint)] = std::max(conf[static_cast<size_t>(joint)], c);
     }
   }
-  const auto& j = pose_.joints;
+  // The output leans toward confident proposals: the capsules' fixed radii pull a fitted joint
+  // toward the middle of a loose sleeve, where the classifier sees the joint itself.
+  UpperBodyPose reported = pose_;
+  if (proposals && options_.proposal_pull > 0.0) {
+    PullTowardProposals(*proposals, options_.proposal_pull, &reported);
+  }
+  const auto& j = reported.joints;
   const Eigen::Vector3d neck = j[kUpperTop] + 0.3 * (j[kUpperHead] - j[kUpperTop]);
   out.positions = {j[kUpperBase],      0.5 * (j[kUpperBase] + j[kUpperTop]),
                    j[kUpperTop],       neck,
@@ -143,7 +270,8 @@ DepthTrackedBody DepthTracker::TrackEvidence(const DepthEvidence& evidence, uint
 void AppendTrackedFrame(const DepthTrackedBody& body, double time_s,
                         motion::SkeletonStream* stream) {
   const std::vector<Eigen::Vector3d> positions(body.positions.begin(), body.positions.end());
-  const std::vector<uint8_t> tracked(body.positions.size(), body.tracked ? 1 : 0);
+  std::vector<uint8_t> tracked(body.positions.size());
+  for (size_t j = 0; j < tracked.size(); ++j) tracked[j] = JointReported(body, j) ? 1 : 0;
   stream->AppendFrame(time_s, positions, tracked);
 }
 

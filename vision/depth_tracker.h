@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@
 #include "vision/depth_segmentation.h"
 #include "vision/depth_upper_body.h"
 #include "vision/depth_upper_body_fit.h"
+#include "vision/part_forest.h"
+#include "vision/part_proposals.h"
 
 namespace vt::vision {
 
@@ -51,6 +54,14 @@ struct DepthTrackerOptions {
   double min_inlier_fraction = 0.45;
   // The output filter (One Euro); filter.min_cutoff_hz <= 0 disables filtering.
   OneEuroOptions filter;
+  // The body-part classifier (vision/part_forest.h, classes of vision/body_parts.h), or null for
+  // the model fit alone. With it, every frame's person pixels are classified: the fit sees only
+  // those on the upper body (not legs, chair or another person), and each arm is also started
+  // from the joints the parts propose (vision/part_proposals.h), which need no previous pose.
+  std::shared_ptr<const PartForest> parts;
+  // With `parts`: how far, in [0, 1] times a proposal's confidence, each reported shoulder, elbow
+  // and wrist moves from the fitted model toward its proposal (0: the fit as it is).
+  double proposal_pull = 0.5;
 };
 
 // One tracked frame.
@@ -89,7 +100,9 @@ class DepthTracker {
   static std::vector<std::string> JointNames();
 
  private:
-  DepthTrackedBody TrackEvidence(const DepthEvidence& evidence, uint64_t timestamp_us);
+  // `proposals` null when there is no part classifier.
+  DepthTrackedBody TrackEvidence(const DepthEvidence& evidence, const JointProposals* proposals,
+                                 uint64_t timestamp_us);
 
   DepthTrackerOptions options_;
   bool locked_ = false;
@@ -101,9 +114,19 @@ class DepthTracker {
   uint64_t last_timestamp_us_ = 0;
 };
 
+// A joint less confident than this is reported untracked (an empty CSV field, an untracked flag
+// from the body source), so the compliance metrics do not judge it.
+inline constexpr double kMinReportedConfidence = 0.2;
+
+// Whether joint `j` (kDepthTrackerJoints order) of `body` is reported: the body tracked and the
+// joint at least kMinReportedConfidence.
+inline bool JointReported(const DepthTrackedBody& body, size_t j) {
+  return body.tracked && body.confidence[j] >= kMinReportedConfidence;
+}
+
 // Appends `body` to `stream` (whose joint_names are DepthTracker::JointNames()) as its frame at
 // `time_s`: the one place a tracked body becomes a skeleton-stream frame (`track`,
-// `eval-tracker`). Every joint is marked tracked when the body is, none when it is not.
+// `eval-tracker`). A joint is marked tracked when JointReported.
 void AppendTrackedFrame(const DepthTrackedBody& body, double time_s,
                         motion::SkeletonStream* stream);
 

@@ -78,6 +78,9 @@ class DepthWorld {
   SceneKind scene() const { return scene_; }
   bool has_bystander() const { return bystander_walk_.has_value(); }
   const DepthSensorPose& sensor_pose() const { return sensor_pose_; }
+  // The patient's body as dressed and scaled for this world (its rig names the parts of
+  // last_ideal().part).
+  const HumanBody& body() const { return body_; }
 
  private:
   DepthWorld() = default;

@@ -13,16 +13,25 @@ namespace vt::cli {
 // sensor model (or the old capsule body), written as an .oni that OpenNI2's file driver plays.
 void AddSynthDepthCommand(CLI::App& app, int* exit_status);
 
-// `vtherapist track FILE.oni -o OUT.csv`: plays FILE through OpenNI2 and writes the tracked
-// skeleton stream (Kinect v2 joint names); no depth image is stored.
+// `vtherapist track FILE.oni -o OUT.csv [--model MODEL]`: plays FILE through OpenNI2 and writes
+// the tracked skeleton stream (Kinect v2 joint names; a joint the tracker is not confident of is
+// an empty field); no depth image is stored. MODEL is a body-part model (train-parts).
 void AddTrackCommand(CLI::App& app, int* exit_status);
 
-// `vtherapist eval-tracker --manifest FILE [--json] [--jobs N] [--split S] [--max-frames N]`:
-// the tracker's errors on synthetic recordings with ground truth, per split and scene.
+// `vtherapist eval-tracker --manifest FILE [--json] [--jobs N] [--split S] [--max-frames N]
+// [--model MODEL] [--baseline]`: the tracker's errors on synthetic recordings with ground truth,
+// per split and scene; with --model through the body-part model, with --baseline also without it
+// on the same frames.
 void AddEvalTrackerCommand(CLI::App& app, int* exit_status);
 
-// `vtherapist depth-picture FILE.oni --png OUT [--frame N] [--skeleton CSV]`: one depth frame as a
-// picture, a skeleton stream's frame beside it.
+// `vtherapist depth-picture FILE.oni --png OUT [--frame N] [--skeleton CSV] [--parts MODEL]`:
+// one depth frame as a picture, a skeleton stream's frame and the person's body parts beside it.
 void AddDepthPictureCommand(CLI::App& app, int* exit_status);
+
+// `vtherapist train-parts --manifest FILE --out MODEL [--trees N] [--depth D] [--seed S]
+// [--split S] [--frame-step K] [--pixels N] [--max-frames N] [--variants N] [--jobs N]`: the
+// tracker's body-part classifier trained on a manifest's synthetic frames; deterministic for a
+// seed.
+void AddTrainPartsCommand(CLI::App& app, int* exit_status);
 
 }  // namespace vt::cli

@@ -1,6 +1,7 @@
-// `vtherapist depth-picture FILE.oni --png OUT [--frame N] [--skeleton CSV]`: one depth frame of
-// a recording as a picture for a person to look at (near bright, far dark, holes black), with a
-// skeleton stream's frame N beside it (drawn over a dimmed copy of the frame). No depth image is
+// `vtherapist depth-picture FILE.oni --png OUT [--frame N] [--skeleton CSV] [--parts MODEL]`: one
+// depth frame of a recording as a picture for a person to look at (near bright, far dark, holes
+// black), with a skeleton stream's frame N and the person's pixels coloured by their body part
+// beside it (drawn over a dimmed copy of the frame). No depth image is
 // stored by it beyond that PNG, which is for synthetic recordings (the brief: never store images of
 // a real person).
 #include <algorithm>
@@ -16,6 +17,10 @@
 #include "motion/kinect_joints.h"
 #include "motion/skeleton_stream_csv.h"
 #include "render/png_io.h"
+#include "vision/body_parts.h"
+#include "vision/depth_segmentation.h"
+#include "vision/part_forest.h"
+#include "vision/part_proposals.h"
 
 namespace vt::cli {
 namespace {
@@ -24,6 +29,7 @@ struct DepthPictureArgs {
   std::string input;
   std::string png;
   std::string skeleton;
+  std::string parts;
   int frame = 0;
 };
 
@@ -41,6 +47,39 @@ void Line(render::Image* image, Eigen::Vector2d a, Eigen::Vector2d b) {
   for (int i = 0; i <= steps; ++i) {
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
     Put(image, static_cast<int>(p.x()), static_cast<int>(p.y()), 255, 60, 40);
+  }
+}
+
+// A colour per body part (vision/body_parts.h): the left side warm, the right cool, the middle
+// grey to white, clutter dark.
+constexpr uint8_t kPartColours[vision::kBodyPartClassCount][3] = {
+    {250, 250, 250}, {200, 200, 200}, {150, 150, 150}, {110, 110, 110},  // head .. torso lower
+    {255, 60, 60},   {255, 140, 0},   {255, 220, 0},   {200, 255, 0},
+    {255, 0, 200},   {160, 0, 80},  // left shoulder .. hand
+    {0, 120, 255},   {0, 200, 255},   {0, 255, 180},   {0, 255, 60},
+    {120, 80, 255},  {40, 0, 160},                                     // right shoulder .. hand
+    {90, 60, 30},    {0, 90, 0},      {70, 40, 70},    {30, 30, 30}};  // legs .. background
+
+// Colours the person's pixels of `depth` (the tracker's segmentation) by their most likely part
+// under `forest`, in the panel of `image` that starts at column `x0`.
+void DrawParts(const vision::PartForest& forest, const vision::DepthImage& depth, int scale, int x0,
+               render::Image* image) {
+  const vision::PersonSegment person = vision::SegmentPerson(depth);
+  if (!person.found) return;
+  const vision::ClassifiedPixels classified =
+      vision::ClassifyPersonPixels(forest, depth, person.mask, 1);
+  for (size_t i = 0; i < classified.size(); ++i) {
+    int best = 0;
+    for (int part = 1; part < vision::kBodyPartClassCount; ++part) {
+      if (classified.probability(i, part) > classified.probability(i, best)) best = part;
+    }
+    const int u = classified.pixels[i] % depth.width();
+    const int v = classified.pixels[i] / depth.width();
+    const uint8_t* c = kPartColours[best];
+    for (int dy = 0; dy < scale; ++dy) {
+      for (int dx = 0; dx < scale; ++dx)
+        Put(image, x0 + u * scale + dx, v * scale + dy, c[0], c[1], c[2]);
+    }
   }
 }
 
@@ -93,8 +132,19 @@ int RunDepthPicture(const DepthPictureArgs& args) {
   const int scale = depth.width() < 640 ? 2 : 1;
   const render::Image frame = DepthToImage(depth, scale);
   render::Image image = frame;
-  if (!args.skeleton.empty()) {
-    // Two panels: the frame as the sensor gave it, and beside it the skeleton over a dimmed copy.
+  std::optional<vision::PartForest> forest;
+  if (!args.parts.empty()) {
+    auto loaded = vision::PartForest::Load(args.parts);
+    if (!loaded) return Fail(kExitDataErr, loaded.error().Message());
+    if (loaded->class_count() != vision::kBodyPartClassCount) {
+      return Fail(kExitDataErr, args.parts + ": not a body-part model (" +
+                                    std::to_string(loaded->class_count()) + " classes)");
+    }
+    forest = std::move(loaded).value();
+  }
+  if (!args.skeleton.empty() || forest) {
+    // Two panels: the frame as the sensor gave it, and beside it the parts and the skeleton over
+    // a dimmed copy.
     image.Resize(2 * frame.width, frame.height);
     for (int y = 0; y < frame.height; ++y) {
       for (int x = 0; x < frame.width; ++x) {
@@ -104,6 +154,9 @@ int RunDepthPicture(const DepthPictureArgs& args) {
             static_cast<uint8_t>(p[1] / 2), static_cast<uint8_t>(p[2] / 2));
       }
     }
+    if (forest) DrawParts(*forest, depth, scale, frame.width, &image);
+  }
+  if (!args.skeleton.empty()) {
     auto stream = motion::ReadSkeletonStreamCsvFile(args.skeleton);
     if (!stream.ok()) return Fail(kExitDataErr, stream.error().Message());
     if (args.frame >= stream->frame_count()) {
@@ -152,6 +205,8 @@ void AddDepthPictureCommand(CLI::App& app, int* exit_status) {
   cmd->add_option("--png", args->png, "output PNG")->required();
   cmd->add_option("--frame", args->frame, "frame index, from 0 (0)");
   cmd->add_option("--skeleton", args->skeleton, "skeleton-stream CSV whose frame to draw");
+  cmd->add_option("--parts", args->parts,
+                  "body-part model (train-parts): colour the person's pixels by their part");
   cmd->callback([args, exit_status] { *exit_status = RunDepthPicture(*args); });
 }
 

@@ -59,4 +59,34 @@ std::string BodiesDir(const std::string& flag) {
   return ShippedBodiesDir();
 }
 
+std::string ManifestRecordingPath(const vision::DepthManifestRow& row, const std::string& data) {
+  std::filesystem::path path(row.recording);
+  if (path.is_relative()) path = std::filesystem::path(data) / path;
+  return path.string();
+}
+
+Result<std::unique_ptr<vision::DepthWorld>> ManifestRowWorld(
+    const vision::DepthManifestRow& row, const std::string& data, const std::string& bodies,
+    const std::string& manifest_name, const vision::DepthIntrinsics& intrinsics) {
+  const std::string path = ManifestRecordingPath(row, data);
+  if (row.sensor == vision::DepthSensor::kCapsuleLegacy) {
+    return Error{manifest_name, row.line, "capsule-legacy has no depth world"};
+  }
+  int status = 0;
+  // LoadMotionStream prints its reason; the error says which row it was.
+  const std::optional<motion::SkeletonStream> stream = LoadMotionStream(path, &status);
+  if (!stream) return Error{manifest_name, row.line, "cannot read " + path};
+  vision::DepthWorldOptions options;
+  options.intrinsics = intrinsics;
+  options.seed = row.seed;
+  options.body = vision::FormatBodyName(row.body);
+  options.bodies_dir = bodies;
+  options.scene = row.scene;
+  options.sensor = row.sensor == vision::DepthSensor::kTof ? vision::DepthSensorKind::kTimeOfFlight
+                                                           : vision::DepthSensorKind::kKinect1;
+  auto world = vision::DepthWorld::Create(*stream, options, path);
+  if (!world) return Error{manifest_name, row.line, world.error().Message()};
+  return world;
+}
+
 }  // namespace vt::cli

@@ -20,6 +20,7 @@
 #include "vision/depth_synthesis.h"
 #include "vision/depth_tracker.h"
 #include "vision/depth_world.h"
+#include "vision/part_forest.h"
 #include "vision/tracker_evaluation.h"
 
 namespace vt::cli {
@@ -33,52 +34,63 @@ struct EvalTrackerArgs {
   bool json = false;
   int jobs = 1;
   int max_frames = 0;
+  std::string model;
+  bool baseline = false;
 };
 
-// One row's outcome.
+// The trackers evaluated side by side on the same frames: the one asked for (with the part
+// model when given) and, with --baseline, today's tracker without it.
+using TrackerSetups = std::vector<vision::DepthTrackerOptions>;
+
+// One row's outcome, per tracker.
 struct RowResult {
-  vision::TrackerErrorAccumulator errors;
+  std::vector<vision::TrackerErrorAccumulator> errors;
   std::string error;  // Non-empty when the row could not be evaluated.
 };
 
-// The tracker over `frames` (rendered one at a time by `next`), as a skeleton stream with the
-// tracker's joints; `*ms` is the tracking time per frame.
+// Each tracker over `frames` (rendered one at a time by `next`), as skeleton streams with the
+// tracker's joints; `ms` gets each tracker's time per frame.
 template <typename NextFrame>
-motion::SkeletonStream TrackFrames(int count, NextFrame next, double* ms) {
-  vision::DepthTracker tracker;
-  motion::SkeletonStream out;
-  out.joint_names = vision::DepthTracker::JointNames();
-  double total_ms = 0.0;
+std::vector<motion::SkeletonStream> TrackFrames(int count, NextFrame next,
+                                                const TrackerSetups& setups,
+                                                std::vector<double>* ms) {
+  std::vector<vision::DepthTracker> trackers(setups.begin(), setups.end());
+  std::vector<motion::SkeletonStream> out(setups.size());
+  for (auto& stream : out) stream.joint_names = vision::DepthTracker::JointNames();
+  std::vector<double> total_ms(setups.size(), 0.0);
   for (int f = 0; f < count; ++f) {
     const vision::DepthImage image = next(f);
-    const auto start = std::chrono::steady_clock::now();
-    const vision::DepthTrackedBody body = tracker.Track(image);
-    total_ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    vision::AppendTrackedFrame(body, f / 30.0, &out);
+    for (size_t t = 0; t < trackers.size(); ++t) {
+      const auto start = std::chrono::steady_clock::now();
+      const vision::DepthTrackedBody body = trackers[t].Track(image);
+      total_ms[t] +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      vision::AppendTrackedFrame(body, f / 30.0, &out[t]);
+    }
   }
-  *ms = count > 0 ? total_ms / count : 0.0;
+  ms->assign(setups.size(), 0.0);
+  for (size_t t = 0; t < setups.size(); ++t) (*ms)[t] = count > 0 ? total_ms[t] / count : 0.0;
   return out;
 }
 
 RowResult EvaluateRow(const vision::DepthManifestRow& row, const EvalTrackerArgs& args,
-                      const std::string& manifest_name) {
+                      const TrackerSetups& setups, const std::string& manifest_name) {
   RowResult result;
-  std::filesystem::path path(row.recording);
-  if (path.is_relative()) path = std::filesystem::path(args.data) / path;
-  const std::string where = manifest_name + ":" + std::to_string(row.line);
-  int status = 0;
-  // LoadMotionStream prints its reason; the row's failure goes into the report too.
-  const std::optional<motion::SkeletonStream> stream = LoadMotionStream(path.string(), &status);
-  if (!stream) {
-    result.error = where + ": cannot read " + path.string();
-    return result;
-  }
+  const std::filesystem::path path = ManifestRecordingPath(row, args.data);
   const vision::DepthIntrinsics intrinsics;
   motion::SkeletonStream truth;
-  motion::SkeletonStream tracked;
-  double ms = 0.0;
+  std::vector<motion::SkeletonStream> tracked;
+  std::vector<double> ms;
   if (row.sensor == vision::DepthSensor::kCapsuleLegacy) {
+    int status = 0;
+    // LoadMotionStream prints its reason; the row's failure goes into the report too.
+    const std::optional<motion::SkeletonStream> stream = LoadMotionStream(path.string(), &status);
+    if (!stream) {
+      result.error =
+          manifest_name + ":" + std::to_string(row.line) + ": cannot read " + path.string();
+      return result;
+    }
     vision::DepthSynthesisOptions options;
     options.intrinsics = intrinsics;
     options.seed = row.seed;
@@ -88,23 +100,14 @@ RowResult EvaluateRow(const vision::DepthManifestRow& row, const EvalTrackerArgs
                           ? std::min(args.max_frames, static_cast<int>(frames.size()))
                           : static_cast<int>(frames.size());
     tracked = TrackFrames(
-        count, [&](int f) { return frames[static_cast<size_t>(f)]; }, &ms);
+        count, [&](int f) { return frames[static_cast<size_t>(f)]; }, setups, &ms);
     truth.times.resize(static_cast<size_t>(count));
     truth.positions.resize(static_cast<size_t>(count) * truth.joint_count());
     truth.tracked.resize(static_cast<size_t>(count) * truth.joint_count());
   } else {
-    vision::DepthWorldOptions options;
-    options.intrinsics = intrinsics;
-    options.seed = row.seed;
-    options.body = vision::FormatBodyName(row.body);
-    options.bodies_dir = args.bodies;
-    options.scene = row.scene;
-    options.sensor = row.sensor == vision::DepthSensor::kTof
-                         ? vision::DepthSensorKind::kTimeOfFlight
-                         : vision::DepthSensorKind::kKinect1;
-    auto world = vision::DepthWorld::Create(*stream, options, path.string());
+    auto world = ManifestRowWorld(row, args.data, args.bodies, manifest_name, intrinsics);
     if (!world) {
-      result.error = where + ": " + world.error().Message();
+      result.error = world.error().Message();
       return result;
     }
     const int count = args.max_frames > 0 ? std::min(args.max_frames, (*world)->frame_count())
@@ -118,13 +121,20 @@ RowResult EvaluateRow(const vision::DepthManifestRow& row, const EvalTrackerArgs
           vision::AppendKinectFrame(joints, f / (*world)->fps(), &truth);
           return image;
         },
-        &ms);
+        setups, &ms);
   }
-  if (Status added = result.errors.Add(path.string(), truth, tracked, ms); !added.ok()) {
-    result.error = where + ": " + added.error().Message();
+  result.errors.resize(setups.size());
+  for (size_t t = 0; t < setups.size(); ++t) {
+    if (Status added = result.errors[t].Add(path.string(), truth, tracked[t], ms[t]); !added.ok()) {
+      result.error =
+          manifest_name + ":" + std::to_string(row.line) + ": " + added.error().Message();
+    }
   }
   return result;
 }
+
+// The group of all a split's scenes (no scene is called so).
+constexpr const char* kAllScenes = "all";
 
 nlohmann::json StatisticsJson(const vision::ErrorStatistics& s, double scale) {
   nlohmann::json out = {{"samples", s.samples}};
@@ -164,6 +174,56 @@ std::string Percent(const std::optional<double>& share) {
   return text;
 }
 
+// Per split: overall ("all") and per scene, in row order (the medians do not depend on it).
+using SplitGroups = std::map<std::string, std::map<std::string, vision::TrackerErrorAccumulator>>;
+
+SplitGroups GroupRows(const std::vector<const vision::DepthManifestRow*>& rows,
+                      const std::vector<RowResult>& results, size_t tracker) {
+  SplitGroups groups;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (!results[i].error.empty()) continue;
+    const std::string split(vision::DepthSplitName(rows[i]->split));
+    groups[split][vision::SceneKindName(rows[i]->scene)].Merge(results[i].errors[tracker]);
+    groups[split][kAllScenes].Merge(results[i].errors[tracker]);
+  }
+  return groups;
+}
+
+nlohmann::json SplitsJson(const SplitGroups& groups) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [split, scenes] : groups) {
+    nlohmann::json by_scene = nlohmann::json::object();
+    for (const auto& [scene, errors] : scenes) {
+      if (scene != kAllScenes) by_scene[scene] = SummaryJson(errors.Summary());
+    }
+    out[split] = {{"overall", SummaryJson(scenes.at(kAllScenes).Summary())}, {"scenes", by_scene}};
+  }
+  return out;
+}
+
+void PrintTable(const SplitGroups& groups) {
+  std::printf("%-10s %-11s %5s %6s %8s %8s %8s %7s %6s %6s\n", "split", "scene", "recs", "frames",
+              "arm cm", "wrist cm", "elev deg", "off", "lost", "ms");
+  for (const auto& [split, scenes] : groups) {
+    auto line = [&](const std::string& scene, const vision::TrackerErrorSummary& s) {
+      const auto& wrist = s.joints[2].error_m.mean;
+      char elevation[32] = "   -";
+      if (s.elevation_both_deg.mean) {
+        std::snprintf(elevation, sizeof elevation, "%5.1f", *s.elevation_both_deg.mean);
+      }
+      std::printf("%-10s %-11s %5lld %6lld %8s %8s %8s %7s %6s %6.1f\n", split.c_str(),
+                  scene.c_str(), static_cast<long long>(s.recordings),
+                  static_cast<long long>(s.frames), Cm(s.arm_error_m.mean).c_str(),
+                  Cm(wrist).c_str(), elevation, Percent(s.joint_off_share).c_str(),
+                  Percent(s.lost_share).c_str(), s.ms_per_frame.value_or(0.0));
+    };
+    for (const auto& [scene, errors] : scenes) {
+      if (scene != kAllScenes) line(scene, errors.Summary());
+    }
+    line(kAllScenes, scenes.at(kAllScenes).Summary());
+  }
+}
+
 int RunEvalTracker(EvalTrackerArgs args) {
   auto manifest = vision::ReadDepthManifest(args.manifest);
   if (!manifest) {
@@ -183,11 +243,18 @@ int RunEvalTracker(EvalTrackerArgs args) {
   for (const auto& row : manifest->rows) {
     if (!only || row.split == *only) rows.push_back(&row);
   }
+  TrackerSetups setups(1);
+  if (!args.model.empty()) {
+    auto model = vision::PartForest::Load(args.model);
+    if (!model) return Fail(kExitDataErr, model.error().Message());
+    setups[0].parts = std::make_shared<const vision::PartForest>(std::move(model).value());
+  }
+  if (args.baseline) setups.emplace_back();
   std::vector<RowResult> results(rows.size());
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (size_t i = next++; i < rows.size(); i = next++) {
-      results[i] = EvaluateRow(*rows[i], args, manifest->name);
+      results[i] = EvaluateRow(*rows[i], args, setups, manifest->name);
     }
   };
   std::vector<std::thread> threads;
@@ -195,49 +262,27 @@ int RunEvalTracker(EvalTrackerArgs args) {
   worker();
   for (auto& thread : threads) thread.join();
 
-  // Per split: overall and per scene, in row order (the medians do not depend on it).
-  std::map<std::string, std::map<std::string, vision::TrackerErrorAccumulator>> groups;
-  std::map<std::string, vision::TrackerErrorAccumulator> overall;
   int failed = 0;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    if (!results[i].error.empty()) {
-      std::cerr << "vtherapist: " << results[i].error << "\n";
-      ++failed;
-      continue;
-    }
-    const std::string split(vision::DepthSplitName(rows[i]->split));
-    groups[split][vision::SceneKindName(rows[i]->scene)].Merge(results[i].errors);
-    overall[split].Merge(results[i].errors);
+  for (const RowResult& result : results) {
+    if (result.error.empty()) continue;
+    std::cerr << "vtherapist: " << result.error << "\n";
+    ++failed;
   }
   nlohmann::json out = {{"manifest", args.manifest}, {"failed_rows", failed}};
-  for (const auto& [split, scenes] : groups) {
-    nlohmann::json by_scene = nlohmann::json::object();
-    for (const auto& [scene, errors] : scenes) by_scene[scene] = SummaryJson(errors.Summary());
-    out["splits"][split] = {{"overall", SummaryJson(overall[split].Summary())},
-                            {"scenes", by_scene}};
-  }
-  if (args.json) {
-    std::cout << out.dump(2) << "\n";
-  } else {
-    std::printf("%-10s %-11s %5s %6s %8s %8s %8s %7s %6s %6s\n", "split", "scene", "recs", "frames",
-                "arm cm", "wrist cm", "elev deg", "off", "lost", "ms");
-    for (const auto& [split, scenes] : groups) {
-      auto line = [&](const std::string& scene, const vision::TrackerErrorSummary& s) {
-        const auto& wrist = s.joints[2].error_m.mean;
-        char elevation[32] = "   -";
-        if (s.elevation_both_deg.mean) {
-          std::snprintf(elevation, sizeof elevation, "%5.1f", *s.elevation_both_deg.mean);
-        }
-        std::printf("%-10s %-11s %5lld %6lld %8s %8s %8s %7s %6s %6.1f\n", split.c_str(),
-                    scene.c_str(), static_cast<long long>(s.recordings),
-                    static_cast<long long>(s.frames), Cm(s.arm_error_m.mean).c_str(),
-                    Cm(wrist).c_str(), elevation, Percent(s.joint_off_share).c_str(),
-                    Percent(s.lost_share).c_str(), s.ms_per_frame.value_or(0.0));
-      };
-      for (const auto& [scene, errors] : scenes) line(scene, errors.Summary());
-      line("all", overall[split].Summary());
+  for (size_t t = 0; t < setups.size(); ++t) {
+    const bool baseline = t > 0;
+    const SplitGroups groups = GroupRows(rows, results, t);
+    if (args.json) {
+      (baseline ? out["baseline"]["splits"] : out["splits"]) = SplitsJson(groups);
+    } else {
+      if (setups.size() > 1) {
+        std::printf("%s\n", baseline ? "today's tracker (no part model):"
+                                     : ("with the part model " + args.model + ":").c_str());
+      }
+      PrintTable(groups);
     }
   }
+  if (args.json) std::cout << out.dump(2) << "\n";
   return failed > 0 ? kExitDataErr : kExitOk;
 }
 
@@ -255,6 +300,9 @@ void AddEvalTrackerCommand(CLI::App& app, int* exit_status) {
   cmd->add_option("--jobs", args->jobs, "recordings evaluated at once (1)");
   cmd->add_option("--split", args->split, "only train or validation rows");
   cmd->add_option("--max-frames", args->max_frames, "at most this many frames per recording");
+  cmd->add_option("--model", args->model, "the tracker's body-part model (vtherapist train-parts)");
+  cmd->add_flag("--baseline", args->baseline,
+                "also evaluate the tracker without a part model on the same frames");
   cmd->add_option("--data", args->data, "folder relative recordings are read from (shared/data)");
   cmd->add_option("--bodies", args->bodies,
                   "folder of *_hires.glb bodies ($VT_BODIES_DIR, else shared/assets/human)");

@@ -1,4 +1,5 @@
-// `vtherapist track FILE.oni -o OUT.csv`: the depth tracker's skeleton stream for a recording.
+// `vtherapist track FILE.oni -o OUT.csv [--model MODEL]`: the depth tracker's skeleton stream for
+// a recording, with the body-part model when given.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,7 @@ namespace {
 struct TrackArgs {
   std::string input;
   std::string output;
+  std::string model;
 };
 
 int RunTrack(const TrackArgs& args) {
@@ -24,7 +26,13 @@ int RunTrack(const TrackArgs& args) {
   }
   auto reader = hal::OpenNiDepthReader::Open(args.input);
   if (!reader.ok()) return Fail(kExitDataErr, reader.error().Message());
-  vision::DepthTracker tracker;
+  vision::DepthTrackerOptions options;
+  if (!args.model.empty()) {
+    auto model = vision::PartForest::Load(args.model);
+    if (!model) return Fail(kExitDataErr, model.error().Message());
+    options.parts = std::make_shared<const vision::PartForest>(std::move(model).value());
+  }
+  vision::DepthTracker tracker(options);
   motion::SkeletonStream out;
   out.joint_names = vision::DepthTracker::JointNames();
   out.metadata = {{"source", "vtherapist track " + args.input},
@@ -73,6 +81,7 @@ void AddTrackCommand(CLI::App& app, int* exit_status) {
       "stream (Kinect v2 joint names)");
   cmd->add_option("FILE", args->input, "OpenNI2 recording (.oni)")->required();
   cmd->add_option("-o,--output", args->output, "output skeleton-stream CSV")->required();
+  cmd->add_option("--model", args->model, "the body-part model (vtherapist train-parts)");
   cmd->callback([args, exit_status] { *exit_status = RunTrack(*args); });
 }
 

@@ -9,6 +9,22 @@
 #include "hal/simulated_body_source.h"
 
 namespace vt::daemon {
+namespace {
+
+// The tracker's body-part model, or null: none configured, or one that cannot be read (logged;
+// the tracker then fits the body model alone rather than leaving the patient untracked).
+std::shared_ptr<const vision::PartForest> LoadTrackerModel(const std::string& path) {
+  if (path.empty()) return nullptr;
+  auto model = vision::PartForest::Load(path);
+  if (!model) {
+    std::fprintf(stderr, "vtherapistd: %s; tracking without the body-part model\n",
+                 model.error().Message().c_str());
+    return nullptr;
+  }
+  return std::make_shared<const vision::PartForest>(std::move(model).value());
+}
+
+}  // namespace
 
 Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
     const config::BodySourceConfig& config,
@@ -28,10 +44,14 @@ Result<std::unique_ptr<hal::BodySource>> OpenBodySource(
       if (!source) return source.error();
       return std::unique_ptr<hal::BodySource>(std::move(*source));
     }
-    case config::BodySourceKind::kOpenNi:
+    case config::BodySourceKind::kOpenNi: {
       // Opened at the first Poll and reopened after a failure: a sensor missing at start is
       // "Sensor disconnected" on the screen, not a service that will not start.
-      return std::unique_ptr<hal::BodySource>(std::make_unique<hal::OpenNiBodySource>(config.uri));
+      hal::OpenNiBodySourceOptions options;
+      options.tracker.parts = LoadTrackerModel(config.tracker_model);
+      return std::unique_ptr<hal::BodySource>(
+          std::make_unique<hal::OpenNiBodySource>(config.uri, options));
+    }
   }
   return Error{"", 0, "unknown body source"};
 }

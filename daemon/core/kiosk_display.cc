@@ -1,5 +1,6 @@
 #include "daemon/core/kiosk_display.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 #include <utility>
@@ -7,12 +8,14 @@
 #include "render/gl_context.h"
 #include "render/kms_sink.h"
 #include "render/png_sink.h"
+#include "render/wayland_sink.h"
 
 namespace vt::daemon {
 namespace {
 
+// `*no_compositor` is set when the sink is "wayland" and no compositor answers.
 Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& config,
-                                                    std::string* description) {
+                                                    std::string* description, bool* no_compositor) {
   if (config.sink == config::RenderSinkKind::kPng) {
     std::error_code ec;
     std::filesystem::create_directories(config.png_dir, ec);
@@ -26,6 +29,13 @@ Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& 
     auto sink = std::make_unique<render::PngSink>(render::PngSink::Sequence(config.png_dir));
     sink->set_compression(render::PngCompression::kFast);
     return std::unique_ptr<render::FrameSink>(std::move(sink));
+  }
+  if (config.sink == config::RenderSinkKind::kWayland) {
+    auto wayland = render::WaylandSink::TryOpen({config.width, config.height}, no_compositor);
+    if (!wayland) return wayland.error();
+    *description = "wayland " + (*wayland)->socket() + " " + std::to_string((*wayland)->width()) +
+                   "x" + std::to_string((*wayland)->height());
+    return std::unique_ptr<render::FrameSink>(std::move(*wayland));
   }
   render::KmsOptions options;
   options.device = config.kms_device;
@@ -66,13 +76,21 @@ Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderCon
     patient = std::move(*p);
   }
   std::string sink_description;
-  auto sink = OpenSink(config, &sink_description);
+  bool no_compositor = false;
+  auto sink = OpenSink(config, &sink_description, &no_compositor);
+  if (!sink && no_compositor) {
+    // A kiosk started before (or without) its compositor: the session goes on unseen.
+    std::fprintf(stderr, "vtherapistd: no display, the session goes on without a screen: %s\n",
+                 sink.error().Message().c_str());
+    return std::unique_ptr<KioskDisplay>();
+  }
   if (!sink) return sink.error();
   render::RendererOptions options;
   options.width = config.width;
   options.height = config.height;
   options.samples = config.samples;
   options.context.backend = config.backend;
+  options.context.window = (*sink)->window();  // a Wayland window is drawn into directly
   std::unique_ptr<KioskDisplay> display(new KioskDisplay);
   if (drawing == Drawing::kOwnThread) {
     auto thread = RenderThread::Start(options, std::move(*sink));
@@ -106,11 +124,9 @@ Status KioskDisplay::Show(render::Scene scene) {
     if (failure) return *failure;
     return {};
   }
-  auto drawn = renderer_->Draw(scene, &image_);
   // The index advances even when a frame fails, so a PNG sequence's gaps show the lost frames.
   const int64_t index = inline_shown_++;
-  if (!drawn) return drawn.error();
-  return sink_->Show(image_, index);
+  return sink_->Present(*renderer_, scene, &image_, index);
 }
 
 int64_t KioskDisplay::frames_shown() const {

@@ -1,8 +1,9 @@
 // The kiosk's screen in the service: the renderer (render/renderer.h), the configured frame
-// sink (PNG files or the display through DRM/KMS) and the avatars the therapist and the patient
-// are drawn as (render/avatar.h), fed one scene per rendered tick. Opening may
-// fail (no GL, no display: the service does not start); showing a frame never throws, and a
-// failed frame is reported and the next one tried, so the session goes on.
+// sink (PNG files, the display through DRM/KMS, a window under a Wayland compositor) and the
+// avatars the therapist and the patient are drawn as (render/avatar.h), fed one scene per
+// rendered tick. Opening may fail (no GL, no display: the service does not start), except that
+// a Wayland compositor that is not there is one log line and no screen; showing a frame never
+// throws, and a failed frame is reported and the next one tried, so the session goes on.
 #pragma once
 
 #include <cstdint>
@@ -29,8 +30,9 @@ class KioskDisplay {
   enum class Drawing { kInline, kOwnThread };
 
   // The renderer and sink of `config`, with the therapist's avatar of `config` and the
-  // patient's of `program` (none for figure "capsules"); null for sink "none". The error names
-  // the GL back end, the DRM device, the PNG folder or the body file that failed.
+  // patient's of `program` (none for figure "capsules"); null for sink "none", and for sink
+  // "wayland" when no compositor answers (said on stderr). The error names the GL back end, the
+  // DRM device, the Wayland socket, the PNG folder or the body file that failed.
   static Result<std::unique_ptr<KioskDisplay>> Open(const config::RenderConfig& config,
                                                     const config::ProgramConfig& program,
                                                     Drawing drawing = Drawing::kInline);
@@ -58,9 +60,10 @@ class KioskDisplay {
  private:
   KioskDisplay() = default;
 
-  // Inline drawing.
-  std::optional<render::Renderer> renderer_;
+  // Inline drawing. The sink is declared first so that it outlives the renderer: a Wayland
+  // window must outlive the EGL surface made on it.
   std::unique_ptr<render::FrameSink> sink_;
+  std::optional<render::Renderer> renderer_;
   render::Image image_;
   int64_t inline_shown_ = 0;
   // Drawing on the display's own thread.

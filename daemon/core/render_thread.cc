@@ -41,8 +41,7 @@ void RenderThread::Run(render::RendererOptions options, std::promise<Status>* st
       slot_.reset();
       drawing_ = true;
     }
-    Status shown = renderer->Draw(scene, &image);
-    if (shown.ok()) shown = sink_->Show(image, index);
+    Status shown = sink_->Present(*renderer, scene, &image, index);
     ++index;
     {
       const std::lock_guard<std::mutex> lock(mutex_);

@@ -31,8 +31,9 @@ std::vector<OutboxEntry> FhirOutboxEncoder::RepetitionAdded(
   return {Entry(observation, std::move(created))};
 }
 
-std::vector<OutboxEntry> FhirOutboxEncoder::SessionEnded(const StoredSession& session) const {
-  return {Entry(EncounterResource(identity_, session),
+std::vector<OutboxEntry> FhirOutboxEncoder::SessionEnded(
+    const StoredSession& session, std::span<const Stored<EventRecord>> events) const {
+  return {Entry(EncounterResource(identity_, session, events),
                 session.end ? session.end->ended : session.record.started)};
 }
 

@@ -23,8 +23,9 @@ class FhirOutboxEncoder : public OutboxEncoder {
   std::vector<OutboxEntry> RepetitionAdded(
       const StoredSession& session, const Stored<ExerciseRecord>& exercise,
       const Stored<RepetitionRecord>& repetition) const override;
-  // The finished Encounter; created at the session's end.
-  std::vector<OutboxEntry> SessionEnded(const StoredSession& session) const override;
+  // The finished Encounter with the session's events; created at the session's end.
+  std::vector<OutboxEntry> SessionEnded(const StoredSession& session,
+                                        std::span<const Stored<EventRecord>> events) const override;
 
   const FleetIdentity& identity() const { return identity_; }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string_view>
 
+#include "daemon/fleet/fhir_extension.h"
 #include "daemon/fleet/fhir_time.h"
 
 namespace vt::daemon::fleet {
@@ -70,6 +71,40 @@ std::string RecordPath(const StoredSession& session) {
   return "session/" + std::to_string(session.id);
 }
 
+// The session's part of the unit's record (kSessionRecordExtension), without its end.
+ComplexExtension SessionRecordExtension(const StoredSession& session) {
+  const SessionRecord& r = session.record;
+  ComplexExtension record(kSessionRecordExtension);
+  record.Integer("rowId", session.id)
+      .String("started", r.started)
+      .String("program", r.program)
+      .Code("clock", ClockKindName(r.clock))
+      .String("configPath", r.config_path)
+      .Decimal("clockStart", r.start_s);
+  return record;
+}
+
+// The session's events as kSessionEventExtension entries, up to kMaxEncounterEventBytes; how
+// many did not fit goes to `left_out`.
+json EventExtensions(std::span<const Stored<EventRecord>> events, int64_t* left_out) {
+  json out = json::array();
+  size_t bytes = 0;
+  for (const Stored<EventRecord>& event : events) {
+    json extension = ComplexExtension(kSessionEventExtension)
+                         .Decimal("time", event.record.time_s)
+                         .String("kind", event.record.kind)
+                         .String("detail", event.record.detail)
+                         .json();
+    bytes += extension.dump(-1, ' ', false, json::error_handler_t::replace).size();
+    if (bytes > kMaxEncounterEventBytes) {
+      ++*left_out;
+      continue;
+    }
+    out.push_back(std::move(extension));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string EncounterId(const FleetIdentity& identity, const StoredSession& session) {
@@ -92,7 +127,8 @@ std::string ObservationId(const FleetIdentity& identity, const StoredSession& se
        std::to_string(repetition_index)});
 }
 
-json EncounterResource(const FleetIdentity& identity, const StoredSession& session) {
+json EncounterResource(const FleetIdentity& identity, const StoredSession& session,
+                       std::span<const Stored<EventRecord>> events) {
   json encounter = {
       {"resourceType", "Encounter"},
       {"id", EncounterId(identity, session)},
@@ -107,13 +143,21 @@ json EncounterResource(const FleetIdentity& identity, const StoredSession& sessi
       {"subject", PatientReference(identity, session)},
   };
   json period = json::object();
+  json extensions = json::array();
+  ComplexExtension record = SessionRecordExtension(session);
   if (auto start = SessionStartEpoch(session)) period["start"] = FhirDateTime(*start);
   if (session.end) {
     if (auto end = ParseIsoTimestamp(session.end->ended)) period["end"] = FhirDateTime(*end);
-    encounter["extension"] =
-        json::array({{{"url", kSessionOutcomeExtension},
-                      {"valueCode", std::string(SessionStatusName(session.end->status))}}});
+    extensions.push_back({{"url", kSessionOutcomeExtension},
+                          {"valueCode", std::string(SessionStatusName(session.end->status))}});
+    record.String("ended", session.end->ended).String("summary", session.end->summary);
   }
+  int64_t events_left_out = 0;
+  json event_extensions = EventExtensions(events, &events_left_out);
+  if (events_left_out > 0) record.Integer("eventsLeftOut", events_left_out);
+  extensions.push_back(record.json());
+  for (json& event : event_extensions) extensions.push_back(std::move(event));
+  encounter["extension"] = std::move(extensions);
   if (!period.empty()) encounter["period"] = period;
   return encounter;
 }
@@ -149,7 +193,13 @@ json ServiceRequestResource(const FleetIdentity& identity, const StoredSession& 
         {"code", "{repetitions}"}}},
       {"subject", PatientReference(identity, session)},
       {"encounter", {{"reference", "Encounter/" + EncounterId(identity, session)}}},
-      {"extension", json::array({{{"url", kPrescriptionExtension}, {"extension", parameters}}})},
+      {"extension", json::array({{{"url", kPrescriptionExtension}, {"extension", parameters}},
+                                 ComplexExtension(kExerciseRecordExtension)
+                                     .Integer("rowId", exercise.id)
+                                     .Integer("index", e.index)
+                                     .String("demonstration", e.demonstration)
+                                     .json(),
+                                 SessionRecordExtension(session).json()})},
   };
   if (auto start = SessionStartEpoch(session)) request["authoredOn"] = FhirDateTime(*start);
   return request;
@@ -189,6 +239,12 @@ json ObservationResource(const FleetIdentity& identity, const StoredSession& ses
     json deviation = QuantityComponent("constraint-deviation", "Largest constraint deviation",
                                        check.max_deviation_m, "m");
     deviation["code"]["text"] = what;
+    deviation["extension"] = json::array({ComplexExtension(kConstraintCheckExtension)
+                                              .String("joint", check.joint)
+                                              .String("type", check.type)
+                                              .String("reference", check.reference)
+                                              .String("reminder", check.reminder)
+                                              .json()});
     deviation["interpretation"] = json::array(
         {{{"coding",
            json::array(
@@ -220,6 +276,13 @@ json ObservationResource(const FleetIdentity& identity, const StoredSession& ses
       {"subject", PatientReference(identity, session)},
       {"encounter", {{"reference", "Encounter/" + EncounterId(identity, session)}}},
       {"component", std::move(components)},
+      {"extension", json::array({ComplexExtension(kRepetitionRecordExtension)
+                                     .Integer("rowId", repetition.id)
+                                     .Integer("index", r.index)
+                                     .Decimal("start", r.start_s)
+                                     .Decimal("end", r.end_s)
+                                     .String("scoreText", m.score_text)
+                                     .json()})},
   };
   if (auto start = SessionStartEpoch(session)) {
     const double offset_s = std::isfinite(session.record.start_s) && std::isfinite(r.start_s)
@@ -238,7 +301,13 @@ json ObservationResource(const FleetIdentity& identity, const StoredSession& ses
                       change.to);
         text = values + text;
       }
-      notes.push_back({{"text", "Next repetition: " + text}});
+      notes.push_back({{"text", "Next repetition: " + text},
+                       {"extension", json::array({ComplexExtension(kAdaptationChangeExtension)
+                                                      .Code("parameter", change.parameter)
+                                                      .Decimal("from", change.from)
+                                                      .Decimal("to", change.to)
+                                                      .String("reason", change.reason)
+                                                      .json()})}});
     }
     observation["note"] = std::move(notes);
   }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 
 #include "daemon/fleet/fleet_identity.h"
@@ -27,6 +28,29 @@ inline constexpr const char* kSessionOutcomeExtension = "urn:vtherapist:fhir:ses
 // sets, target range of motion), which ServiceRequest has no elements for.
 inline constexpr const char* kPrescriptionExtension = "urn:vtherapist:fhir:prescription";
 
+// The unit's record, carried beside FHIR's elements: what the unit's store holds that those
+// elements do not say exactly (the unit's own texts and row ids, the session's clock and events,
+// each check's joint and reminder, each adaptation change's numbers), so that the clinic's report
+// read from the hub (fhir_records.h) is the unit's own report. Complex extensions
+// (fhir_extension.h) whose parts are named in their comments:
+// - on the Encounter and on each ServiceRequest (a session whose Encounter has not arrived yet is
+//   still reported): rowId, started (the unit's text), program, clock, configPath, clockStart;
+//   on the Encounter also ended and summary.
+inline constexpr const char* kSessionRecordExtension = "urn:vtherapist:fhir:session-record";
+// - on the Encounter, one per event of the session in the store's order: time, kind, detail.
+//   At most kMaxEncounterEventBytes of them, so an Encounter stays far below the broker's
+//   packet limit; the rest are counted in the session record's part eventsLeftOut.
+inline constexpr const char* kSessionEventExtension = "urn:vtherapist:fhir:session-event";
+inline constexpr size_t kMaxEncounterEventBytes = 64 * 1024;
+// - on each ServiceRequest: rowId, index, demonstration.
+inline constexpr const char* kExerciseRecordExtension = "urn:vtherapist:fhir:exercise-record";
+// - on each Observation: rowId, index, start and end (on the session's clock), scoreText.
+inline constexpr const char* kRepetitionRecordExtension = "urn:vtherapist:fhir:repetition-record";
+// - on each constraint-deviation component: joint, type, reference, reminder.
+inline constexpr const char* kConstraintCheckExtension = "urn:vtherapist:fhir:constraint-check";
+// - on each note of an Observation: parameter, from, to, reason.
+inline constexpr const char* kAdaptationChangeExtension = "urn:vtherapist:fhir:adaptation-change";
+
 // The prefixes of the resources' ids (DeterministicResourceId's `prefix`): what the hub checks a
 // received id against.
 inline constexpr const char* kEncounterIdPrefix = "enc";
@@ -43,8 +67,10 @@ std::string ObservationId(const FleetIdentity& identity, const StoredSession& se
 
 // The session as an Encounter: "finished" once it has an end (the outcome in
 // kSessionOutcomeExtension), "in-progress" before; class VR (the therapist is virtual), type
-// exercise therapy, period from its start to its end, the program's name as serviceType's text.
-nlohmann::json EncounterResource(const FleetIdentity& identity, const StoredSession& session);
+// exercise therapy, period from its start to its end, the program's name as serviceType's text,
+// `events` (the session's, in the store's order) in kSessionEventExtension.
+nlohmann::json EncounterResource(const FleetIdentity& identity, const StoredSession& session,
+                                 std::span<const Stored<EventRecord>> events = {});
 
 // The exercise's prescription as a ServiceRequest (status active, intent order) of the session's
 // Encounter: code exercise therapy with the exercise's name, quantity the repetitions times the
@@ -58,7 +84,8 @@ nlohmann::json ServiceRequestResource(const FleetIdentity& identity, const Store
 // clock; the session's start when that offset is unknown). Components: duration, the played
 // parameters, whether it was tracked, every metric (a metric that was not measured has a
 // dataAbsentReason instead of a value), and two per constraint check (its deviation, interpretation
-// A when violated, and the seconds it was violated). The adaptation's changes are notes.
+// A when violated, and the seconds it was violated). The adaptation's changes are notes. Each
+// carries its part of the unit's record (kRepetitionRecordExtension and the two after it).
 nlohmann::json ObservationResource(const FleetIdentity& identity, const StoredSession& session,
                                    const Stored<ExerciseRecord>& exercise,
                                    const Stored<RepetitionRecord>& repetition);

@@ -56,6 +56,18 @@ void ResultIngest::FailDatabase(double now_s, const std::string& why) {
   backoff_s_ = std::min(options_.reconnect_max_s, backoff_s_ * 2);
 }
 
+void ResultIngest::SendReceipt(std::string_view topic, uplink::ReceiptOutcome outcome,
+                               const std::string& resource_id) {
+  auto results = ParseResultsTopic(topic);
+  if (!results || resource_id.empty()) return;  // nowhere to say it: the unit offers it again
+  // Queued behind this message's PUBACK on the same connection; a receipt lost with the
+  // connection is made good by the unit, which offers the row again (uplink/outbox_publisher.h).
+  if (client_->Publish(uplink::ReceiptsTopic(results->site, results->unit),
+                       uplink::ReceiptText({outcome, resource_id}))) {
+    ++counts_.receipts;
+  }
+}
+
 void ResultIngest::OnMessage(std::string_view topic, std::string_view payload) {
   // After a failed store in this same read, nothing is acknowledged and the client is dropped:
   // the rest of the read comes again too.
@@ -65,6 +77,9 @@ void ResultIngest::OnMessage(std::string_view topic, std::string_view payload) {
   if (!message) {
     ++counts_.rejected;
     rejections_.Log(now_s_, message.error().Message());
+    // Sending it again cannot make it good: the unit may let it go.
+    SendReceipt(topic, uplink::ReceiptOutcome::kRejected,
+                RejectedResourceId(payload, options_.max_message_bytes));
     return;
   }
   auto stored = database_->Store(*message, options_.mqtt.client_id);
@@ -77,14 +92,17 @@ void ResultIngest::OnMessage(std::string_view topic, std::string_view payload) {
   switch (*stored) {
     case StoreOutcome::kStored:
       ++counts_.stored;
+      SendReceipt(topic, uplink::ReceiptOutcome::kStored, message->id);
       break;
     case StoreOutcome::kDuplicate:
       ++counts_.duplicates;
+      SendReceipt(topic, uplink::ReceiptOutcome::kDuplicate, message->id);
       break;
     case StoreOutcome::kRefused:
       ++counts_.rejected;
       rejections_.Log(now_s_, std::string(topic) + ": " + message->resource_type + " " +
                                   message->id + ": PostgreSQL refused its data");
+      SendReceipt(topic, uplink::ReceiptOutcome::kRejected, message->id);
       break;
   }
 }

@@ -7,8 +7,11 @@
 //    session at the broker and comes again when it reconnects with the same client id;
 //  - a message delivered twice (a redelivery, a unit's resend) is stored once: the resource id is
 //    the table's key;
-//  - a bad message is counted, logged (throttled) and acknowledged: sending it again cannot make
-//    it good, and it must not stop the stream;
+//  - after the commit the unit is sent a receipt (daemon/uplink/receipt.h), and only then does
+//    its uplink delete the row: a broker killed with messages it had acknowledged but not yet
+//    delivered loses nothing, since the unit offers again what has no receipt;
+//  - a bad message is counted, logged (throttled), acknowledged and receipted as rejected (when
+//    its id can be read): sending it again cannot make it good, and it must not stop the stream;
 //  - a store that fails (the database away) keeps the message unacknowledged: the connection to
 //    the broker is dropped without a PUBACK, and both connections are made again after a backoff.
 //
@@ -24,6 +27,7 @@
 #include "daemon/hub/result_message.h"
 #include "daemon/hub/throttled_log.h"
 #include "daemon/uplink/mqtt_client.h"
+#include "daemon/uplink/receipt.h"
 
 namespace vt::daemon::hub {
 
@@ -55,6 +59,7 @@ struct IngestCounts {
   // Stores that failed for the database's sake; each message stayed unacknowledged.
   int64_t database_failures = 0;
   int64_t connection_failures = 0;  // broker connections lost or refused
+  int64_t receipts = 0;             // receipts queued for the units
 };
 
 class ResultIngest {
@@ -77,6 +82,10 @@ class ResultIngest {
 
  private:
   void OnMessage(std::string_view topic, std::string_view payload);
+  // Publishes the receipt of `resource_id` (nothing when empty) on the receipts topic of the unit
+  // whose results topic is `topic`.
+  void SendReceipt(std::string_view topic, uplink::ReceiptOutcome outcome,
+                   const std::string& resource_id);
   void TryConnect(double now_s);
   // Drops the broker connection without writing anything more; the next try after the backoff.
   void FailConnection(double now_s, const std::string& why);

@@ -325,4 +325,25 @@ Result<ResultMessage> ParseResultMessage(std::string_view topic, std::string_vie
   return out;
 }
 
+std::string RejectedResourceId(std::string_view payload, size_t max_bytes) {
+  if (payload.empty() || payload.size() > max_bytes) return "";
+  json resource;
+  try {
+    resource = json::parse(payload, nullptr, /*allow_exceptions=*/false);
+  } catch (const json::exception&) {
+    return "";
+  }
+  if (!resource.is_object()) return "";
+  const json* id = Member(resource, "id");
+  if (id == nullptr || !id->is_string()) return "";
+  const std::string& text = id->get_ref<const std::string&>();
+  constexpr size_t kMaxFhirIdLength = 64;
+  const bool fhir_id = !text.empty() && text.size() <= kMaxFhirIdLength &&
+                       std::all_of(text.begin(), text.end(), [](char c) {
+                         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                                (c >= '0' && c <= '9') || c == '-' || c == '.';
+                       });
+  return fhir_id ? text : "";
+}
+
 }  // namespace vt::daemon::hub

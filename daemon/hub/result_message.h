@@ -61,4 +61,10 @@ struct ResultMessage {
 Result<ResultMessage> ParseResultMessage(std::string_view topic, std::string_view payload,
                                          size_t max_bytes = kDefaultMaxMessageBytes);
 
+// The resource id of a message ParseResultMessage refused, when it can still be read (a JSON
+// object of at most `max_bytes` whose "id" is a FHIR id, 1..64 of [A-Za-z0-9.-]), so the unit can
+// be told it was rejected; empty otherwise.
+std::string RejectedResourceId(std::string_view payload,
+                               size_t max_bytes = kDefaultMaxMessageBytes);
+
 }  // namespace vt::daemon::hub

@@ -204,6 +204,9 @@ std::string SessionSection(const SessionReport& session, size_t number, size_t c
                     std::to_string(count) + ": " + EscapeXml(stored.record.started) + "</h2>";
   out += "<table>";
   out += Row("Patient", EscapeXml(stored.record.patient_id));
+  if (!session.unit.empty()) {
+    out += Row("Unit", EscapeXml(session.unit) + " at site " + EscapeXml(session.site));
+  }
   out += Row("Program", EscapeXml(stored.record.program));
   out += Row("Started", EscapeXml(stored.record.started));
   out += Row("Ended", stored.end ? EscapeXml(stored.end->ended) : "not ended");

@@ -100,6 +100,8 @@ json SessionJson(const SessionReport& session) {
   const auto week = IsoWeekOf(stored.record.started);
   return {{"id", stored.id},
           {"patient_id", stored.record.patient_id},
+          {"site", session.site.empty() ? json(nullptr) : json(session.site)},
+          {"unit", session.unit.empty() ? json(nullptr) : json(session.unit)},
           {"program", stored.record.program},
           {"started", stored.record.started},
           {"iso_week", week ? json(IsoWeekName(*week)) : json(nullptr)},

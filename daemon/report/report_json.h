@@ -10,7 +10,8 @@ namespace vt::daemon::report {
 
 // {database, schema_version, patient, summary: {sessions, completed, repetitions_done,
 // repetitions_prescribed, mean_score, warnings, sessions_per_week, score_trend_per_session,
-// weeks: [{week, sessions, completed}]}, sessions: [{id, patient_id, program, started, ended,
+// weeks: [{week, sessions, completed}]}, sessions: [{id, patient_id, site, unit (null in a
+// unit's own report), program, started, ended,
 // status, summary_text, ..., exercises: [{..., prescribed, rom_target_deg, rom_target_note,
 // repetitions: [{index, parameters, metrics, rom_target_deg, warnings, checks, adaptation}]}],
 // events: [{time_s, kind, detail}]}]}.

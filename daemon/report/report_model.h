@@ -1,6 +1,7 @@
-// The clinician's report as plain data (issue #8): what `vtherapist report` reads from the session
-// store, before any summary or formatting. Free of SQLite, so the summaries and writers are
-// tested on records built in code.
+// The clinician's report as plain data (issue #8): what `vtherapist report` reads from a unit's
+// session store (store_reader.h) or from the clinic hub's database (hub_reader.h), before any
+// summary or formatting. Free of SQLite and PostgreSQL, so the summaries and writers are tested
+// on records built in code, and both sources share them.
 #pragma once
 
 #include <cmath>
@@ -47,14 +48,20 @@ struct SessionReport {
   daemon::StoredSession session;
   std::vector<ExerciseReport> exercises;
   std::vector<daemon::Stored<daemon::EventRecord>> events;
+  // The clinic and the unit that recorded it, in a report across units (hub_reader.h); empty in
+  // a unit's own report, whose database does not know them.
+  std::string site;
+  std::string unit;
 };
 
 // Everything a report shows: the sessions of one patient (or of every patient), oldest first.
 struct ReportData {
+  // The database read: a session database's path, or the hub's URI without its password.
   std::string db_path;
   // The patient asked for; empty for every patient.
   std::string patient_filter;
-  // The schema version of the file (an older one was read through a migration in memory).
+  // The schema version of the file (an older one was read through a migration in memory), or of
+  // the hub's database.
   int schema_version = 0;
   std::vector<SessionReport> sessions;
 };

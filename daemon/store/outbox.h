@@ -1,11 +1,13 @@
 // The outbox: results waiting to leave the unit (issue #23). Each row is one resource (a FHIR R4
 // resource as JSON, daemon/fleet) written in the same transaction as the record it comes from,
 // so a repetition is never stored without its row nor its row without it; the uplink
-// (daemon/uplink) sends the rows in order and deletes each only once the broker has acknowledged
-// it. The store knows nothing of FHIR: what a record becomes is the OutboxEncoder's business.
+// (daemon/uplink) sends the rows in order and deletes each only once the clinic's hub has
+// confirmed it (the broker's acknowledgement, then the hub's receipt: daemon/uplink/receipt.h).
+// The store knows nothing of FHIR: what a record becomes is the OutboxEncoder's business.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,7 @@ struct OutboxRow {
 
 // The outbox's state, for the kiosk's screen and STATUS=.
 struct OutboxCounts {
-  int64_t pending = 0;  // rows waiting to be sent (or acknowledged)
+  int64_t pending = 0;  // rows waiting to be sent (or confirmed by the hub)
   // Entries refused since the database was made because the outbox was full (the oldest are
   // kept), or because their record could not be encoded.
   int64_t refused = 0;
@@ -56,7 +58,9 @@ class OutboxEncoder {
       const StoredSession& session, const Stored<ExerciseRecord>& exercise,
       const Stored<RepetitionRecord>& repetition) const = 0;
   // `session` ended (its `end` is set): completed, stopped, or found interrupted at a start.
-  virtual std::vector<OutboxEntry> SessionEnded(const StoredSession& session) const = 0;
+  // `events` are the session's, as Events() reads them.
+  virtual std::vector<OutboxEntry> SessionEnded(
+      const StoredSession& session, std::span<const Stored<EventRecord>> events) const = 0;
 };
 
 }  // namespace vt::daemon

@@ -599,7 +599,10 @@ Status SessionStore::EnqueueSessionEnd(int64_t session_id) {
   if (!outbox_encoder_) return {};
   auto session = ReadSession(session_id);
   if (!session) return session.error();
-  return Enqueue([&](const OutboxEncoder& encoder) { return encoder.SessionEnded(*session); });
+  auto events = Events(session_id);
+  if (!events) return events.error();
+  return Enqueue(
+      [&](const OutboxEncoder& encoder) { return encoder.SessionEnded(*session, *events); });
 }
 
 // Reads every row of `statement` (bound to its parent's id) into Stored<Record>s through `list`.

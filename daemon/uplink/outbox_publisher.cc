@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <utility>
 
+#include "daemon/uplink/receipt.h"
+
 namespace vt::daemon::uplink {
 
 std::string ResultsTopic(const std::string& site_id, const std::string& unit_id) {
@@ -16,6 +18,7 @@ OutboxPublisher::OutboxPublisher(SessionStore* store, PublisherOptions options)
     : store_(store), options_(std::move(options)) {
   options_.max_inflight = std::max(1, options_.max_inflight);
   backoff_s_ = options_.reconnect_min_s;
+  probe_interval_s_ = options_.receipt_wait_s;
 }
 
 void OutboxPublisher::Log(const std::string& line) {
@@ -24,9 +27,19 @@ void OutboxPublisher::Log(const std::string& line) {
 
 void OutboxPublisher::Fail(double now_s, const std::string& why) {
   client_.reset();
-  connected_ = false;
+  connected_ = subscribed_ = false;
+  // What the broker had not acknowledged goes again, in order, from the oldest; what it had
+  // acknowledged waits for its receipt.
+  for (const auto& [mid, seq] : inflight_) {
+    const auto row = unconfirmed_.find(seq);
+    if (row == unconfirmed_.end()) continue;
+    seq_of_.erase(row->second.resource_id);
+    unconfirmed_.erase(row);
+    offer_again_.erase(seq);
+  }
   inflight_.clear();
-  last_published_seq_ = 0;  // everything not acknowledged goes again, from the oldest
+  last_published_seq_ = 0;
+  scanned_to_end_ = false;
   ++connection_failures_;
   // The first failure and each change of reason are logged; a broker down for days is not a line
   // per retry.
@@ -35,6 +48,63 @@ void OutboxPublisher::Fail(double now_s, const std::string& why) {
   last_error_ = why;
   next_attempt_s_ = now_s + backoff_s_;
   backoff_s_ = std::min(options_.reconnect_max_s, backoff_s_ * 2);
+}
+
+void OutboxPublisher::OnAcknowledged(int mid) {
+  const auto found = inflight_.find(mid);
+  if (found == inflight_.end()) return;
+  const int64_t seq = found->second;
+  inflight_.erase(found);
+  ++acknowledged_;
+  const auto row = unconfirmed_.find(seq);
+  if (row == unconfirmed_.end()) return;  // its receipt came first
+  row->second.mid = 0;
+  acknowledged_by_time_.insert({row->second.published_s, seq});
+}
+
+void OutboxPublisher::OnReceipt(std::string_view payload) {
+  const std::optional<Receipt> receipt = ParseReceipt(payload);
+  if (!receipt) return;
+  const auto found = seq_of_.find(receipt->resource_id);
+  if (found == seq_of_.end()) {
+    // A row of an earlier process, not reached yet by this one's scan: deleted when it is.
+    constexpr size_t kMaxEarlyReceipts = 100000;
+    if (!scanned_to_end_ && early_receipts_.size() < kMaxEarlyReceipts) {
+      early_receipts_.insert(receipt->resource_id);
+    }
+    return;
+  }
+  const int64_t seq = found->second;
+  const double published_s = unconfirmed_.at(seq).published_s;
+  if (receipt->outcome == ReceiptOutcome::kRejected) {
+    ++rejected_;
+    Log("the hub refused " + receipt->resource_id + " for good; it leaves the outbox (the unit's " +
+        "own records keep it)");
+  }
+  ++receipts_;
+  receipted_rows_.push_back(seq);
+  Forget(seq);
+  last_receipt_s_ = now_s_;
+  probe_interval_s_ = options_.receipt_wait_s;
+  next_probe_s_ = 0;
+  logged_probe_ = false;
+  // The hub is past every row published well before this one: those without a receipt were lost
+  // on the way (a broker that died holding them).
+  while (!acknowledged_by_time_.empty() &&
+         acknowledged_by_time_.begin()->first < published_s - kReceiptOrderSlackS) {
+    offer_again_.insert(acknowledged_by_time_.begin()->second);
+    acknowledged_by_time_.erase(acknowledged_by_time_.begin());
+  }
+}
+
+void OutboxPublisher::Forget(int64_t seq) {
+  const auto row = unconfirmed_.find(seq);
+  if (row == unconfirmed_.end()) return;
+  if (row->second.mid != 0) inflight_.erase(row->second.mid);
+  acknowledged_by_time_.erase({row->second.published_s, seq});
+  seq_of_.erase(row->second.resource_id);
+  offer_again_.erase(seq);
+  unconfirmed_.erase(row);
 }
 
 void OutboxPublisher::TryConnect(double now_s) {
@@ -47,12 +117,17 @@ void OutboxPublisher::TryConnect(double now_s) {
     last_error_ = "the broker refused the connection: " + std::string(text);
   };
   callbacks.disconnected = [this](int) { connected_ = false; };
-  callbacks.acknowledged = [this](int mid) {
-    const auto found = inflight_.find(mid);
-    if (found == inflight_.end()) return;
-    acknowledged_rows_.push_back(found->second);
-    inflight_.erase(found);
-    ++acknowledged_;
+  callbacks.acknowledged = [this](int mid) { OnAcknowledged(mid); };
+  callbacks.subscribed = [this](int granted_qos) {
+    subscribed_ = granted_qos <= 2;
+    if (!subscribed_) {
+      Log("the broker refused the subscription to " + options_.receipts_topic +
+          ": no receipt can come, so no row leaves the outbox (its ACL must let the unit read "
+          "it: pattern read vtherapist/+/%u/receipts)");
+    }
+  };
+  callbacks.message = [this](std::string_view topic, std::string_view payload) {
+    if (topic == options_.receipts_topic) OnReceipt(payload);
   };
   auto client = MqttClient::Create(options_.mqtt, std::move(callbacks));
   if (!client) {
@@ -67,38 +142,103 @@ void OutboxPublisher::TryConnect(double now_s) {
   next_attempt_s_ = now_s + options_.reconnect_max_s;  // the CONNACK must come before this
 }
 
-void OutboxPublisher::DeleteAcknowledged() {
-  if (acknowledged_rows_.empty()) return;
-  auto deleted = store_->DeleteFromOutbox(acknowledged_rows_);
+void OutboxPublisher::DeleteReceipted() {
+  if (receipted_rows_.empty()) return;
+  auto deleted = store_->DeleteFromOutbox(receipted_rows_);
   if (!deleted) {
     // Kept for the next turn (the service may hold the lock for a moment).
     last_error_ = deleted.error().Message();
     return;
   }
-  acknowledged_rows_.clear();
+  receipted_rows_.clear();
+}
+
+bool OutboxPublisher::Offer(int64_t seq, bool again) {
+  auto rows = store_->OutboxAfter(seq - 1, 1);
+  if (!rows) {
+    last_error_ = rows.error().Message();
+    return true;  // tried again on the next turn
+  }
+  if (rows->empty() || rows->front().seq != seq) {
+    Forget(seq);  // no longer in the outbox
+    return true;
+  }
+  const OutboxRow& row = rows->front();
+  auto mid = client_->Publish(options_.topic, row.entry.payload);
+  if (!mid) {
+    last_error_ = mid.error().Message();
+    return false;  // the connection is going; Step notices
+  }
+  Unconfirmed& unconfirmed = unconfirmed_[seq];
+  acknowledged_by_time_.erase({unconfirmed.published_s, seq});
+  unconfirmed.resource_id = row.entry.resource_id;
+  unconfirmed.mid = *mid;
+  unconfirmed.published_s = now_s_;
+  seq_of_[row.entry.resource_id] = seq;
+  inflight_[*mid] = seq;
+  ++published_;
+  if (again) ++offered_again_;
+  return true;
+}
+
+void OutboxPublisher::OfferAgain() {
+  // While no receipt comes at all, one row is offered again, as a probe: its receipt shows the
+  // hub back, and past the rows sent before it.
+  if (offer_again_.empty() && !acknowledged_by_time_.empty() &&
+      now_s_ - last_receipt_s_ >= options_.receipt_wait_s &&
+      now_s_ - acknowledged_by_time_.begin()->first >= options_.receipt_wait_s &&
+      now_s_ >= next_probe_s_) {
+    const int64_t oldest = acknowledged_by_time_.begin()->second;
+    acknowledged_by_time_.erase(acknowledged_by_time_.begin());
+    offer_again_.insert(oldest);
+    if (!logged_probe_) {
+      Log("no receipt from the hub for " +
+          std::to_string(static_cast<int>(now_s_ - last_receipt_s_)) + " s; offering one of the " +
+          std::to_string(unconfirmed_.size()) + " unconfirmed rows again");
+      logged_probe_ = true;
+    }
+    next_probe_s_ = now_s_ + probe_interval_s_;
+    probe_interval_s_ = std::min(kMaxProbeIntervalS, probe_interval_s_ * 2);
+  }
+  while (!offer_again_.empty() && static_cast<int>(inflight_.size()) < options_.max_inflight) {
+    const int64_t seq = *offer_again_.begin();
+    offer_again_.erase(offer_again_.begin());
+    if (!Offer(seq, /*again=*/true)) return;
+  }
 }
 
 void OutboxPublisher::PublishMore() {
-  const int room = options_.max_inflight - static_cast<int>(inflight_.size());
-  if (room <= 0) return;
-  auto rows = store_->OutboxAfter(last_published_seq_, room);
-  if (!rows) {
-    last_error_ = rows.error().Message();
-    return;
-  }
-  for (const OutboxRow& row : *rows) {
-    auto mid = client_->Publish(options_.topic, row.entry.payload);
-    if (!mid) {
-      last_error_ = mid.error().Message();
-      return;  // the connection is going; Step notices
+  OfferAgain();
+  // New rows: those this process has not published (or whose publish the broker never
+  // acknowledged), oldest first.
+  constexpr int kRowsPerRead = 200;
+  while (static_cast<int>(inflight_.size()) < options_.max_inflight && client_) {
+    auto rows = store_->OutboxAfter(last_published_seq_, kRowsPerRead);
+    if (!rows) {
+      last_error_ = rows.error().Message();
+      return;
     }
-    inflight_[*mid] = row.seq;
-    last_published_seq_ = row.seq;
-    ++published_;
+    if (rows->empty()) {
+      scanned_to_end_ = true;  // every receipt from now on is for a row this process sent
+      early_receipts_.clear();
+      return;
+    }
+    for (const OutboxRow& row : *rows) {
+      if (static_cast<int>(inflight_.size()) >= options_.max_inflight) return;
+      last_published_seq_ = row.seq;
+      if (unconfirmed_.count(row.seq) != 0) continue;  // the broker has it; its receipt is due
+      if (early_receipts_.erase(row.entry.resource_id) != 0) {
+        receipted_rows_.push_back(row.seq);
+        ++receipts_;
+        continue;
+      }
+      if (!Offer(row.seq, /*again=*/false)) return;
+    }
   }
 }
 
 void OutboxPublisher::Step(double now_s, int timeout_ms) {
+  now_s_ = now_s;
   if (!client_) {
     if (now_s < next_attempt_s_) {
       poll(nullptr, 0, timeout_ms);
@@ -109,7 +249,7 @@ void OutboxPublisher::Step(double now_s, int timeout_ms) {
   }
   const bool was_connected = connected_;
   if (auto looped = client_->Loop(timeout_ms); !looped) {
-    DeleteAcknowledged();  // what was acknowledged before the loss is still sent
+    DeleteReceipted();  // what was receipted before the loss is still deleted
     Fail(now_s, was_connected ? looped.error().Message()
                               : (last_error_.empty() ? looped.error().Message() : last_error_));
     return;
@@ -123,14 +263,21 @@ void OutboxPublisher::Step(double now_s, int timeout_ms) {
         options_.mqtt.client_id + ", publishing on " + options_.topic);
     backoff_s_ = options_.reconnect_min_s;
     logged_failure_ = false;
+    // The receipts come on the unit's persistent session, queued while it was away.
+    if (auto subscribing = client_->Subscribe(options_.receipts_topic); !subscribing) {
+      Fail(now_s, subscribing.error().Message());
+      return;
+    }
+    // Counted from now: a unit that was offline did not miss receipts it could not get.
+    last_receipt_s_ = std::max(last_receipt_s_, now_s);
   }
-  DeleteAcknowledged();
+  DeleteReceipted();
   PublishMore();
 }
 
 void OutboxPublisher::Stop() {
   if (!client_) return;
-  DeleteAcknowledged();
+  DeleteReceipted();
   client_->Disconnect();
   (void)client_->Loop(100);
   client_.reset();

@@ -1,13 +1,21 @@
 // The uplink's work (issue #23): the outbox's rows (daemon/store/outbox.h) published in order on
-// the unit's topic with QoS 1, each row deleted only after the broker's PUBACK for it. Offline,
-// rows wait in the outbox (the service keeps writing them); on reconnection they drain from the
-// oldest.
+// the unit's topic with QoS 1, each row deleted only once the clinic's hub has sent its receipt
+// (receipt.h), which it does after its database has committed the resource. The broker's PUBACK
+// only opens the window for the next rows: a broker killed before it delivered what it had
+// acknowledged loses that (Mosquitto saves its persistence now and then), so the rows stay until
+// the receipt. Offline, rows wait in the outbox (the service keeps writing them); on
+// reconnection they drain from the oldest.
 //
 // After a lost connection the client is dropped and a new one made: libmosquitto would resend its
 // in-flight messages itself, but then what it holds and what the outbox holds could disagree.
-// Instead every row not yet acknowledged is published again from the outbox, in order: a row
-// whose PUBACK was lost arrives twice, which the receiver's resource ids make harmless
-// (at-least-once; the hub stores a resource id once).
+// Instead every row not yet acknowledged by the broker is published again from the outbox, in
+// order: a row whose PUBACK was lost arrives twice, which the receiver's resource ids make
+// harmless (at-least-once; the hub stores a resource id once). A row the broker acknowledged
+// whose receipt does not come is offered again when the hub is seen to be past it (a receipt for
+// a row published later has come), or, while no receipt comes at all (the hub away, or the
+// broker lost them), as a probe: one row (the one waiting longest since it was sent), after
+// `receipt_wait_s`, then at doubling intervals up to an hour, so a hub away for a day is not sent
+// the outbox again and again; the probe's receipt shows the hub back and past the others.
 //
 // Single-threaded: the caller's loop calls Step. Never throws; failures are logged (throttled)
 // and retried with a backoff.
@@ -16,7 +24,10 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "daemon/store/session_store.h"
@@ -26,10 +37,13 @@ namespace vt::daemon::uplink {
 
 struct PublisherOptions {
   MqttSettings mqtt;
-  // "vtherapist/<site>/<unit>/results".
+  // "vtherapist/<site>/<unit>/results", and the unit's receipts topic (receipt.h).
   std::string topic;
-  // Rows published and not yet acknowledged, at most, >= 1.
+  std::string receipts_topic;
+  // Rows published and not yet acknowledged by the broker, at most, >= 1.
   int max_inflight = 20;
+  // Seconds without any receipt before the oldest row without one is offered again (> 0).
+  double receipt_wait_s = 30.0;
   // Seconds before the first reconnection, doubled after each failure up to the maximum.
   double reconnect_min_s = 1.0;
   double reconnect_max_s = 60.0;
@@ -37,6 +51,13 @@ struct PublisherOptions {
 
 // The topic of a unit's results: vtherapist/<site_id>/<unit_id>/results.
 std::string ResultsTopic(const std::string& site_id, const std::string& unit_id);
+
+// A receipt may come this long before the receipt of a row published earlier (two hubs sharing
+// the stream each keep their own order), seconds: only a row published longer before a receipted
+// one is taken as lost.
+inline constexpr double kReceiptOrderSlackS = 1.0;
+// The longest interval between two probes while no receipt comes, seconds.
+inline constexpr double kMaxProbeIntervalS = 3600.0;
 
 class OutboxPublisher {
  public:
@@ -51,38 +72,88 @@ class OutboxPublisher {
   void Stop();
 
   bool connected() const { return connected_; }
+  // Rows published on this connection that the broker has not acknowledged yet.
   size_t inflight() const { return inflight_.size(); }
+  // Publishes (each offer again counted), the broker's acknowledgements, the hub's receipts
+  // (rejections among them), and offers again of rows whose receipt did not come.
   int64_t published() const { return published_; }
   int64_t acknowledged() const { return acknowledged_; }
+  int64_t receipts() const { return receipts_; }
+  int64_t rejected() const { return rejected_; }
+  int64_t offered_again() const { return offered_again_; }
+  // Rows published by this process that have no receipt yet.
+  size_t unconfirmed() const { return unconfirmed_.size(); }
   int64_t connection_failures() const { return connection_failures_; }
   // The last failure's message (connection, TLS, refusal, store), empty when none yet.
   const std::string& last_error() const { return last_error_; }
 
  private:
+  // A row published by this process without a receipt yet: on this connection awaiting the
+  // broker's PUBACK (`mid` != 0), or acknowledged by the broker (`mid` == 0). `published_s`: its
+  // latest publish.
+  struct Unconfirmed {
+    std::string resource_id;
+    int mid = 0;
+    double published_s = 0;
+  };
+
   void TryConnect(double now_s);
   // Drops the client after a failure `why`; the next try comes after the backoff.
   void Fail(double now_s, const std::string& why);
-  void DeleteAcknowledged();
+  void OnAcknowledged(int mid);
+  void OnReceipt(std::string_view payload);
+  void DeleteReceipted();
+  // Publishes row `seq` (read again from the outbox) if it is still there; false when the
+  // connection failed.
+  bool Offer(int64_t seq, bool again);
+  // Offers again what is due (OfferAgain), then new rows, within the window.
   void PublishMore();
+  // The rows whose receipt is overdue: those the hub is past, and the probe.
+  void OfferAgain();
+  // Forgets row `seq` (its receipt came, or it left the outbox).
+  void Forget(int64_t seq);
   void Log(const std::string& line);
 
   SessionStore* store_;
   PublisherOptions options_;
   std::unique_ptr<MqttClient> client_;
   bool connected_ = false;
+  bool subscribed_ = false;
+  double now_s_ = 0;
   double next_attempt_s_ = -1e300;
   double backoff_s_ = 0;
   // mid -> the row's seq, of rows published on this connection and not yet acknowledged.
   std::map<int, int64_t> inflight_;
-  // Rows acknowledged and not yet deleted.
-  std::vector<int64_t> acknowledged_rows_;
-  // The newest row published on this connection; the next publish starts after it.
+  // seq -> row, of every row published by this process without a receipt.
+  std::map<int64_t, Unconfirmed> unconfirmed_;
+  // Resource id -> seq, to find a receipt's row.
+  std::map<std::string, int64_t> seq_of_;
+  // (published_s, seq) of the rows the broker has acknowledged, oldest first: the candidates for
+  // another offer.
+  std::set<std::pair<double, int64_t>> acknowledged_by_time_;
+  // Rows due for another offer, by seq.
+  std::set<int64_t> offer_again_;
+  // Rows receipted and not yet deleted.
+  std::vector<int64_t> receipted_rows_;
+  // Receipts for rows this process has not published yet (a restarted uplink gets those the
+  // broker kept for it): such a row is deleted when the scan of the outbox reaches it, not sent
+  // again. Kept only until the scan has reached the outbox's end.
+  std::set<std::string> early_receipts_;
+  bool scanned_to_end_ = false;
+  // The newest row looked at on this connection; new rows are published after it.
   int64_t last_published_seq_ = 0;
+  double last_receipt_s_ = 0;
+  double next_probe_s_ = 0;
+  double probe_interval_s_ = 0;
   int64_t published_ = 0;
   int64_t acknowledged_ = 0;
+  int64_t receipts_ = 0;
+  int64_t rejected_ = 0;
+  int64_t offered_again_ = 0;
   int64_t connection_failures_ = 0;
   std::string last_error_;
   bool logged_failure_ = false;
+  bool logged_probe_ = false;
 };
 
 }  // namespace vt::daemon::uplink

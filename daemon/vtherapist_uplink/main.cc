@@ -14,6 +14,7 @@
 #include "daemon/store/session_store.h"
 #include "daemon/uplink/certificate_name.h"
 #include "daemon/uplink/outbox_publisher.h"
+#include "daemon/uplink/receipt.h"
 
 namespace {
 
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
                  "the session database whose outbox is sent (default "
                  "/var/lib/vtherapist/sessions.db)");
   app.add_flag("--exit-when-empty", exit_when_empty,
-               "stop once the outbox is empty and every row acknowledged (tests, a manual drain)");
+               "stop once the outbox is empty, every row receipted by the hub (tests, a manual "
+               "drain)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,13 +86,18 @@ int main(int argc, char** argv) {
                   config->ca_file,     config->cert_file,
                   config->key_file};
   options.topic = vt::daemon::uplink::ResultsTopic(config->site_id, config->unit_id);
+  options.receipts_topic = vt::daemon::uplink::ReceiptsTopic(config->site_id, config->unit_id);
   options.max_inflight = config->max_inflight;
+  options.receipt_wait_s = config->receipt_wait_s;
   vt::daemon::uplink::OutboxPublisher publisher(&*store, options);
 
   struct sigaction action {};
   action.sa_handler = [](int signal) { stop_signal = signal; };
   sigaction(SIGTERM, &action, nullptr);
   sigaction(SIGINT, &action, nullptr);
+  // A broker that dies while a write is under way must be an error to handle (reconnect and
+  // offer again), not the end of the process, as in vtherapist-hub.
+  signal(SIGPIPE, SIG_IGN);
   while (stop_signal == 0) {
     publisher.Step(vt::MonotonicSeconds(), 100);
     if (exit_when_empty && publisher.connected() && publisher.inflight() == 0) {
@@ -99,8 +106,13 @@ int main(int argc, char** argv) {
     }
   }
   publisher.Stop();
-  std::fprintf(stderr, "vtherapist-uplink: stopping; %lld published, %lld acknowledged\n",
+  std::fprintf(stderr,
+               "vtherapist-uplink: stopping; %lld published (%lld offered again), %lld "
+               "acknowledged by the broker, %lld receipted by the hub (%lld refused)\n",
                static_cast<long long>(publisher.published()),
-               static_cast<long long>(publisher.acknowledged()));
+               static_cast<long long>(publisher.offered_again()),
+               static_cast<long long>(publisher.acknowledged()),
+               static_cast<long long>(publisher.receipts()),
+               static_cast<long long>(publisher.rejected()));
   return 0;
 }

@@ -283,6 +283,7 @@ TEST(DaemonConfig, ReplayAndOpenNiSources) {
       WriteConfig(dir, std::string("[body_source]\nkind = \"openni\"\n") + kMinimalConfig));
   ASSERT_TRUE(config.ok()) << config.error().Message();
   EXPECT_EQ(config->body_source.uri, "");
+  EXPECT_EQ(config->body_source.tracker_model, "");
 }
 
 TEST(DaemonConfig, RelativePathsAreResolvedAgainstTheConfigFilesDirectory) {
@@ -332,6 +333,20 @@ void ExpectErrors(const std::vector<BadCase>& cases) {
 std::string With(const std::string& head) { return head + kMinimalConfig; }
 // kMinimalConfig's exercise (table at line 3) followed by `tail` from line 5.
 std::string Exercise(const std::string& tail) { return kMinimalConfig + tail; }
+
+TEST(DaemonConfig, TheTrackersModelIsAFileBesideTheConfiguration) {
+  const auto dir = ConfigTestDir();
+  WriteFile(dir, "models/parts.forest", "");
+  auto config = LoadDaemonConfig(WriteConfig(
+      dir, std::string("[tracker]\nmodel = \"models/parts.forest\"\n") + kMinimalConfig));
+  ASSERT_TRUE(config.ok()) << config.error().Message();
+  EXPECT_EQ(config->body_source.tracker_model, Normal(dir / "models/parts.forest"));
+  ExpectErrors({
+      {With("[tracker]\nmodel = \"gone.forest\"\n"), 2,
+       "tracker.model: \"" + Normal(dir / "gone.forest") + "\" does not exist"},
+      {With("[tracker]\nmodle = \"gone.forest\"\n"), 2, "tracker.modle: unknown key"},
+  });
+}
 
 TEST(DaemonConfig, UnknownKeysAreErrors) {
   ExpectErrors({
@@ -431,7 +446,7 @@ TEST(DaemonConfig, UnknownEnumValuesAreErrors) {
       {With("[buttons]\nkind = \"gpiod\"\nstart_line = 1\nstop_line = 2\nbias = \"up\"\n"), 5,
        "buttons.bias: \"up\" is not one of \"as-is\", \"disable\", \"pull-up\", \"pull-down\""},
       {With("[render]\nsink = \"x11\"\n"), 2,
-       "render.sink: \"x11\" is not one of \"none\", \"png\", \"kms\""},
+       "render.sink: \"x11\" is not one of \"none\", \"png\", \"kms\", \"wayland\""},
       {With("[render]\nbackend = \"vulkan\"\n"), 2,
        "render.backend: \"vulkan\" is not one of \"auto\", \"egl-device\", \"egl-surfaceless\", "
        "\"osmesa\""},
@@ -466,6 +481,12 @@ TEST(DaemonConfig, KeysOfAnotherKindAreErrors) {
        "render.png_dir: only for sink = \"png\" (sink is \"none\")"},
       {With("[render]\nsink = \"png\"\nkms_device = \"/dev/dri/card0\"\n"), 3,
        "render.kms_device: only for sink = \"kms\" (sink is \"png\")"},
+      {With("[render]\nsink = \"wayland\"\nkms_device = \"/dev/dri/card0\"\n"), 3,
+       "render.kms_device: only for sink = \"kms\" (sink is \"wayland\")"},
+      // The wayland sink draws through EGL on the compositor's display, whatever the back end.
+      {With("[render]\nsink = \"wayland\"\nbackend = \"osmesa\"\n"), 3,
+       "render.backend: only \"auto\" for sink = \"wayland\" (it draws through EGL on the "
+       "compositor's display)"},
   });
 }
 
@@ -590,6 +611,7 @@ TEST(DaemonConfig, KindNamesMatchTheFilesSpelling) {
   EXPECT_EQ(ButtonsKindName(ButtonsKind::kScripted), "scripted");
   EXPECT_EQ(hal::GpioBiasName(hal::GpioBias::kPullDown), "pull-down");
   EXPECT_EQ(RenderSinkKindName(RenderSinkKind::kKms), "kms");
+  EXPECT_EQ(RenderSinkKindName(RenderSinkKind::kWayland), "wayland");
 }
 
 }  // namespace

@@ -41,6 +41,7 @@ TEST(UplinkConfig, IsOffByDefault) {
   EXPECT_FALSE(config->uplink.enabled);
   EXPECT_EQ(config->uplink.broker_port, 8883);
   EXPECT_EQ(config->uplink.outbox_max_rows, 50000);
+  EXPECT_EQ(config->uplink.receipt_wait_s, 30);
   // The shipped embedded default keeps its results at home too.
   auto shipped = LoadUplinkConfig(test::ConfigDir() + "/vtherapist.toml");
   ASSERT_TRUE(shipped) << shipped.error().Message();
@@ -50,13 +51,15 @@ TEST(UplinkConfig, IsOffByDefault) {
 TEST(UplinkConfig, ReadsAnEnabledTableWithPathsAgainstTheFile) {
   const fs::path dir = ConfigTestDir();
   const std::string path = WriteConfig(dir, std::string(kMinimalConfig) + EnabledUplink(dir) +
-                                                "broker_port = 18883\noutbox_max_rows = 500\n");
+                                                "broker_port = 18883\noutbox_max_rows = 500\n"
+                                                "receipt_wait_s = 5\n");
   auto config = LoadDaemonConfig(path);
   ASSERT_TRUE(config) << config.error().Message();
   const UplinkConfig& u = config->uplink;
   EXPECT_TRUE(u.enabled);
   EXPECT_EQ(u.broker_host, "hub.clinic.lan");
   EXPECT_EQ(u.broker_port, 18883);
+  EXPECT_EQ(u.receipt_wait_s, 5);
   EXPECT_EQ(u.ca_file, (dir / "tls/ca.pem").lexically_normal().string());
   EXPECT_EQ(u.site_id, "clinic-7");
   EXPECT_EQ(u.unit_id, "unit-3");

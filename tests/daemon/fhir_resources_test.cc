@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -86,8 +85,8 @@ bool IsFhirId(const std::string& id) {
   // FHIR R4's id type: [A-Za-z0-9\-\.]{1,64}.
   if (id.empty() || id.size() > 64) return false;
   return std::all_of(id.begin(), id.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-           c == '-' || c == '.';
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' ||
+           c == '.';
   });
 }
 
@@ -216,7 +215,9 @@ TEST(FhirEncounter, IsFinishedWithTheOutcomeOnceTheSessionEnded) {
   json open = EncounterResource(Identity(), session);
   EXPECT_EQ(open["status"], "in-progress");
   EXPECT_EQ(open["period"], json({{"start", "2024-05-01T07:30:00.000Z"}}));
-  EXPECT_FALSE(open.contains("extension"));
+  // Only the unit's record: no outcome before the end.
+  ASSERT_EQ(open["extension"].size(), 1u);
+  EXPECT_EQ(open["extension"][0]["url"], kSessionRecordExtension);
   session.end = SessionEnd{"2024-05-01T10:05:30+02:00", SessionStatus::kStopped, "3 of 30"};
   const json ended = EncounterResource(Identity(), session);
   EXPECT_EQ(ended["resourceType"], "Encounter");
@@ -264,7 +265,7 @@ TEST(FhirOutboxEncoder, EntriesNameTheirResourceAndAreCompactJson) {
   EXPECT_EQ(encoder.RepetitionAdded(Session(), Exercise(), Repetition(2)), entries);
   StoredSession ended = Session();
   ended.end = SessionEnd{"2024-05-01T10:00:00+02:00", SessionStatus::kCompleted, ""};
-  const auto encounter = encoder.SessionEnded(ended);
+  const auto encounter = encoder.SessionEnded(ended, {});
   ASSERT_EQ(encounter.size(), 1u);
   EXPECT_EQ(encounter[0].resource_type, "Encounter");
   EXPECT_EQ(encounter[0].created, "2024-05-01T10:00:00+02:00");

@@ -282,7 +282,10 @@ class ThrowingEncoder : public OutboxEncoder {
                                            const Stored<RepetitionRecord>&) const override {
     throw std::runtime_error("cannot encode");
   }
-  std::vector<OutboxEntry> SessionEnded(const StoredSession&) const override { return {}; }
+  std::vector<OutboxEntry> SessionEnded(const StoredSession&,
+                                        std::span<const Stored<EventRecord>>) const override {
+    return {};
+  }
 };
 
 TEST_F(OutboxTest, AnEncoderThatThrowsCostsTheRowNotTheRepetition) {

@@ -1,6 +1,7 @@
-// Checks the shipped units, systemd/vtherapistd.service, systemd/vtherapist-uplink.service and
-// systemd/vtherapist-hub.service, with systemd's own tools: each must verify cleanly and its
-// security exposure must stay at most 2.0 ("OK").
+// Checks the shipped units, systemd/vtherapistd.service, systemd/vtherapist-uplink.service,
+// systemd/vtherapist-hub.service and systemd/vtherapist-kiosk.service, with systemd's own tools:
+// each must verify cleanly and its security exposure must stay at most 2.0 ("OK"); and the
+// kiosk's user, systemd/vtherapist.sysusers, must be made by systemd-sysusers.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -60,6 +61,19 @@ const ShippedUnit kHub = {
     {"User=vtherapist-hub\n", "DynamicUser=yes\n", "PrivateDevices=yes\n", "DevicePolicy=closed\n",
      "CapabilityBoundingSet=\n", "RestrictAddressFamilies=AF_INET AF_INET6 AF_UNIX\n",
      "RestartPreventExitStatus=78\n"}};
+const ShippedUnit kKiosk = {
+    "vtherapist-kiosk.service",
+    "/usr/bin/cage",
+    "ExecStart=/usr/bin/cage -d -- /usr/bin/vtherapistd --config /etc/vtherapist/vtherapist.toml "
+    "--db /var/lib/vtherapist/sessions.db",
+    // cage on tty1 in a logind session of the appliance's user, in place of the console's login
+    // and of the headless service; the daemon's notifications come from cage's child; the daemon
+    // is stopped before cage, and cage's exit 0 still restarts.
+    {"PAMName=vtherapist-kiosk\n", "TTYPath=/dev/tty1\n", "StandardInput=tty-fail\n",
+     "UtmpIdentifier=tty1\n", "Conflicts=getty@tty1.service vtherapistd.service\n", "Type=notify\n",
+     "NotifyAccess=all\n", "WatchdogSec=", "ExecStop=/bin/sh -c 'pkill -TERM -P ${MAINPID};",
+     "Restart=always\n", "User=vtherapist\n", "StateDirectory=vtherapist\n",
+     "DevicePolicy=closed\n", "CapabilityBoundingSet=\n", "IPAddressDeny=any\n"}};
 // The most exposure the unit may have (systemd-analyze security: up to 2.0 is "OK").
 constexpr double kMaxExposure = 2.0;
 
@@ -154,11 +168,32 @@ TEST_P(SystemdUnitTest, KeepsItsContractWithTheProgram) {
 
 // Named by the unit (gtest names allow only letters, digits and '_').
 std::string UnitTestName(const ::testing::TestParamInfo<ShippedUnit>& unit) {
-  return unit.index == 0 ? "Service" : unit.index == 1 ? "Uplink" : "Hub";
+  constexpr const char* kNames[] = {"Service", "Uplink", "Hub", "Kiosk"};
+  return kNames[unit.index];
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, SystemdUnitTest, ::testing::Values(kService, kUplink, kHub),
-                         UnitTestName);
+INSTANTIATE_TEST_SUITE_P(Shipped, SystemdUnitTest,
+                         ::testing::Values(kService, kUplink, kHub, kKiosk), UnitTestName);
+
+// The kiosk's user is static (logind and PAM know only users the system knows): systemd-sysusers
+// makes it from systemd/vtherapist.sysusers, here in an empty root, saying nothing else.
+TEST(SystemdSysusers, MakesTheAppliancesUser) {
+  if (RunCommand("systemd-sysusers --version").exit_status != 0) {
+    GTEST_SKIP() << "systemd-sysusers is not installed (Debian package systemd)";
+  }
+  const fs::path root = test::TempDir("sysusers_" + std::to_string(getpid()));
+  fs::create_directories(root / "etc");
+  const fs::path file = fs::path(vt::test::SystemdDir()) / "vtherapist.sysusers";
+  const CommandResult result =
+      RunCommand("systemd-sysusers --root='" + root.string() + "' '" + file.string() + "'");
+  EXPECT_EQ(result.exit_status, 0) << result.output;
+  EXPECT_EQ(result.output.find("gnor"), std::string::npos) << result.output;  // "ignoring"
+  const std::string passwd = ReadFile(root / "etc/passwd");
+  EXPECT_EQ(passwd.rfind("vtherapist:x:", 0), 0u) << passwd;
+  EXPECT_NE(passwd.find(":/:/usr/sbin/nologin"), std::string::npos) << passwd;
+  std::error_code ignored;
+  fs::remove_all(root, ignored);
+}
 
 }  // namespace
 }  // namespace vt::daemon

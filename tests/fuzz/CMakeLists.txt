@@ -14,6 +14,7 @@ set(vt_fuzz_harnesses
     oni_file_check:vision
     human_body:vision
     depth_manifest:vision
+    part_forest_file:vision
     result_message:daemon_hub)
 
 foreach(entry ${vt_fuzz_harnesses})

@@ -2,7 +2,8 @@
 // first byte picks the topic (the unit's own, another unit's, a bad one), the rest is the
 // payload. Invariants: never a crash; a refusal names the topic and gives a one-line reason; an
 // accepted message has an id of its type's prefix and 32 hex digits, the topic's site and unit, a
-// 64-digit pseudonym and an encounter id.
+// 64-digit pseudonym and an encounter id; the id of a refused one, for its receipt, is a FHIR id
+// or empty.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -24,6 +25,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     VT_FUZZ_CHECK(error.file == topic, "the error names " + error.file);
     VT_FUZZ_CHECK(!error.reason.empty() && error.reason.find('\n') == std::string::npos,
                   error.reason);
+    // The id a rejection's receipt names, when it can be read: a FHIR id, never more.
+    const std::string id = vt::daemon::hub::RejectedResourceId(payload, 65536);
+    VT_FUZZ_CHECK(id.size() <= 64 && id.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
+                                                          "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                          "0123456789-.") == std::string::npos,
+                  id);
     return 0;
   }
   VT_FUZZ_CHECK(topic != kTopics[2], "accepted on a bad topic");

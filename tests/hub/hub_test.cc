@@ -24,8 +24,10 @@
 
 #include "daemon/hub/result_ingest.h"
 #include "daemon/uplink/mqtt_client.h"
+#include "daemon/uplink/receipt.h"
 #include "fleet_resources.h"
 #include "test_postgres.h"
+#include "test_programs.h"
 #include "test_support.h"
 #include "uplink/test_broker.h"
 
@@ -36,27 +38,12 @@ namespace fs = std::filesystem;
 
 constexpr char kDatabase[] = "vtherapist";
 
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double Now() { return test::SteadySeconds(); }
+using test::WaitFor;
+std::string ReadText(const fs::path& path) { return test::ReadLog(path); }
 
-bool WaitFor(const std::function<bool()>& done, double seconds) {
-  const double end = Now() + seconds;
-  while (!done()) {
-    if (Now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// A unit as the broker sees it: its certificate, publishing on its topic with QoS 1.
+// A unit as the broker sees it: its certificate, publishing on its topic with QoS 1, and
+// subscribed to its receipts (daemon/uplink/receipt.h), which it keeps.
 class UnitPublisher {
  public:
   bool Connect(const test::TestBroker& broker, const std::string& unit) {
@@ -64,6 +51,10 @@ class UnitPublisher {
     uplink::MqttClient::Callbacks callbacks;
     callbacks.connected = [this](int code, std::string_view) { connected_ = code == 0; };
     callbacks.acknowledged = [this](int) { ++acknowledged_; };
+    callbacks.subscribed = [this](int granted_qos) { subscribed_ = granted_qos <= 2; };
+    callbacks.message = [this](std::string_view, std::string_view payload) {
+      receipts.emplace_back(payload);
+    };
     auto client = uplink::MqttClient::Create({"localhost", broker.port(), 30, "test-" + unit,
                                               broker.Ca(), broker.Cert(unit), broker.Key(unit)},
                                              std::move(callbacks));
@@ -76,7 +67,13 @@ class UnitPublisher {
       ADD_FAILURE() << connected.error().Message();
       return false;
     }
-    return Pump([&] { return connected_; });
+    if (!Pump([&] { return connected_; })) return false;
+    if (auto subscribing = client_->Subscribe(uplink::ReceiptsTopic("clinic", unit));
+        !subscribing) {
+      ADD_FAILURE() << subscribing.error().Message();
+      return false;
+    }
+    return Pump([&] { return subscribed_; });
   }
   // Publishes every payload and waits until the broker has acknowledged them all.
   bool Publish(const std::vector<std::string>& payloads) {
@@ -89,8 +86,7 @@ class UnitPublisher {
     }
     return Pump([&] { return acknowledged_ >= target; });
   }
-
- private:
+  // Runs the network until `done` (20 s at most; a failure is recorded).
   bool Pump(const std::function<bool()>& done) {
     const double end = Now() + 20;
     while (!done()) {
@@ -102,9 +98,13 @@ class UnitPublisher {
     return true;
   }
 
+  std::vector<std::string> receipts;
+
+ private:
   std::string topic_;
   std::unique_ptr<uplink::MqttClient> client_;
   bool connected_ = false;
+  bool subscribed_ = false;
   int acknowledged_ = 0;
 };
 
@@ -134,10 +134,7 @@ class HubTest : public ::testing::Test {
     ASSERT_TRUE(postgres_.CreateDatabase(kDatabase));
   }
   void TearDown() override {
-    for (pid_t pid : hubs_) {
-      kill(pid, SIGKILL);
-      waitpid(pid, nullptr, 0);
-    }
+    hubs_.clear();  // SIGKILL, as a crash would
     postgres_.Stop();
     broker_.Stop();
     std::error_code ignored;
@@ -174,43 +171,19 @@ class HubTest : public ::testing::Test {
   }
 
   // Starts the vtherapist-hub program as `client_id`; waits until it has subscribed.
-  pid_t StartHub(const std::string& client_id) {
-    const fs::path config = dir_ / (client_id + ".toml");
-    std::ofstream(config) << "[broker]\nhost = \"localhost\"\nport = " << broker_.port() << "\n"
-                          << "ca_file = \"" << broker_.Ca() << "\"\ncert_file = \""
-                          << broker_.Cert("hub") << "\"\nkey_file = \"" << broker_.Key("hub")
-                          << "\"\nclient_id = \"" << client_id
-                          << "\"\nshare_group = \"test-hubs\"\nsession_expiry_s = 3600\n"
-                          << "[database]\nconninfo = \"" << postgres_.Uri(kDatabase) << "\"\n";
-    const fs::path log = dir_ / (client_id + ".log");
-    const size_t logged = ReadText(log).size();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      freopen(log.c_str(), "a", stderr);
-      const std::string binary = test::HubBinary();
-      execl(binary.c_str(), binary.c_str(), "--config", config.c_str(),
-            static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    hubs_.push_back(pid);
-    EXPECT_TRUE(WaitFor(
-        [&] { return ReadText(log).find("subscribed to", logged) != std::string::npos; }, 15))
-        << ReadText(log);
-    return pid;
+  test::HubProgram& StartHub(const std::string& client_id) {
+    hubs_.push_back(
+        std::make_unique<test::HubProgram>(broker_, postgres_.Uri(kDatabase), client_id));
+    hubs_.back()->Start();
+    return *hubs_.back();
   }
-  // Ends hub `pid` with `signal` and returns its wait status.
-  int EndHub(pid_t pid, int signal) {
-    kill(pid, signal);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    hubs_.erase(std::remove(hubs_.begin(), hubs_.end(), pid), hubs_.end());
-    return status;
-  }
+  // Ends `hub` with `signal` and returns its wait status.
+  int EndHub(test::HubProgram& hub, int signal) { return hub.End(signal); }
 
   fs::path dir_;
   test::TestBroker broker_;
   test::TestPostgres postgres_;
-  std::vector<pid_t> hubs_;
+  std::vector<std::unique_ptr<test::HubProgram>> hubs_;
 };
 
 TEST_F(HubTest, StoresEveryMessageOnceWithItsColumns) {
@@ -256,6 +229,31 @@ TEST_F(HubTest, AMessageDeliveredTwiceIsStoredOnce) {
   EXPECT_EQ(ingest.counts().stored, 1);
   EXPECT_EQ(ingest.counts().duplicates, 2);
   EXPECT_EQ(Stored(), 1);
+}
+
+TEST_F(HubTest, EachMessageIsReceiptedToItsUnitOnceStoredOrRefused) {
+  ResultIngest ingest(Options("hub-1"));
+  ASSERT_TRUE(StepUntil(ingest, [&] { return ingest.subscribed(); })) << ingest.last_error();
+  UnitPublisher unit;
+  ASSERT_TRUE(unit.Connect(broker_, "unit-a"));
+  const std::vector<std::string> two = Observations(2);
+  nlohmann::json invalid = nlohmann::json::parse(Observations(1, 2)[0]);
+  invalid.erase("subject");
+  ASSERT_TRUE(unit.Publish({two[0], two[1], two[0], invalid.dump(), "{\"resourceType\""}));
+  ASSERT_TRUE(StepUntil(ingest, [&] { return ingest.counts().received == 5; }));
+  ASSERT_TRUE(unit.Pump([&] {
+    ingest.Step(Now(), 10);
+    return unit.receipts.size() >= 4;
+  }));
+  const auto id = [](const std::string& text) {
+    return nlohmann::json::parse(text)["id"].get<std::string>();
+  };
+  // Stored, stored, a duplicate, a rejection whose id can be read; nothing for the one that is
+  // not even JSON (its unit offers it again, and it is rejected again).
+  EXPECT_EQ(unit.receipts, (std::vector<std::string>{"stored " + id(two[0]), "stored " + id(two[1]),
+                                                     "duplicate " + id(two[0]),
+                                                     "rejected " + id(invalid.dump())}));
+  EXPECT_EQ(ingest.counts().receipts, 4);
 }
 
 TEST_F(HubTest, BadMessagesAreRejectedCountedAndTheStreamGoesOn) {
@@ -311,7 +309,7 @@ TEST_F(HubTest, ADatabaseThatGoesAwayLosesNothing) {
 }
 
 TEST_F(HubTest, AHubKilledMidTransactionLosesNothing) {
-  const pid_t hub = StartHub("hub-1");
+  test::HubProgram& hub = StartHub("hub-1");
   ASSERT_FALSE(HasFailure());
   // A lock held by the test makes the hub's INSERT wait inside its message callback: killed
   // there, the hub has neither committed nor acknowledged.
@@ -341,7 +339,7 @@ TEST_F(HubTest, AHubKilledMidTransactionLosesNothing) {
   EXPECT_EQ(Stored(), 0);  // the killed transaction never committed
 
   // The same hub again: its session gives back what it had not acknowledged.
-  const pid_t again = StartHub("hub-1");
+  test::HubProgram& again = StartHub("hub-1");
   EXPECT_TRUE(WaitFor([&] { return Stored() == 3; }, 15)) << Stored();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(Stored(), 3);
@@ -352,7 +350,7 @@ TEST_F(HubTest, AHubKilledMidTransactionLosesNothing) {
 
 TEST_F(HubTest, AHubKilledMidStreamAndRestartedLosesAndDoublesNothing) {
   constexpr int kMessages = 300;
-  const pid_t hub = StartHub("hub-1");
+  test::HubProgram& hub = StartHub("hub-1");
   ASSERT_FALSE(HasFailure());
   UnitPublisher unit;
   ASSERT_TRUE(unit.Connect(broker_, "unit-a"));
@@ -361,7 +359,7 @@ TEST_F(HubTest, AHubKilledMidStreamAndRestartedLosesAndDoublesNothing) {
   EndHub(hub, SIGKILL);
   const long long at_kill = Stored();
   EXPECT_LT(at_kill, kMessages) << "the hub was not killed mid-stream; make the stream longer";
-  const pid_t again = StartHub("hub-1");
+  test::HubProgram& again = StartHub("hub-1");
   EXPECT_TRUE(WaitFor([&] { return Stored() == kMessages; }, 30)) << Stored();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(Stored(), kMessages);

@@ -182,5 +182,20 @@ TEST(FhirDateTime, IsCheckedAsPostgresqlWillReadIt) {
   }
 }
 
+TEST(RejectedResourceId, IsTheIdOfARefusedResourceWhenItIsAFhirId) {
+  json invalid = json::parse(test::ObservationText(test::Unit("unit-a"), 7, 2));
+  const std::string id = invalid["id"];
+  invalid.erase("subject");
+  EXPECT_EQ(RejectedResourceId(invalid.dump()), id);
+  EXPECT_EQ(RejectedResourceId("{\"id\": \"obs-1.a\"}"), "obs-1.a");
+  EXPECT_EQ(RejectedResourceId("{\"id\": \"a b\"}"), "");
+  EXPECT_EQ(RejectedResourceId("{\"id\": \"" + std::string(65, 'a') + "\"}"), "");
+  EXPECT_EQ(RejectedResourceId("{\"id\": 7}"), "");
+  EXPECT_EQ(RejectedResourceId("[\"id\"]"), "");
+  EXPECT_EQ(RejectedResourceId("{\"id\": \"obs-1\""), "");  // not JSON
+  EXPECT_EQ(RejectedResourceId("{\"n\": 1e999999, \"id\": \"obs-1\"}"), "");
+  EXPECT_EQ(RejectedResourceId(invalid.dump(), 16), "");  // larger than the limit
+}
+
 }  // namespace
 }  // namespace vt::daemon::hub

@@ -132,6 +132,16 @@ class TestPostgres {
       ADD_FAILURE() << sql << ": " << PQerrorMessage(connection_.get());
       return false;
     }
+    // The first column of the first row of `sql` ("" when none, or on a failure, recorded).
+    std::string Value(const std::string& sql) {
+      std::unique_ptr<PGresult, void (*)(PGresult*)> result(PQexec(connection_.get(), sql.c_str()),
+                                                            PQclear);
+      if (PQresultStatus(result.get()) != PGRES_TUPLES_OK) {
+        ADD_FAILURE() << sql << ": " << PQerrorMessage(connection_.get());
+        return "";
+      }
+      return PQntuples(result.get()) > 0 ? PQgetvalue(result.get(), 0, 0) : "";
+    }
 
    private:
     std::unique_ptr<PGconn, void (*)(PGconn*)> connection_;

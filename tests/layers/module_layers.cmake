@@ -27,7 +27,7 @@ set(allowed_daemon/uplink "base;daemon/store")
 set(allowed_daemon/vtherapist_uplink "base;config;daemon/store;daemon/uplink")
 set(allowed_daemon/hub "base;daemon/store;daemon/fleet;daemon/uplink")
 set(allowed_daemon/vtherapist_hub "base;config;daemon/uplink;daemon/hub")
-set(allowed_daemon/report "base;motion;daemon/store")
+set(allowed_daemon/report "base;motion;daemon/store;daemon/fleet")
 set(allowed_daemon/cli "base;motion;vision;config;hal;render;daemon/store;daemon/core;daemon/report")
 set(allowed_daemon/vtherapistd "base;motion;config;hal;render;daemon/store;daemon/core")
 set(modules base motion vision config hal render daemon/store daemon/fleet daemon/core daemon/report

@@ -80,6 +80,15 @@ class TestBroker {
     waitpid(pid_, &status, 0);
     pid_ = -1;
   }
+  // SIGKILL, as a crash would: what the broker held since its last save of its persistence is
+  // gone.
+  void Kill() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+  }
   ~TestBroker() { Stop(); }
 
   int port() const { return port_; }

@@ -1,16 +1,20 @@
 // The uplink against a real Mosquitto with the shipped configuration (test_broker.h): every row
-// arrives once and leaves the outbox only once acknowledged; rows written while the broker is
-// down drain in order; a certificate of another CA and a publish on another unit's topic are
-// refused. And the vtherapist-uplink program from its configuration.
+// arrives once and leaves the outbox only once the hub's receipt has come; a row whose receipt
+// does not come is offered again, at once when the hub is past it, as a sparse probe while no
+// receipt comes at all; rows written while the broker is down drain in order; a certificate of
+// another CA and a publish on another unit's topic are refused. And the vtherapist-uplink program
+// from its configuration.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +24,7 @@
 #include "daemon/uplink/certificate_name.h"
 #include "daemon/uplink/mqtt_client.h"
 #include "daemon/uplink/outbox_publisher.h"
+#include "daemon/uplink/receipt.h"
 #include "test_broker.h"
 #include "test_support.h"
 
@@ -32,8 +37,15 @@ double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// The resource id of a test row's payload, {"resourceType":"Observation","id":"obs-N"}.
+std::string IdOf(std::string_view payload) {
+  const size_t start = payload.find("\"id\":\"") + 6;
+  return std::string(payload.substr(start, payload.find('"', start) - start));
+}
+
 // The hub's side, as a test sees it: a persistent session (CN "hub") subscribed to every
-// unit's results, keeping what arrives.
+// unit's results, keeping what arrives and sending the unit its receipt for each, as the hub does
+// once it has stored it (unless `receipts` is false, or the id is in `withheld`).
 class TestSubscriber {
  public:
   bool Connect(const test::TestBroker& broker) {
@@ -43,6 +55,9 @@ class TestSubscriber {
     callbacks.message = [this](std::string_view topic, std::string_view payload) {
       topics.emplace_back(topic);
       payloads.emplace_back(payload);
+      const std::string id = IdOf(payload);
+      if (!receipts || std::count(withheld.begin(), withheld.end(), id) > 0) return;
+      Receipt(std::string(topic), id);
     };
     auto client = MqttClient::Create({"localhost", broker.port(), 30, "test-hub", broker.Ca(),
                                       broker.Cert("hub"), broker.Key("hub")},
@@ -58,7 +73,7 @@ class TestSubscriber {
       return false;
     }
     if (!PumpUntil([&] { return connected_; })) return false;
-    if (auto subscribed = client_->Subscribe("vtherapist/#"); !subscribed) return false;
+    if (auto subscribed = client_->Subscribe("vtherapist/+/+/results"); !subscribed) return false;
     return PumpUntil([&] { return subscribed_; });
   }
   // Runs the network until `done` or 5 s.
@@ -74,8 +89,19 @@ class TestSubscriber {
     const double end = Now() + seconds;
     while (Now() < end) (void)client_->Loop(20);
   }
+  // Sends the receipt for resource `id` that came on the results topic `topic`.
+  void Receipt(const std::string& topic, const std::string& id) {
+    const std::string receipts_topic = topic.substr(0, topic.rfind('/')) + "/receipts";
+    EXPECT_TRUE(client_->Publish(receipts_topic, ReceiptText({ReceiptOutcome::kStored, id})));
+  }
+  // How many times `payload` arrived.
+  long Count(const std::string& payload) const {
+    return std::count(payloads.begin(), payloads.end(), payload);
+  }
 
   std::vector<std::string> topics, payloads;
+  bool receipts = true;
+  std::vector<std::string> withheld;
 
  private:
   std::unique_ptr<MqttClient> client_;
@@ -114,6 +140,7 @@ class UplinkTest : public ::testing::Test {
                     broker_.Cert(identity),
                     broker_.Key(identity)};
     options.topic = ResultsTopic("clinic", topic_unit.empty() ? identity : topic_unit);
+    options.receipts_topic = ReceiptsTopic("clinic", topic_unit.empty() ? identity : topic_unit);
     options.max_inflight = 3;  // fewer than the rows, so the outbox is read in several turns
     options.reconnect_min_s = 0.1;
     options.reconnect_max_s = 0.4;
@@ -142,6 +169,12 @@ class UplinkTest : public ::testing::Test {
       if (subscriber != nullptr) subscriber->Pump(0.01);
     }
     return true;
+  }
+
+  // Steps `publisher` (and the subscriber) for `seconds`.
+  void StepFor(OutboxPublisher& publisher, TestSubscriber* subscriber, double seconds) {
+    StepUntil(
+        publisher, subscriber, [] { return false; }, seconds);
   }
 
   static std::string Payload(int i) {
@@ -225,12 +258,78 @@ TEST_F(UplinkTest, AUnitPublishingOnAnotherUnitsTopicReachesNoOne) {
   ASSERT_TRUE(StepUntil(impostor, &hub, [&] { return impostor.acknowledged() == 2; }));
   hub.Pump(0.3);
   EXPECT_TRUE(hub.payloads.empty());
+  // Nor are they lost: no receipt came for them, so they are still in the outbox.
+  EXPECT_EQ(Pending(), 2);
   // unit-b on its own topic is delivered: the ACL, not the path, dropped the first two.
   AddRows(3, 1);
   OutboxPublisher own(&*store_, Options("unit-b"));
-  ASSERT_TRUE(StepUntil(own, &hub, [&] { return hub.payloads.size() == 1; }));
+  ASSERT_TRUE(StepUntil(own, &hub, [&] { return hub.payloads.size() == 3 && Pending() == 0; }));
   EXPECT_EQ(hub.topics[0], "vtherapist/clinic/unit-b/results");
-  EXPECT_EQ(hub.payloads[0], Payload(3));
+  EXPECT_EQ(hub.payloads, (std::vector<std::string>{Payload(1), Payload(2), Payload(3)}));
+}
+
+TEST_F(UplinkTest, ARowLeavesTheOutboxOnlyWithItsReceipt) {
+  TestSubscriber hub;
+  hub.receipts = false;
+  ASSERT_TRUE(hub.Connect(broker_));
+  AddRows(1, 4);
+  OutboxPublisher publisher(&*store_, Options("unit-a"));
+  ASSERT_TRUE(StepUntil(publisher, &hub, [&] { return publisher.acknowledged() == 4; }));
+  StepFor(publisher, &hub, 0.3);
+  EXPECT_EQ(Pending(), 4);  // the broker has them all, the hub has confirmed none
+  EXPECT_EQ(publisher.unconfirmed(), 4u);
+  hub.Receipt("vtherapist/clinic/unit-a/results", "obs-2");
+  hub.Receipt("vtherapist/clinic/unit-a/results", "obs-4");
+  ASSERT_TRUE(StepUntil(publisher, &hub, [&] { return Pending() == 2; }));
+  auto left = store_->OutboxAfter(0, 10);
+  ASSERT_TRUE(left);
+  ASSERT_EQ(left->size(), 2u);
+  EXPECT_EQ(left->at(0).entry.resource_id, "obs-1");
+  EXPECT_EQ(left->at(1).entry.resource_id, "obs-3");
+  EXPECT_EQ(publisher.receipts(), 2);
+  EXPECT_EQ(hub.payloads.size(), 4u);  // nothing was sent twice meanwhile
+}
+
+TEST_F(UplinkTest, ARowWhoseReceiptDoesNotComeIsOfferedAgainOnceTheHubIsPastIt) {
+  TestSubscriber hub;
+  hub.withheld = {"obs-2"};  // as if the broker had lost it after its PUBACK
+  ASSERT_TRUE(hub.Connect(broker_));
+  AddRows(1, 3);
+  OutboxPublisher publisher(&*store_, Options("unit-a"));
+  ASSERT_TRUE(StepUntil(publisher, &hub, [&] { return Pending() == 1; }));
+  // A row published more than kReceiptOrderSlackS after it is receipted: the hub is past obs-2.
+  StepFor(publisher, &hub, kReceiptOrderSlackS + 0.2);
+  EXPECT_EQ(hub.Count(Payload(2)), 1);
+  hub.withheld.clear();
+  AddRows(4, 1);
+  ASSERT_TRUE(StepUntil(publisher, &hub, [&] { return Pending() == 0; }));
+  EXPECT_EQ(hub.Count(Payload(2)), 2);
+  EXPECT_EQ(hub.Count(Payload(1)), 1);
+  EXPECT_EQ(hub.Count(Payload(4)), 1);
+  EXPECT_EQ(publisher.offered_again(), 1);
+}
+
+TEST_F(UplinkTest, WhileNoReceiptComesOneRowAtATimeIsOfferedAgainAtDoublingIntervals) {
+  TestSubscriber hub;
+  hub.receipts = false;  // the hub away: the broker keeps acknowledging, nothing is confirmed
+  ASSERT_TRUE(hub.Connect(broker_));
+  AddRows(1, 5);
+  PublisherOptions options = Options("unit-a");
+  options.receipt_wait_s = 0.25;
+  OutboxPublisher publisher(&*store_, options);
+  ASSERT_TRUE(StepUntil(publisher, &hub, [&] { return publisher.acknowledged() == 5; }));
+  // Probes 0.25 s after the connection, then 0.25, 0.5 and 1 s later: four within 2.2 s, each
+  // the row that has waited longest since it was sent (1, 2, 3, 4), one at a time.
+  StepFor(publisher, &hub, 2.2);
+  for (int i = 1; i <= 4; ++i) EXPECT_EQ(hub.Count(Payload(i)), 2) << i;
+  EXPECT_EQ(hub.Count(Payload(5)), 1);
+  EXPECT_EQ(Pending(), 5);
+  // The hub back: the next probe's receipt shows it past the others, which go again.
+  hub.receipts = true;
+  ASSERT_TRUE(StepUntil(
+      publisher, &hub, [&] { return Pending() == 0; }, 10));
+  EXPECT_EQ(hub.Count(Payload(5)), 2);
+  EXPECT_LE(hub.payloads.size(), 14u);
 }
 
 TEST_F(UplinkTest, TheProgramSendsTheOutboxFromItsConfiguration) {
@@ -256,9 +355,12 @@ TEST_F(UplinkTest, TheProgramSendsTheOutboxFromItsConfiguration) {
   EXPECT_EQ(WEXITSTATUS(std::system(run.c_str())), 78);
   EXPECT_EQ(Pending(), 4);
   write_config("unit-a", "unit-a");
-  ASSERT_EQ(WEXITSTATUS(std::system(run.c_str())), 0);
+  // It exits once every row is receipted: the hub answers meanwhile.
+  auto sent = std::async(std::launch::async, [&] { return std::system(run.c_str()); });
+  while (sent.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) hub.Pump(0.02);
+  ASSERT_EQ(WEXITSTATUS(sent.get()), 0) << std::ifstream(dir_ / "uplink.log").rdbuf();
   EXPECT_EQ(Pending(), 0);
-  ASSERT_TRUE(hub.PumpUntil([&] { return hub.payloads.size() == 4; }));
+  ASSERT_EQ(hub.payloads.size(), 4u);
   EXPECT_EQ(hub.payloads[3], Payload(4));
 }
 

@@ -1,0 +1,51 @@
+#include "daemon/uplink/receipt.h"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace vt::daemon::uplink {
+namespace {
+
+constexpr size_t kMaxFhirIdLength = 64;
+
+constexpr std::array<std::pair<ReceiptOutcome, std::string_view>, 3> kOutcomes = {{
+    {ReceiptOutcome::kStored, "stored"},
+    {ReceiptOutcome::kDuplicate, "duplicate"},
+    {ReceiptOutcome::kRejected, "rejected"},
+}};
+
+bool IsFhirId(std::string_view id) {
+  return !id.empty() && id.size() <= kMaxFhirIdLength &&
+         std::all_of(id.begin(), id.end(), [](char c) {
+           return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                  c == '-' || c == '.';
+         });
+}
+
+}  // namespace
+
+std::string ReceiptsTopic(const std::string& site_id, const std::string& unit_id) {
+  return "vtherapist/" + site_id + "/" + unit_id + "/receipts";
+}
+
+std::string ReceiptText(const Receipt& receipt) {
+  for (const auto& [outcome, name] : kOutcomes) {
+    if (outcome == receipt.outcome) return std::string(name) + " " + receipt.resource_id;
+  }
+  return "";
+}
+
+std::optional<Receipt> ParseReceipt(std::string_view payload) {
+  const size_t space = payload.find(' ');
+  if (space == std::string_view::npos) return std::nullopt;
+  const std::string_view name = payload.substr(0, space);
+  const std::string_view id = payload.substr(space + 1);
+  if (!IsFhirId(id)) return std::nullopt;
+  for (const auto& [outcome, known] : kOutcomes) {
+    if (known == name) return Receipt{outcome, std::string(id)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace vt::daemon::uplink

@@ -1,0 +1,35 @@
+// The clinic's receipt for a unit's result (issue #23: nothing lost). The broker's PUBACK says only
+// that the broker holds a message; Mosquitto keeps what it has not yet delivered in memory and
+// saves it now and then, so a broker killed in between loses it. So the hub, once it has
+// committed a resource (or refused it for good), publishes a receipt on the unit's receipts topic,
+// and the unit's uplink deletes the row only then (outbox_publisher.h).
+//
+// Topic: vtherapist/<site>/<unit>/receipts (config/mosquitto/acl: the hub writes every unit's, a
+// unit reads only its own). Payload: "<outcome> <resource id>", outcome "stored", "duplicate" or
+// "rejected" (the hub can never store it; the unit stops sending it).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace vt::daemon::uplink {
+
+enum class ReceiptOutcome { kStored, kDuplicate, kRejected };
+
+struct Receipt {
+  ReceiptOutcome outcome = ReceiptOutcome::kStored;
+  std::string resource_id;  // 1..64 of [A-Za-z0-9.-] (FHIR's id)
+};
+
+// "vtherapist/<site>/<unit>/receipts".
+std::string ReceiptsTopic(const std::string& site_id, const std::string& unit_id);
+
+// "stored obs-...".
+std::string ReceiptText(const Receipt& receipt);
+
+// The receipt in `payload`, or nullopt when it is not one (another outcome, an id that is not a
+// FHIR id, anything after it).
+std::optional<Receipt> ParseReceipt(std::string_view payload);
+
+}  // namespace vt::daemon::uplink

@@ -1,0 +1,35 @@
+// The hub's receipts as the uplink reads them (daemon/uplink/receipt.h): each outcome and id both
+// ways, and anything else refused.
+#include "daemon/uplink/receipt.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace vt::daemon::uplink {
+namespace {
+
+TEST(Receipt, IsTheOutcomeThenTheResourceId) {
+  EXPECT_EQ(ReceiptsTopic("clinic-7", "unit-3"), "vtherapist/clinic-7/unit-3/receipts");
+  for (ReceiptOutcome outcome :
+       {ReceiptOutcome::kStored, ReceiptOutcome::kDuplicate, ReceiptOutcome::kRejected}) {
+    const Receipt receipt{outcome, "obs-0123456789abcdef0123456789abcdef"};
+    const auto back = ParseReceipt(ReceiptText(receipt));
+    ASSERT_TRUE(back) << ReceiptText(receipt);
+    EXPECT_EQ(back->outcome, outcome);
+    EXPECT_EQ(back->resource_id, receipt.resource_id);
+  }
+  EXPECT_EQ(ReceiptText({ReceiptOutcome::kDuplicate, "enc-1"}), "duplicate enc-1");
+}
+
+TEST(Receipt, AnythingElseIsNotOne) {
+  for (const std::string& text :
+       std::vector<std::string>{"", "stored", "stored ", "kept obs-1", "stored obs-1 extra",
+                                "stored obs/1", "Stored obs-1", "stored " + std::string(65, 'a')}) {
+    EXPECT_FALSE(ParseReceipt(text)) << text;
+  }
+}
+
+}  // namespace
+}  // namespace vt::daemon::uplink
