@@ -14,6 +14,7 @@
 #include <system_error>
 #include <vector>
 
+#include "base/replace_file.h"
 #include "motion/bvh.h"
 #include "motion/euler.h"
 
@@ -249,29 +250,7 @@ Status WriteBvhFile(const std::string& path, const BvhDocument& doc) {
     }
   }
   const std::string text = FormatBvh(doc);
-  // Write beside the target and rename over it, so a power cut leaves the old file or the new.
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file)
-      return Error{path, 0, std::string("cannot open for writing: ") + std::strerror(errno)};
-    file.write(text.data(), static_cast<std::streamsize>(text.size()));
-    file.flush();
-    if (!file) {
-      const std::string why = std::strerror(errno);
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      return Error{path, 0, "cannot write: " + why};
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    return Error{path, 0, "cannot write: " + ec.message()};
-  }
-  return {};
+  return ReplaceFile(path, text);
 }
 
 }  // namespace vt::motion

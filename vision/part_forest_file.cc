@@ -15,6 +15,7 @@
 
 #include "base/c_handle.h"
 #include "base/errno_text.h"
+#include "base/replace_file.h"
 #include "vision/part_forest.h"
 
 namespace vt::vision {
@@ -362,30 +363,8 @@ Status PartForest::Save(const std::string& path) const {
                      " bytes is over the format's " + std::to_string(kPartForestMaxMetadataBytes)};
   }
   const std::vector<uint8_t> bytes = Serialize();
-  // Written beside the target and renamed over it, so a crash leaves the old file or the new.
-  const std::string temporary = path + ".tmp";
-  {
-    UniqueFile file(std::fopen(temporary.c_str(), "wb"));
-    if (file == nullptr) return Error{path, 0, "cannot open for writing: " + ErrnoText(errno)};
-    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size() &&
-                         std::fflush(file.get()) == 0;
-    const std::string why = ErrnoText(errno);
-    // fclose reports what the last buffered write could not do.
-    if (!written || std::fclose(file.release()) != 0) {
-      const std::string reason = written ? ErrnoText(errno) : why;
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      return Error{path, 0, "cannot write: " + reason};
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    return Error{path, 0, "cannot write: " + ec.message()};
-  }
-  return {};
+  return ReplaceFile(path,
+                     std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Result<PartForest> PartForest::Load(const std::string& path) {
