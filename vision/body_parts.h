@@ -50,8 +50,13 @@ uint8_t MirroredBodyPart(uint8_t part);
 // trained on every reading out to it, so that it knows the room too.
 inline constexpr double kPartSearchMaxDepthM = 4.0;
 
-// Whether `part` belongs to the upper body the tracker fits (head to hands, torso included).
-inline bool IsUpperBodyPart(int part) { return part >= kPartHead && part <= kPartHandRight; }
+// The probability a posterior (kBodyPartClassCount values) puts on the upper body, head to
+// hands: what the tracker fits, and how much of a person a region holds.
+inline float UpperBodyProbability(const float* posterior) {
+  float sum = 0.0f;
+  for (int part = kPartHead; part <= kPartHandRight; ++part) sum += posterior[part];
+  return sum;
+}
 
 // The parts the arm's joints are found from; per side, left then right.
 inline constexpr uint8_t kShoulderPart[2] = {kPartShoulderLeft, kPartShoulderRight};

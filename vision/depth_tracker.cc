@@ -21,6 +21,8 @@ constexpr double kDefaultFrameS = 1.0 / 30.0;
 // A proposal the arm is started from when it is at least this confident.
 constexpr double kMinProposalConfidence = 0.3;
 
+bool Confident(const JointProposal& p) { return p.found && p.confidence >= kMinProposalConfidence; }
+
 // The arm hypotheses the part proposals give for the arm of `shoulder`: elbow and wrist where
 // both were proposed, and the arm reaching for the proposed hand, straight or bent
 // (ArmHypothesesFromHand). A pair both confident goes first, so the fit keeps it unless tracking
@@ -31,13 +33,11 @@ void AddProposedArms(const JointProposals& proposals, int shoulder, const UpperB
   const int first = side == 0 ? kProposeShoulderLeft : kProposeShoulderRight;
   const JointProposal& elbow = proposals[static_cast<size_t>(first + 1)];
   const JointProposal& wrist = proposals[static_cast<size_t>(first + 2)];
-  const bool elbow_ok = elbow.found && elbow.confidence >= kMinProposalConfidence;
-  const bool wrist_ok = wrist.found && wrist.confidence >= kMinProposalConfidence;
-  if (elbow_ok && wrist_ok) {
+  if (Confident(elbow) && Confident(wrist)) {
     hypotheses->insert(hypotheses->begin(), {elbow.position, wrist.position});
   }
   const JointProposal& hand = proposals[static_cast<size_t>(first + 3)];
-  if (hand.found && hand.confidence >= kMinProposalConfidence) {
+  if (Confident(hand)) {
     const auto reaching = ArmHypothesesFromHand(pose, shoulder, hand.position);
     hypotheses->insert(hypotheses->end(), reaching.begin() + 1, reaching.end());
   }
@@ -49,10 +49,7 @@ void AddProposedArms(const JointProposals& proposals, int shoulder, const UpperB
 // (EnforceUpperBodyConstraints). False unless the head and both shoulders were proposed
 // confidently; the shape-based detector (DetectTrunk) then has its turn.
 bool PlaceFromProposals(const JointProposals& proposals, UpperBodyPose* pose) {
-  auto confident = [&](int joint) {
-    const JointProposal& p = proposals[static_cast<size_t>(joint)];
-    return p.found && p.confidence >= kMinProposalConfidence;
-  };
+  auto confident = [&](int joint) { return Confident(proposals[static_cast<size_t>(joint)]); };
   if (!confident(kProposeHead) || !confident(kProposeShoulderLeft) ||
       !confident(kProposeShoulderRight)) {
     return false;
@@ -96,7 +93,7 @@ void PullTowardProposals(const JointProposals& proposals, double pull, UpperBody
     for (int k = 0; k < 3; ++k) {
       const JointProposal& p = proposals[static_cast<size_t>(first + k)];
       Eigen::Vector3d& joint = pose->joints[static_cast<size_t>(shoulder + k)];
-      if (!p.found || p.confidence < kMinProposalConfidence) continue;
+      if (!Confident(p)) continue;
       if ((p.position - joint).norm() > kMaxPullM) continue;
       joint += pull * p.confidence * (p.position - joint);
     }
@@ -137,9 +134,7 @@ DepthTrackedBody DepthTracker::Track(const DepthImage& image) {
       options_.parts->ClassifyPixels(image, sample, &posteriors);
       double mass = 0.0;
       for (size_t i = 0; i < sample.size(); ++i) {
-        for (int part = kPartHead; part <= kPartHandRight; ++part) {
-          mass += posteriors[i * kBodyPartClassCount + static_cast<size_t>(part)];
-        }
+        mass += UpperBodyProbability(&posteriors[i * kBodyPartClassCount]);
       }
       return mass;
     };

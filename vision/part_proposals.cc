@@ -73,12 +73,6 @@ Vector3d ShiftToMode(const std::vector<Vote>& votes, Vector3d x, double b) {
 
 }  // namespace
 
-float ClassifiedPixels::upper_body_probability(size_t i) const {
-  float sum = 0.0f;
-  for (int part = kPartHead; part <= kPartHandRight; ++part) sum += probability(i, part);
-  return sum;
-}
-
 ClassifiedPixels ClassifyPersonPixels(const PartForest& forest, const DepthImage& image,
                                       const std::vector<uint8_t>& mask, int stride) {
   ClassifiedPixels out;

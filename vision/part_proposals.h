@@ -27,7 +27,9 @@ struct ClassifiedPixels {
     return posteriors[i * kBodyPartClassCount + static_cast<size_t>(part)];
   }
   // The probability that pixel i lies on the tracked person's upper body.
-  float upper_body_probability(size_t i) const;
+  float upper_body_probability(size_t i) const {
+    return UpperBodyProbability(&posteriors[i * kBodyPartClassCount]);
+  }
 };
 
 // Classifies every stride-th pixel (each direction) of `mask` (width * height, nonzero = the
