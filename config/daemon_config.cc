@@ -9,6 +9,7 @@
 
 #include "config/avatar_keys.h"
 #include "config/error_log.h"
+#include "config/language_code.h"
 #include "config/patient_profile_file.h"
 #include "config/prescription_reader.h"
 #include "config/program_reader.h"
@@ -234,6 +235,11 @@ void ReadProgram(TableReader& t, ProgramConfig* out, std::string* patient_id) {
   if (!file->patient_id.empty()) *patient_id = file->patient_id;
 }
 
+void ReadKiosk(TableReader& t, KioskConfig* out) {
+  if (t.Has("language")) ReadLanguageCode(t, "language", &out->language);
+  t.Path("messages", PathKind::kAny, &out->messages_dir);
+}
+
 // Reads the optional section `key` of the root with `read`.
 template <typename Section>
 void ReadSection(TableReader& root, std::string_view key, void (*read)(TableReader&, Section*),
@@ -267,6 +273,8 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Error
   ReadSection(root, "record", &ReadRecord, &config.record);
   ReadSection(root, "uplink", &ReadUplinkTable, &config.uplink);
   ReadSection(root, "voice", &ReadVoiceTable, &config.voice);
+  config.kiosk.messages_dir = (document->dir / "messages").lexically_normal().string();
+  ReadSection(root, "kiosk", &ReadKiosk, &config.kiosk);
   if (root.Has("program")) {
     std::optional<TableReader> program = root.Table("program");
     if (program) {
@@ -278,6 +286,10 @@ Result<DaemonConfig> LoadDaemonConfig(const std::string& path, std::vector<Error
   }
   root.Finish();
   return log.Conclude(std::move(config), all_errors);
+}
+
+const std::string& TextLanguage(const DaemonConfig& config) {
+  return config.program.language.empty() ? config.kiosk.language : config.program.language;
 }
 
 std::string_view BodySourceKindName(BodySourceKind kind) {

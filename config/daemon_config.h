@@ -41,6 +41,9 @@
 //   [record]       enabled = true, library = "/var/lib/vtherapist/exercises", countdown_s
 //                  [0, 60] = 3, seconds (0, 120] = 20, result_s [0, 600] = 10
 //   [uplink]       results to the clinic, off by default: config/uplink_config.h
+//   [kiosk]        language = "en" (the screen's and the voice's language code, a program's
+//                  own `language` replaces it; one the catalogue lacks shows English), messages
+//                  = "messages" (the message catalogue's folder: config/message_catalogue.h)
 //   [voice]        spoken guidance, off by default: config/voice_config.h
 //   [program]      required; either file = a program file (config/program_file.h: the
 //                  patient's program, with its own name, library and exercises; its patient_id,
@@ -213,6 +216,16 @@ struct RecordConfig {
   double result_s = 10;
 };
 
+// [kiosk]: the language the unit shows and speaks.
+struct KioskConfig {
+  // The unit's language code ("en", "de", "es", "fr"); a program's `language` replaces it.
+  std::string language = "en";
+  // The message catalogue's folder (absolute; default <config dir>/messages).
+  std::string messages_dir;
+
+  bool operator==(const KioskConfig&) const = default;
+};
+
 struct DaemonConfig {
   // The file it was read from, as given.
   std::string file;
@@ -226,7 +239,11 @@ struct DaemonConfig {
   ProgramConfig program;
   UplinkConfig uplink;  // [uplink], config/uplink_config.h
   VoiceConfig voice;    // [voice], config/voice_config.h
+  KioskConfig kiosk;    // [kiosk]
 };
+
+// The language the session's texts are in: the program's, else the unit's [kiosk] language.
+const std::string& TextLanguage(const DaemonConfig& config);
 
 // Reads and validates the configuration at `path`, with the patient profile and the exercise
 // entries it names. Errors carry the file, the key's line and a reason starting with the dotted

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "config/error_log.h"
+#include "config/language_code.h"
 #include "config/prescription_reader.h"
 #include "config/toml_reader.h"
 #include "motion/motion_file.h"
@@ -36,7 +37,34 @@ void ReadDemonstrationUnit(TableReader& root, std::optional<motion::MotionFormat
   entry->demonstration_metres_per_unit = motion::MetresPerLengthUnit(unit).value_or(0.0);
 }
 
+// [titles]: one string per language code.
+void ReadTitles(TableReader& root, ExerciseEntry* entry) {
+  std::optional<TableReader> titles = root.Table("titles");
+  if (!titles) return;
+  const toml::table* table = root.document().root["titles"].as_table();
+  for (const auto& [key, value] : *table) {
+    const std::string language(key.str());
+    if (!IsLanguageCode(language)) {
+      titles->Fail(language, "is not a language code like \"de\" or \"de-ch\"");
+      continue;
+    }
+    std::string text;
+    if (titles->String(language, &text, false, kMaxTitleBytes)) {
+      entry->titles.emplace(language, std::move(text));
+    }
+  }
+  titles->Finish();
+}
+
 }  // namespace
+
+const std::string& ExerciseTitle(const ExerciseEntry& entry, std::string_view language) {
+  if (auto it = entry.titles.find(language); it != entry.titles.end()) return it->second;
+  if (auto it = entry.titles.find(PrimaryLanguage(language)); it != entry.titles.end()) {
+    return it->second;
+  }
+  return entry.title;
+}
 
 bool IsValidExerciseName(const std::string& name, std::string* reason) {
   const auto fail = [&](const char* why) {
@@ -75,6 +103,7 @@ Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir, const st
   TableReader root(document->root, "", *document, &log);
   root.Require("title");
   root.String("title", &entry.title, false, kMaxTitleBytes);
+  ReadTitles(root, &entry);
   std::optional<motion::MotionFormat> format;
   if (root.Require("demonstration") &&
       root.Path("demonstration", PathKind::kExistingFile, &entry.demonstration)) {

@@ -4,6 +4,9 @@
 //
 // exercise.toml keys (unknown keys are errors):
 //   title               required, the text shown to the patient, 1..200 bytes
+//   [titles]            optional, the title in other languages: language code = text, 1..200
+//                       bytes each (de = "Heben Sie den rechten Arm seitlich an"); a language
+//                       without one shows `title`
 //   demonstration       required, file name of the recorded demonstration, BVH (.bvh) or
 //                       skeleton-stream CSV (.csv), relative to the folder; must exist
 //   demonstration_unit  optional, "m" | "cm" | "mm" | "in": the length unit of a BVH
@@ -27,7 +30,10 @@
 //                       deviation_m (>= 0, the measured spread or distance)
 #pragma once
 
+#include <functional>
+#include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "base/result.h"
@@ -45,8 +51,9 @@ struct ExerciseEntry {
   std::string name;
   // The entry's folder, absolute and normalised.
   std::string folder;
-  // What the patient is shown.
+  // What the patient is shown, and its translations by language code ([titles]).
   std::string title;
+  std::map<std::string, std::string, std::less<>> titles;
   // The demonstration file, absolute and normalised; it existed when the entry was loaded.
   std::string demonstration;
   // The demonstration's length unit in metres (`demonstration_unit`, 0.01 for "cm"); 0 when the
@@ -85,5 +92,9 @@ bool IsValidExerciseName(const std::string& name, std::string* reason);
 // is returned; `all_errors` (may be null) receives every error found.
 Result<ExerciseEntry> LoadExerciseEntry(const std::string& library_dir, const std::string& name,
                                         std::vector<Error>* all_errors = nullptr);
+
+// The title of `entry` in `language` ("de-ch" takes "de" when it has no title of its own),
+// else its `title`.
+const std::string& ExerciseTitle(const ExerciseEntry& entry, std::string_view language);
 
 }  // namespace vt::config

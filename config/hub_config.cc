@@ -50,6 +50,7 @@ Result<HubConfig> LoadHubConfig(const std::string& path, std::vector<Error>* all
     log.Add(document.error(), document.error().line);
     return log.Conclude(std::move(config), all_errors);
   }
+  config.fhir_schema = (document->dir / "fhir" / "fhir.schema.json").lexically_normal().string();
   TableReader root(document->root, "", *document, &log);
   root.Require("broker");
   root.Require("database");
@@ -61,6 +62,10 @@ Result<HubConfig> LoadHubConfig(const std::string& path, std::vector<Error>* all
     database->Require("conninfo");
     database->String("conninfo", &config.database_conninfo, false, 4096);
     database->Finish();
+  }
+  if (std::optional<TableReader> fhir = root.Table("fhir")) {
+    fhir->Path("schema", PathKind::kAny, &config.fhir_schema);
+    fhir->Finish();
   }
   root.Finish();
   return log.Conclude(std::move(config), all_errors);

@@ -17,6 +17,9 @@
 //     max_message_bytes [1024, 268435455] = 262144 (the broker's max_packet_size)
 //   [database]
 //     conninfo (1..4096 bytes): libpq's connection string, "postgresql://..." or "key=value"
+//   [fhir]
+//     schema = "fhir/fhir.schema.json": HL7's FHIR R4 JSON schema (config/fhir/README.md) every
+//       received resource is checked against; relative to the file
 #pragma once
 
 #include <cstdint>
@@ -39,6 +42,7 @@ struct HubConfig {
   int64_t session_expiry_s = 2592000;
   int64_t max_message_bytes = 262144;
   std::string database_conninfo;
+  std::string fhir_schema;  // resolved; the default is beside the file
 };
 
 // Reads `path`. Errors carry the file, the key's line and the dotted key ("broker.port: 0 is

@@ -6,6 +6,8 @@
 // Program file keys (unknown keys are errors; relative paths are resolved against the file):
 //   patient_id   optional, 1..64 bytes: whose program it is (recorded with the session)
 //   name         1..200 bytes, default "program": shown to the patient
+//   language     optional language code ("de"): the patient's language for the screen and
+//                the voice, replacing the unit's [kiosk] language
 //   library      folder of the exercise library, default "exercises" next to the file
 //   [patient]    optional: how the patient's avatar looks on the screen (issue #20): body =
 //                one of the bodies of [render] bodies (default "male_average"), skin_tone =
@@ -45,6 +47,8 @@ struct ProgramExercise {
 struct ProgramConfig {
   // Shown to the patient and recorded with the session, 1..200 bytes.
   std::string name = "program";
+  // The patient's language code ("de"); empty: the unit's ([kiosk] language).
+  std::string language;
   // The exercise library's directory (absolute).
   std::string library;
   // At least one.

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "config/avatar_keys.h"
+#include "config/language_code.h"
 #include "config/prescription_reader.h"
 
 namespace vt::config {
@@ -66,6 +67,7 @@ void ReadProgramExercise(TableReader& t, const std::string& library, ProgramExer
 
 void ReadProgramTable(TableReader& t, ProgramConfig* out) {
   t.String("name", &out->name, false, 200);
+  if (t.Has("language")) ReadLanguageCode(t, "language", &out->language);
   out->library = (t.document().dir / "exercises").lexically_normal().string();
   bool library_ok = !t.Has("library") || t.Path("library", PathKind::kAny, &out->library);
   std::error_code ec;

@@ -1,20 +1,21 @@
 #include "config/voice_config.h"
 
+#include "config/language_code.h"
 #include "config/toml_reader.h"
 
 namespace vt::config {
 
+std::string SpeechLanguage(const VoiceConfig& voice, std::string_view text_language) {
+  if (!voice.language.empty() &&
+      PrimaryLanguage(voice.language) == PrimaryLanguage(text_language)) {
+    return voice.language;
+  }
+  return std::string(text_language);
+}
+
 void ReadVoiceTable(TableReader& t, VoiceConfig* out) {
   t.Bool("enabled", &out->enabled);
-  if (t.Has("language") && t.String("language", &out->language, false, 16)) {
-    for (const char c : out->language) {
-      if (!((c >= 'a' && c <= 'z') || c == '-')) {
-        t.Fail("language", TableReader::Quote(out->language) +
-                               " is not a language code like \"en\" or \"en-us\"");
-        break;
-      }
-    }
-  }
+  ReadLanguageCode(t, "language", &out->language);
   t.Choice("voice",
            {{"", std::string()}, {"female", std::string("female")}, {"male", std::string("male")}},
            &out->voice);

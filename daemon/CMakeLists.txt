@@ -104,9 +104,17 @@ vt_warnings(vtherapist-uplink)
 
 # The hub (issue #23): the units' results from the broker into the clinic's PostgreSQL (libpq,
 # Debian's libpq-dev). A library so its tests drive the same code; the MQTT client is the
-# uplink's, the resources' rules daemon/fleet's.
+# uplink's, the resources' rules daemon/fleet's. HL7's FHIR R4 schema is checked with valijson
+# (Debian's header-only libvalijson-dev).
 file(GLOB hub_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hub/*.cc)
+find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp REQUIRED)
 add_library(daemon_hub ${hub_sources})
+target_include_directories(daemon_hub SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
+# valijson matches patterns with std::regex, and GCC 12 under the sanitizers (-O1) warns falsely
+# inside libstdc++'s regex compiler (-Wmaybe-uninitialized on std::function's members); the
+# warning is about the standard library's code, not ours.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/hub/fhir_schema.cc PROPERTIES
+                            COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_link_libraries(daemon_hub PUBLIC daemon_uplink daemon_fleet nlohmann_json::nlohmann_json
                                  PRIVATE PkgConfig::LIBPQ)
 vt_warnings(daemon_hub)

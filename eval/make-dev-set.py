@@ -13,6 +13,7 @@ Usage: eval/make-dev-set.py [--data DIR] [-o OUT]
   -o OUT      where to write (default: eval/depth-dev-set.csv)
 """
 import argparse
+import csv
 import hashlib
 import os
 import sys
@@ -38,6 +39,14 @@ DATASETS = [
 # Expected counts (data/README.md: 77 CSV files + cmu_13_29.bvh).
 EXPECTED = {"irds_": 45, "kimore_": 1, "uiprmd_": 24, "wmft_": 7, "cmu_": 1}
 
+# The arms-in-front scene (issue #19): a standing validation recording whose nearer wrist is at
+# least ARMS_IN_FRONT_M in front of SpineMid (toward its sensor, the CSV's -z) in at least
+# ARMS_IN_FRONT_SHARE of its frames. The depth world turns such a person to face the sensor. The
+# training rows keep their scenes, so the command that made the shipped part model
+# (config/models/README.md) still makes it.
+ARMS_IN_FRONT_M = 0.28
+ARMS_IN_FRONT_SHARE = 0.25
+
 BLEND_WEIGHTS = ["0.25", "0.5", "0.75"]
 SEATED_SCENES = ["chair", "wheelchair", "table"]
 
@@ -54,6 +63,22 @@ def dataset_of(name):
     return None
 
 
+def holds_arms_in_front(path):
+    """Whether the skeleton-stream CSV at `path` holds a wrist in front of the trunk (above)."""
+    if not path.endswith(".csv"):
+        return False
+    with open(path, encoding="utf-8") as f:
+        frames = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    ahead = 0
+    for frame in frames:
+        try:
+            wrist_z = min(float(frame["WristLeft.z"]), float(frame["WristRight.z"]))
+            ahead += float(frame["SpineMid.z"]) - wrist_z >= ARMS_IN_FRONT_M
+        except (KeyError, ValueError):
+            continue  # a joint not tracked in this frame
+    return bool(frames) and ahead >= ARMS_IN_FRONT_SHARE * len(frames)
+
+
 def recordings(data_dir):
     names = sorted(n for n in os.listdir(data_dir)
                    if (n.endswith(".csv") and n != "labels.csv") or n.endswith(".bvh"))
@@ -68,7 +93,7 @@ def recordings(data_dir):
     return names
 
 
-def rows(names):
+def rows(names, data_dir):
     out = []
     index = {"train": 0, "validation": 0}
     for name in names:
@@ -94,6 +119,8 @@ def rows(names):
             scene = "table"
         elif i % 13 == 8:
             scene = "wheelchair"
+        elif split == "validation" and holds_arms_in_front(os.path.join(data_dir, name)):
+            scene = "arms-front"
         else:
             scene = "standing"
         # Mostly the Kinect v1 model, every fourth row time-of-flight.
@@ -107,7 +134,7 @@ def main():
     parser.add_argument("--data", default=os.path.join(os.path.dirname(ROOT), "shared", "data"))
     parser.add_argument("-o", dest="out", default=os.path.join(HERE, "depth-dev-set.csv"))
     args = parser.parse_args()
-    table = rows(recordings(args.data))
+    table = rows(recordings(args.data), args.data)
     lines = [
         "# The depth world's development set (eval/README.md), written by eval/make-dev-set.py:",
         "# do not edit by hand. Recordings are relative to the shared data folder (../shared/data).",

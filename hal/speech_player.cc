@@ -23,28 +23,31 @@ SpeechPlayer::~SpeechPlayer() {
   thread_.join();
 }
 
-void SpeechPlayer::Say(std::string text) {
+void SpeechPlayer::Say(std::string text, std::string language) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (slot_ || speaking_) ++replaced_;
-    slot_ = std::move(text);
+    slot_ = Utterance{std::move(text), std::move(language)};
   }
   wake_.notify_one();
 }
 
 void SpeechPlayer::Run() {
   for (;;) {
-    std::string text;
+    Utterance utterance;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [this] { return stop_ || slot_.has_value(); });
       if (stop_) break;
-      text = std::move(*slot_);
+      utterance = std::move(*slot_);
       slot_.reset();
       speaking_ = true;
     }
+    const std::string& text = utterance.text;
+    SpeechOptions options = options_;
+    if (!utterance.language.empty()) options.language = utterance.language;
     Status status;
-    auto audio = SynthesizeSpeech(text, options_);
+    auto audio = SynthesizeSpeech(text, options);
     if (!audio) {
       status = audio.error();
     } else {

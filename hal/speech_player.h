@@ -29,8 +29,9 @@ class SpeechPlayer {
   SpeechPlayer& operator=(const SpeechPlayer&) = delete;
 
   // Speaks `text` as soon as the thread can, replacing a text not yet spoken and cutting off one
-  // being spoken. Never waits.
-  void Say(std::string text);
+  // being spoken; in `language` (an espeak-ng language code) when not empty, else the options'.
+  // Never waits.
+  void Say(std::string text, std::string language = {});
 
   // Texts spoken to the end (or written), texts replaced or cut off.
   int64_t spoken() const;
@@ -50,7 +51,11 @@ class SpeechPlayer {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable idle_;
-  std::optional<std::string> slot_;
+  struct Utterance {
+    std::string text;
+    std::string language;
+  };
+  std::optional<Utterance> slot_;
   bool speaking_ = false;
   bool stop_ = false;
   int64_t spoken_ = 0;

@@ -159,6 +159,7 @@ RepetitionMetrics ComplianceTracker::FinishRepetition() const {
     r.violated_s = state.violated_s;
     r.violated = state.violated_s > 0;
     r.reminder = reminders_[i];
+    r.reminder_phrase = ConstraintReminderPhrase(checks_[i]);
     m.violations += r.violated ? 1 : 0;
     m.constraints.push_back(std::move(r));
   }

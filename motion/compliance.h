@@ -31,6 +31,7 @@ struct ConstraintResult {
   double violated_s = 0;
   bool violated = false;
   std::string reminder;  // e.g. "Keep your elbow straight"
+  FeedbackPhrase reminder_phrase = FeedbackPhrase::kNone;  // the same, as a phrase
 };
 
 struct RepetitionMetrics {
@@ -59,6 +60,10 @@ struct RepetitionMetrics {
   // 1 - trajectory_m / score_distance_m clamped to [0, 1] (motion/repetition_score.h).
   double trajectory_score = 0;
   double score = 0;  // 0..100
+  // The score's band and the advice on its weakest part (a violated constraint's reminder
+  // first), and both as one English text: "Good. Keep your elbow straight."
+  FeedbackPhrase score_band = FeedbackPhrase::kNone;
+  FeedbackPhrase score_advice = FeedbackPhrase::kNone;
   std::string score_text;
 };
 
@@ -118,6 +123,9 @@ class ComplianceTracker {
 
   int check_count() const { return static_cast<int>(checks_.size()); }
   const std::string& reminder(int check) const { return reminders_[check]; }
+  FeedbackPhrase reminder_phrase(int check) const {
+    return ConstraintReminderPhrase(checks_[check]);
+  }
   const ConstraintCheck& check(int index) const { return checks_[index]; }
   const ComplianceSettings& settings() const { return settings_; }
 

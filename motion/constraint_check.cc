@@ -92,20 +92,23 @@ ConstraintType CheckConstraintType(const ConstraintCheck& check) {
                                                            : ConstraintType::kPoint;
 }
 
-std::string ConstraintReminder(const ConstraintCheck& check) {
+FeedbackPhrase ConstraintReminderPhrase(const ConstraintCheck& check) {
   switch (check.kind) {
     case ConstraintCheckKind::kElbowAngle:
-      return M_PI - check.elbow_angle_rad < kStraightElbowRad
-                 ? "Keep your elbow straight"
-                 : "Keep your elbow bent as the therapist does";
+      return M_PI - check.elbow_angle_rad < kStraightElbowRad ? FeedbackPhrase::kKeepElbowStraight
+                                                              : FeedbackPhrase::kKeepElbowBent;
     case ConstraintCheckKind::kUpperArmPoint:
-      return "Keep your upper arm still";
+      return FeedbackPhrase::kKeepUpperArmStill;
     case ConstraintCheckKind::kUpperArmPlane:
-      if (check.plane_name == "abduction") return "Keep your arm out to the side";
-      if (check.plane_name == "flexion") return "Keep your arm in front of you";
-      return "Keep your arm moving in one plane";
+      if (check.plane_name == "abduction") return FeedbackPhrase::kKeepArmToSide;
+      if (check.plane_name == "flexion") return FeedbackPhrase::kKeepArmInFront;
+      return FeedbackPhrase::kKeepArmInPlane;
   }
-  return "";
+  return FeedbackPhrase::kKeepArmInPlane;
+}
+
+std::string ConstraintReminder(const ConstraintCheck& check) {
+  return std::string(EnglishFeedback(ConstraintReminderPhrase(check)));
 }
 
 }  // namespace vt::motion

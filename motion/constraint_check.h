@@ -17,6 +17,7 @@
 
 #include "motion/arm_pose.h"
 #include "motion/constraints.h"
+#include "motion/feedback_phrase.h"
 
 namespace vt::motion {
 
@@ -59,7 +60,9 @@ std::string CheckedJointName(const ConstraintCheck& check, Side side);
 std::string CheckReferenceName(const ConstraintCheck& check, Side side);
 ConstraintType CheckConstraintType(const ConstraintCheck& check);
 
-// What the patient is told when the check is violated, e.g. "Keep your elbow straight".
+// What the patient is told when the check is violated: the phrase, and its English text
+// ("Keep your elbow straight").
+FeedbackPhrase ConstraintReminderPhrase(const ConstraintCheck& check);
 std::string ConstraintReminder(const ConstraintCheck& check);
 
 }  // namespace vt::motion

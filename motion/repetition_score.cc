@@ -12,11 +12,11 @@ double DistanceScore(double distance_m, double zero_at_m) {
   return std::clamp(1.0 - distance_m / zero_at_m, 0.0, 1.0);
 }
 
-std::string Band(double score) {
-  if (score >= 85) return "Excellent!";
-  if (score >= 70) return "Good.";
-  if (score >= 50) return "Keep going.";
-  return "Let's try again.";
+FeedbackPhrase Band(double score) {
+  if (score >= 85) return FeedbackPhrase::kExcellent;
+  if (score >= 70) return FeedbackPhrase::kGood;
+  if (score >= 50) return FeedbackPhrase::kKeepGoing;
+  return FeedbackPhrase::kTryAgain;
 }
 
 }  // namespace
@@ -25,7 +25,9 @@ void ScoreRepetition(const ComplianceSettings& settings, RepetitionMetrics* m) {
   if (!m->valid) {
     m->trajectory_score = 0;
     m->score = 0;
-    m->score_text = "You were not seen: step into view";
+    m->score_band = FeedbackPhrase::kNone;
+    m->score_advice = FeedbackPhrase::kNotSeen;
+    m->score_text = std::string(EnglishFeedback(m->score_advice));
     return;
   }
   m->trajectory_score = DistanceScore(m->trajectory_m, settings.score_distance_m);
@@ -38,26 +40,29 @@ void ScoreRepetition(const ComplianceSettings& settings, RepetitionMetrics* m) {
                         0.0, 100.0);
   m->score = std::round(m->score);
 
-  std::string advice;
+  FeedbackPhrase advice = FeedbackPhrase::kNone;
   for (const ConstraintResult& c : m->constraints) {
     if (c.violated) {
-      advice = c.reminder + ".";
+      advice = c.reminder_phrase;
       break;
     }
   }
-  if (advice.empty()) {
+  if (advice == FeedbackPhrase::kNone) {
     const double weakest = std::min({m->trajectory_score, apex_score, hold_score});
     if (weakest >= 0.8) {
-      advice = "You followed the movement closely.";
+      advice = FeedbackPhrase::kFollowedClosely;
     } else if (weakest == apex_score) {
-      advice = "Try to reach a little further.";
+      advice = FeedbackPhrase::kReachFurther;
     } else if (weakest == hold_score) {
-      advice = "Hold the position until the therapist moves on.";
+      advice = FeedbackPhrase::kHoldPosition;
     } else {
-      advice = "Follow the therapist's pace more closely.";
+      advice = FeedbackPhrase::kFollowPace;
     }
   }
-  m->score_text = Band(m->score) + " " + advice;
+  m->score_band = Band(m->score);
+  m->score_advice = advice;
+  m->score_text = std::string(EnglishFeedback(m->score_band)) + " " +
+                  std::string(EnglishFeedback(advice)) + (IsReminder(advice) ? "." : "");
 }
 
 }  // namespace vt::motion

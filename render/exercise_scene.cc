@@ -28,7 +28,7 @@ int FindTracked(std::span<const std::string> names, std::span<const uint8_t> tra
 }
 
 void AddText(std::string_view text, double x, double y, double height, bool bold,
-             TextDrawable::Align align, Scene* scene) {
+             TextDrawable::Align align, Scene* scene, double max_width = 0) {
   if (text.empty()) return;
   TextDrawable drawable;
   drawable.text = std::string(text);
@@ -38,6 +38,7 @@ void AddText(std::string_view text, double x, double y, double height, bool bold
   drawable.bold = bold;
   drawable.align = align;
   drawable.panel = kTextPanel;
+  drawable.max_width = max_width;
   scene->texts.push_back(std::move(drawable));
 }
 
@@ -109,12 +110,14 @@ Scene BuildExerciseScene(const ExerciseFrame& frame, double aspect) {
   framing.margin = kFramingMargin;
   scene.camera = FrameFigures(scene.figures, aspect, framing);
 
-  AddText(frame.instruction, 0.5, 0.025, kInstructionHeight, true, TextDrawable::Align::kCentre,
-          &scene);
-  AddText(frame.repetition, 0.03, 0.90, kInfoHeight, false, TextDrawable::Align::kLeft, &scene);
-  AddText(frame.score, 0.97, 0.83, kInfoHeight, true, TextDrawable::Align::kRight, &scene);
-  AddText(frame.score_detail, 0.97, 0.915, kDetailHeight, false, TextDrawable::Align::kRight,
-          &scene);
+  // Top: the instruction (up to 0.20 on two lines). Bottom: the repetition count and the score
+  // on one row, the detail under them (up to 0.95 on two lines).
+  AddText(frame.instruction, 0.5, 0.02, kInstructionHeight, true, TextDrawable::Align::kCentre,
+          &scene, kTextMaxWidth);
+  AddText(frame.repetition, 0.03, 0.665, kInfoHeight, false, TextDrawable::Align::kLeft, &scene);
+  AddText(frame.score, 0.97, 0.60, kScoreHeight, true, TextDrawable::Align::kRight, &scene);
+  AddText(frame.score_detail, 0.5, 0.78, kDetailHeight, false, TextDrawable::Align::kCentre, &scene,
+          kTextMaxWidth);
   return scene;
 }
 

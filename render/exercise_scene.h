@@ -57,11 +57,17 @@ struct ExerciseFrame {
   Avatar* patient_avatar = nullptr;
 };
 
-// Screen layout of the exercise screen's text, fractions of the screen height (legible from
-// 2 m on a 1280x720 kiosk: 0.08 of 720 lines is a 58-pixel line).
-inline constexpr double kInstructionHeight = 0.08;
+// Screen layout of the exercise screen's text: line heights, fractions of the screen height. For
+// reading from 2-3 m (issue #21) the instruction's capitals are at least 5 % of the screen's
+// height and the score's at least 8 % (DejaVu's capitals are 0.63 of its line: 0.09 gives 5.6 %,
+// 0.14 gives 8.8 %; checked on drawn frames in tests/daemon/text_readability_test.cc). The
+// instruction and the detail (a reminder or the score's reason) may take two lines.
+inline constexpr double kInstructionHeight = 0.09;
+inline constexpr double kScoreHeight = 0.14;
 inline constexpr double kInfoHeight = 0.065;
-inline constexpr double kDetailHeight = 0.05;
+inline constexpr double kDetailHeight = 0.085;
+// The widest a line of the instruction or the detail may be, fraction of the screen's width.
+inline constexpr double kTextMaxWidth = 0.94;
 
 // The scene for `frame`, camera framing both figures for `aspect` (width / height, > 0) with
 // room for the text above and below. The therapist stays where its pose puts it; the patient

@@ -1,168 +1,136 @@
 #include "render/glyph_atlas.h"
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
-
 #include <algorithm>
 #include <cmath>
-#include <memory>
-
-#include "base/c_handle.h"
+#include <utility>
 
 namespace vt::render {
 namespace {
 
-// Decodes the next code point of UTF-8 `text` at `*i`, advancing it; malformed bytes give '?'.
-uint32_t NextCodePoint(const std::string& text, size_t* i) {
-  const auto lead = static_cast<unsigned char>(text[(*i)++]);
-  if (lead < 0x80) return lead;
-  int extra = 0;
-  uint32_t code = 0;
-  if ((lead & 0xe0) == 0xc0) {
-    extra = 1;
-    code = lead & 0x1fu;
-  } else if ((lead & 0xf0) == 0xe0) {
-    extra = 2;
-    code = lead & 0x0fu;
-  } else if ((lead & 0xf8) == 0xf0) {
-    extra = 3;
-    code = lead & 0x07u;
-  } else {
-    return '?';
-  }
-  for (int k = 0; k < extra; ++k) {
-    if (*i >= text.size()) return '?';
-    const auto next = static_cast<unsigned char>(text[*i]);
-    if ((next & 0xc0) != 0x80) return '?';
-    code = (code << 6) | (next & 0x3fu);
-    ++*i;
-  }
-  return code;
-}
+// One pixel between glyphs, so linear filtering never bleeds a neighbour in.
+constexpr int kGap = 1;
 
 }  // namespace
 
-const Glyph& GlyphAtlas::Find(uint32_t code_point) const {
-  if (code_point >= static_cast<uint32_t>(kFirst) &&
-      code_point < static_cast<uint32_t>(kFirst + kLatinCount) &&
-      glyphs[code_point - kFirst].present) {
-    return glyphs[code_point - kFirst];
+GlyphAtlas::GlyphAtlas(FontFace face, int line_height_px)
+    : face_(std::move(face)), line_height_(line_height_px) {
+  // About 16 glyphs a row; rows are added as glyphs come.
+  width_ = std::max(64, 16 * (face_.pixel_size() + kGap));
+  pen_x_ = kGap;
+  pen_y_ = kGap;
+}
+
+const Glyph& GlyphAtlas::Add(uint32_t glyph_id) {
+  if (auto it = glyphs_.find(glyph_id); it != glyphs_.end()) return it->second;
+  Glyph glyph;
+  if (face_.Rasterise(glyph_id, &bitmap_)) {
+    glyph.width = std::min(bitmap_.width, width_ - 2 * kGap);
+    glyph.height = bitmap_.height;
+    glyph.bearing_x = bitmap_.bearing_x;
+    glyph.bearing_y = bitmap_.bearing_y;
   }
-  for (size_t k = 0; k < kExtraCodePoints.size(); ++k) {
-    if (kExtraCodePoints[k] == code_point && glyphs[kLatinCount + k].present) {
-      return glyphs[kLatinCount + k];
-    }
+  if (pen_x_ + glyph.width + kGap > width_) {
+    pen_x_ = kGap;
+    pen_y_ += shelf_ + kGap;
+    shelf_ = 0;
   }
-  return glyphs['?' - kFirst];
+  glyph.x = pen_x_;
+  glyph.y = pen_y_;
+  pen_x_ += glyph.width + kGap;
+  shelf_ = std::max(shelf_, glyph.height);
+  // Rows are appended: the width is fixed, so the glyphs already placed keep their bytes.
+  const int needed = pen_y_ + shelf_ + kGap;
+  if (needed > height_) {
+    height_ = needed;
+    coverage_.resize(static_cast<size_t>(width_) * height_, 0);
+  }
+  for (int row = 0; row < glyph.height; ++row) {
+    std::copy_n(bitmap_.coverage.data() + static_cast<size_t>(row) * bitmap_.width, glyph.width,
+                coverage_.data() + static_cast<size_t>(glyph.y + row) * width_ + glyph.x);
+  }
+  ++generation_;
+  return glyphs_.emplace(glyph_id, glyph).first->second;
+}
+
+const std::vector<ShapedGlyph>& GlyphAtlas::Shape(std::string_view text) {
+  face_.Shape(text, &shaped_);
+  return shaped_;
 }
 
 Result<GlyphAtlas> BuildGlyphAtlas(const std::string& font_path, int line_height_px) {
-  if (line_height_px <= 0) return Error{font_path, 0, "line height must be > 0 pixels"};
-  FT_Library raw_library = nullptr;
-  if (FT_Error error = FT_Init_FreeType(&raw_library); error != 0) {
-    return Error{font_path, 0, "FT_Init_FreeType failed: error " + std::to_string(error)};
-  }
-  CHandle<FT_LibraryRec_, FT_Done_FreeType> library(raw_library);
-  FT_Face raw_face = nullptr;
-  if (FT_Error error = FT_New_Face(library.get(), font_path.c_str(), 0, &raw_face); error != 0) {
-    return Error{font_path, 0, "FT_New_Face failed: error " + std::to_string(error)};
-  }
-  CHandle<FT_FaceRec_, FT_Done_Face> face(raw_face);
-  // The line is the font's own line spacing (face->height), scaled to the asked height.
-  const double em_px = line_height_px * static_cast<double>(face->units_per_EM) / face->height;
-  GlyphAtlas atlas;
-  atlas.pixel_size = std::max(1, static_cast<int>(std::lround(em_px)));
-  if (FT_Error error = FT_Set_Pixel_Sizes(face.get(), 0, static_cast<FT_UInt>(atlas.pixel_size));
-      error != 0) {
-    return Error{font_path, 0, "FT_Set_Pixel_Sizes failed: error " + std::to_string(error)};
-  }
-  atlas.ascender = static_cast<int>(face->size->metrics.ascender >> 6);
-  atlas.line_height = line_height_px;
-
-  // Shelf packing into a square-ish atlas about 16 glyphs wide; one pixel of gap so linear
-  // filtering never bleeds a neighbour in.
-  constexpr int kGap = 1;
-  atlas.width = std::max(64, 16 * (atlas.pixel_size + kGap));
-  std::vector<std::vector<uint8_t>> bitmaps(GlyphAtlas::kCount);
-  int pen_x = kGap;
-  int pen_y = kGap;
-  int shelf = 0;
-  for (int k = 0; k < GlyphAtlas::kCount; ++k) {
-    const auto code =
-        k < GlyphAtlas::kLatinCount
-            ? static_cast<FT_ULong>(GlyphAtlas::kFirst + k)
-            : static_cast<FT_ULong>(GlyphAtlas::kExtraCodePoints[k - GlyphAtlas::kLatinCount]);
-    const FT_UInt index = FT_Get_Char_Index(face.get(), code);
-    if (index == 0 || FT_Load_Glyph(face.get(), index, FT_LOAD_RENDER) != 0) continue;
-    const FT_GlyphSlot slot = face->glyph;
-    Glyph& glyph = atlas.glyphs[k];
-    glyph.present = true;
-    glyph.width = static_cast<int>(slot->bitmap.width);
-    glyph.height = static_cast<int>(slot->bitmap.rows);
-    glyph.bearing_x = slot->bitmap_left;
-    glyph.bearing_y = slot->bitmap_top;
-    glyph.advance = static_cast<int>(slot->advance.x >> 6);
-    if (pen_x + glyph.width + kGap > atlas.width) {
-      pen_x = kGap;
-      pen_y += shelf + kGap;
-      shelf = 0;
-    }
-    glyph.x = pen_x;
-    glyph.y = pen_y;
-    pen_x += glyph.width + kGap;
-    shelf = std::max(shelf, glyph.height);
-    auto& bitmap = bitmaps[k];
-    bitmap.resize(static_cast<size_t>(glyph.width) * glyph.height);
-    for (int row = 0; row < glyph.height; ++row) {
-      std::copy_n(slot->bitmap.buffer + row * slot->bitmap.pitch, glyph.width,
-                  bitmap.data() + static_cast<size_t>(row) * glyph.width);
-    }
-  }
-  atlas.height = pen_y + shelf + kGap;
-  atlas.coverage.assign(static_cast<size_t>(atlas.width) * atlas.height, 0);
-  for (int k = 0; k < GlyphAtlas::kCount; ++k) {
-    const Glyph& glyph = atlas.glyphs[k];
-    for (int row = 0; row < glyph.height; ++row) {
-      std::copy_n(
-          bitmaps[k].data() + static_cast<size_t>(row) * glyph.width, glyph.width,
-          atlas.coverage.data() + static_cast<size_t>(glyph.y + row) * atlas.width + glyph.x);
-    }
-  }
-  if (!atlas.glyphs['?' - GlyphAtlas::kFirst].present) {
-    return Error{font_path, 0, "the font has no '?' glyph"};
-  }
-  return atlas;
+  auto face = FontFace::Open(font_path, line_height_px);
+  if (!face) return face.error();
+  return GlyphAtlas(std::move(*face), line_height_px);
 }
 
-int TextWidth(const GlyphAtlas& atlas, const std::string& text) {
-  int width = 0;
-  for (size_t i = 0; i < text.size();) width += atlas.Find(NextCodePoint(text, &i)).advance;
-  return width;
+int TextWidth(GlyphAtlas& atlas, std::string_view text) {
+  double width = 0;
+  for (const ShapedGlyph& g : atlas.Shape(text)) width += g.x_advance;
+  return static_cast<int>(std::lround(width));
 }
 
-void LayoutText(const GlyphAtlas& atlas, const std::string& text, double x, double y,
-                TextDrawable::Align align, std::vector<GlyphQuad>* quads) {
-  const int width = TextWidth(atlas, text);
-  double pen = x;
-  if (align == TextDrawable::Align::kCentre) pen -= width / 2.0;
-  if (align == TextDrawable::Align::kRight) pen -= width;
-  pen = std::round(pen);  // whole pixels keep the glyphs crisp
-  const double baseline = std::round(y) + atlas.ascender;
-  const auto inv_w = 1.0f / static_cast<float>(atlas.width);
-  const auto inv_h = 1.0f / static_cast<float>(atlas.height);
-  for (size_t i = 0; i < text.size();) {
-    const Glyph& glyph = atlas.Find(NextCodePoint(text, &i));
-    if (glyph.width > 0 && glyph.height > 0) {
-      const auto x0 = static_cast<float>(pen + glyph.bearing_x);
-      const auto y0 = static_cast<float>(baseline - glyph.bearing_y);
-      quads->push_back(GlyphQuad{
-          x0, y0, x0 + static_cast<float>(glyph.width), y0 + static_cast<float>(glyph.height),
-          static_cast<float>(glyph.x) * inv_w, static_cast<float>(glyph.y) * inv_h,
-          static_cast<float>(glyph.x + glyph.width) * inv_w,
-          static_cast<float>(glyph.y + glyph.height) * inv_h});
+TextExtent LayoutText(GlyphAtlas& atlas, std::string_view text, double x, double y,
+                      TextDrawable::Align align, std::vector<GlyphQuad>* quads,
+                      double max_width_px) {
+  const std::vector<ShapedGlyph>& shaped = atlas.Shape(text);
+  // Every glyph in first: a glyph added later could grow the atlas under the texture
+  // coordinates already computed.
+  for (const ShapedGlyph& g : shaped) atlas.Add(g.glyph_id);
+  const auto inv_w = 1.0f / static_cast<float>(std::max(1, atlas.width()));
+  const auto inv_h = 1.0f / static_cast<float>(std::max(1, atlas.height()));
+  auto is_space = [&](const ShapedGlyph& g) {
+    return g.cluster < text.size() && text[g.cluster] == ' ';
+  };
+  TextExtent extent;
+  extent.top = std::round(y);
+  extent.left = x;
+  extent.right = x;
+  size_t begin = 0;
+  while (begin < shaped.size()) {
+    // The line: as many glyphs as fit, ending before a space; at least one word.
+    size_t end = begin;
+    double width = 0, width_at_break = 0;
+    size_t last_break = begin;
+    for (size_t i = begin; i < shaped.size(); ++i) {
+      if (is_space(shaped[i])) {
+        last_break = i;
+        width_at_break = width;
+      }
+      width += shaped[i].x_advance;
+      end = i + 1;
+      if (max_width_px > 0 && width > max_width_px && last_break > begin) {
+        end = last_break;
+        width = width_at_break;
+        break;
+      }
     }
-    pen += glyph.advance;
+    double pen = x;
+    if (align == TextDrawable::Align::kCentre) pen -= std::round(width) / 2.0;
+    if (align == TextDrawable::Align::kRight) pen -= std::round(width);
+    pen = std::round(pen);  // whole pixels keep the glyphs crisp
+    extent.left = extent.lines == 0 ? pen : std::min(extent.left, pen);
+    extent.right = extent.lines == 0 ? pen + width : std::max(extent.right, pen + width);
+    const double baseline = extent.top + extent.lines * atlas.line_height() + atlas.ascender();
+    for (size_t i = begin; i < end; ++i) {
+      const ShapedGlyph& g = shaped[i];
+      const Glyph& glyph = atlas.Add(g.glyph_id);
+      if (glyph.width > 0 && glyph.height > 0) {
+        // The bitmap was rasterised at a whole-pixel origin: placed on one it stays crisp.
+        const auto x0 = static_cast<float>(std::round(pen + g.x_offset) + glyph.bearing_x);
+        const auto y0 = static_cast<float>(std::round(baseline - g.y_offset) - glyph.bearing_y);
+        quads->push_back(GlyphQuad{
+            x0, y0, x0 + static_cast<float>(glyph.width), y0 + static_cast<float>(glyph.height),
+            static_cast<float>(glyph.x) * inv_w, static_cast<float>(glyph.y) * inv_h,
+            static_cast<float>(glyph.x + glyph.width) * inv_w,
+            static_cast<float>(glyph.y + glyph.height) * inv_h});
+      }
+      pen += g.x_advance;
+    }
+    ++extent.lines;
+    begin = end;
+    while (begin < shaped.size() && is_space(shaped[begin])) ++begin;  // the break's space
   }
+  return extent;
 }
 
 }  // namespace vt::render

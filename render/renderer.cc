@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
@@ -37,12 +38,13 @@ constexpr double kArrowHeadFraction = 0.35;
 constexpr float kHighlightEmissive = 0.45f;
 constexpr int kMaxShadows = 4;
 
-// One text atlas uploaded as a texture.
+// One text atlas uploaded as a texture; `uploaded` is the atlas generation the texture holds.
 struct AtlasTexture {
   bool bold = false;
   int line_px = 0;
   GlyphAtlas atlas;
   GLuint texture = 0;
+  int64_t uploaded = -1;
 };
 
 struct Program {
@@ -90,6 +92,8 @@ struct Renderer::State {
   bool has_depth_in_resolve = false;
   std::string font_path;
   std::string bold_font_path;
+  // The first font that could not be opened; its texts are left out of the frames.
+  std::optional<Error> font_failure;
 
   Program sphere, cylinder;
   GLuint floor_program = 0, text_program = 0;
@@ -326,22 +330,27 @@ struct Renderer::State {
     if (bytes > 0) g.BufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data.data());
   }
 
-  Result<const AtlasTexture*> Atlas(bool bold, int line_px) {
-    for (const AtlasTexture& atlas : atlases) {
+  // The atlas of one font and size (null when its font cannot be opened: said once on stderr,
+  // and its texts are left out so the frame still shows).
+  AtlasTexture* Atlas(bool bold, int line_px) {
+    for (AtlasTexture& atlas : atlases) {
       if (atlas.bold == bold && atlas.line_px == line_px) return &atlas;
     }
-    auto built = BuildGlyphAtlas(bold ? bold_font_path : font_path, line_px);
-    if (!built.ok()) return built.error();
-    AtlasTexture entry;
-    entry.bold = bold;
-    entry.line_px = line_px;
-    entry.atlas = std::move(built.value());
+    const std::string& path = bold ? bold_font_path : font_path;
+    if (font_failure && font_failure->file == path) return nullptr;
+    auto built = BuildGlyphAtlas(path, line_px);
+    if (!built.ok()) {
+      if (!font_failure) {
+        std::fprintf(stderr, "vtherapist: render: text left out of the frames: %s\n",
+                     built.error().Message().c_str());
+      }
+      font_failure = built.error();
+      return nullptr;
+    }
+    AtlasTexture entry{bold, line_px, std::move(built.value())};
     const GlApi& g = gl();
     g.GenTextures(1, &entry.texture);
     g.BindTexture(GL_TEXTURE_2D, entry.texture);
-    g.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    g.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, entry.atlas.width, entry.atlas.height, 0, GL_RED,
-                 GL_UNSIGNED_BYTE, entry.atlas.coverage.data());
     // The glyphs sit on whole pixels at their atlas size (LayoutText), so each fragment lands on
     // a texel's centre: nearest gives what linear would, for less work in a software sampler.
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -350,6 +359,17 @@ struct Renderer::State {
     g.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     atlases.push_back(std::move(entry));
     return &atlases.back();
+  }
+
+  // Uploads `atlas` again when glyphs were added since (the atlas grows as texts need them).
+  void UploadAtlas(AtlasTexture* atlas) {
+    if (atlas->uploaded == atlas->atlas.generation()) return;
+    const GlApi& g = gl();
+    g.BindTexture(GL_TEXTURE_2D, atlas->texture);
+    g.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    g.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, atlas->atlas.width(), atlas->atlas.height(), 0, GL_RED,
+                 GL_UNSIGNED_BYTE, atlas->atlas.coverage().data());
+    atlas->uploaded = atlas->atlas.generation();
   }
 
   // The floor and the shadows on it, drawn first. The floor lies under everything (at the
@@ -516,27 +536,27 @@ struct Renderer::State {
       if (text.text.empty()) continue;
       const int line_px =
           std::clamp(static_cast<int>(std::lround(text.height * height)), 4, height);
-      auto atlas = Atlas(text.bold, line_px);
-      if (!atlas.ok()) return atlas.error();
-      const GlyphAtlas& glyphs = (*atlas)->atlas;
+      AtlasTexture* atlas = Atlas(text.bold, line_px);
+      if (atlas == nullptr) continue;
+      GlyphAtlas& glyphs = atlas->atlas;
       quads.clear();
       const double x = text.x * width;
       const double y = text.y * height;
-      LayoutText(glyphs, text.text, x, y, text.align, &quads);
+      const TextExtent extent =
+          LayoutText(glyphs, text.text, x, y, text.align, &quads, text.max_width * width);
+      UploadAtlas(atlas);
       text_data.clear();
       const bool panel = text.panel.a > 0.0f;
       if (panel) {
-        const auto text_width = static_cast<float>(TextWidth(glyphs, text.text));
-        float left = static_cast<float>(x);
-        if (text.align == TextDrawable::Align::kCentre) left -= text_width / 2.0f;
-        if (text.align == TextDrawable::Align::kRight) left -= text_width;
         const float pad = 0.25f * static_cast<float>(line_px);
-        PushRect(left - pad, static_cast<float>(y) - 0.1f * pad, left + text_width + pad,
-                 static_cast<float>(y) + static_cast<float>(line_px) + 0.1f * pad, 0, 0, 0, 0);
+        const auto top = static_cast<float>(extent.top);
+        PushRect(static_cast<float>(extent.left) - pad, top - 0.1f * pad,
+                 static_cast<float>(extent.right) + pad,
+                 top + static_cast<float>(extent.lines * line_px) + 0.1f * pad, 0, 0, 0, 0);
       }
       for (const GlyphQuad& q : quads) PushRect(q.x0, q.y0, q.x1, q.y1, q.u0, q.v0, q.u1, q.v1);
       Upload(text_vertices, text_data, &text_capacity);
-      g.BindTexture(GL_TEXTURE_2D, (*atlas)->texture);
+      g.BindTexture(GL_TEXTURE_2D, atlas->texture);
       GLint first = 0;
       if (panel) {
         g.Uniform1i(text_solid, 1);
@@ -720,5 +740,6 @@ int Renderer::width() const { return state_->width; }
 int Renderer::height() const { return state_->height; }
 int Renderer::samples() const { return state_->samples; }
 const GlContext& Renderer::context() const { return state_->context; }
+const std::optional<Error>& Renderer::font_failure() const { return state_->font_failure; }
 
 }  // namespace vt::render

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "base/result.h"
@@ -45,7 +46,8 @@ class Renderer {
 
   // Draws `scene` and reads it back into `image` (resized to width() x height(), rows top
   // first). The context must be current on this thread (it is after creation; see
-  // context().MakeCurrent()). Fails on a GL error or a font that cannot be rasterised.
+  // context().MakeCurrent()). Fails on a GL error. A text whose font cannot be opened is left
+  // out (said once on stderr; font_failure()), so the rest of the screen still shows.
   Status Draw(const Scene& scene, Image* image);
   // Draws `scene` into the window the context was made on (RendererOptions::context.window; the
   // Wayland sink's) and swaps buffers, which hands the frame to the compositor: no read-back.
@@ -53,6 +55,9 @@ class Renderer {
   // FitCentred (render/letterbox.h): pixel for pixel when the sizes match. Fails on a GL or EGL
   // error, or for a context without a window.
   Status DrawToWindow(const Scene& scene, int window_width, int window_height);
+
+  // The first font that could not be opened (its file and the FreeType call), if any.
+  const std::optional<Error>& font_failure() const;
 
   int width() const;
   int height() const;

@@ -93,7 +93,7 @@ struct HighlightDrawable {
   Rgba colour = kViolationAmber;
 };
 
-// A line of text on the screen, drawn over the 3D scene.
+// A line of text on the screen (or a few, see max_width), drawn over the 3D scene.
 struct TextDrawable {
   // Which point of the text (x, y) names: its left end, its middle or its right end; y is always
   // the top of the line.
@@ -112,6 +112,10 @@ struct TextDrawable {
   // A rectangle drawn behind the line, a little larger than it, so the text stays readable over
   // the figures; alpha 0 (the default) draws none.
   Rgba panel{1.0f, 1.0f, 1.0f, 0.0f};
+  // The widest a line may be, fraction of the screen's width, (0, 1]: a longer text breaks at
+  // its spaces into further lines below (a translation may be half as long again as English).
+  // 0: one line, however long.
+  double max_width = 0.0;
 };
 
 // Everything one frame shows.

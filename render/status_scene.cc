@@ -7,49 +7,34 @@ namespace {
 
 // A deeper text colour than kTextDark for the title: highest contrast on the light background.
 constexpr Rgba kTitleInk{0.05f, 0.09f, 0.20f, 1.0f};
+// The disconnected title's red and the score's blue, dark enough for 7:1 (WCAG AAA) on the
+// background and the floor: the therapist's blue itself is only 4:1.
+constexpr Rgba kAlarmRed{0.55f, 0.06f, 0.05f, 1.0f};
+constexpr Rgba kScoreBlue{0.08f, 0.22f, 0.50f, 1.0f};
+// The widest a line may be, fraction of the screen's width.
+constexpr double kMaxWidth = 0.94;
 
-std::string_view Subtitle(StatusScreen screen) {
-  switch (screen) {
-    case StatusScreen::kPressStart:
-      return "Press the START button to begin your exercise";
-    case StatusScreen::kStepIntoView:
-      return "Stand about 2 m in front of the screen";
-    case StatusScreen::kSensorDisconnected:
-      return "Check the sensor cable. We will resume.";
-    case StatusScreen::kWellDone:
-      return "Your session is complete";
-  }
-  return {};
+TextDrawable Wrapped(TextDrawable line) {
+  line.max_width = kMaxWidth;
+  return line;
 }
 
 }  // namespace
 
-std::string_view StatusTitle(StatusScreen screen) {
-  switch (screen) {
-    case StatusScreen::kPressStart:
-      return "Press START";
-    case StatusScreen::kStepIntoView:
-      return "Step into view";
-    case StatusScreen::kSensorDisconnected:
-      return "Sensor disconnected";
-    case StatusScreen::kWellDone:
-      return "Well done!";
-  }
-  return {};
-}
-
-Scene BuildStatusScene(StatusScreen screen, std::string_view score) {
+Scene BuildStatusScene(StatusScreen screen, const StatusText& text) {
   Scene scene;
   scene.floor_height_m = 0.0;  // below the default camera (eye at 1 m): a calm horizon
-  const Rgba title_colour =
-      screen == StatusScreen::kSensorDisconnected ? Rgba{0.62f, 0.10f, 0.08f, 1.0f} : kTitleInk;
-  scene.texts.push_back(CentredLine(StatusTitle(screen), 0.26, kStatusTitleHeight, true, title_colour));
-  double y = 0.46;
-  if (screen == StatusScreen::kWellDone && !score.empty()) {
-    scene.texts.push_back(CentredLine(score, y, kStatusTitleHeight * 0.75, true, kTherapistBlue));
-    y += kStatusTitleHeight * 0.75 + 0.04;
+  const Rgba title_colour = screen == StatusScreen::kSensorDisconnected ? kAlarmRed : kTitleInk;
+  // Room for a title of two lines; the lines below start after it.
+  scene.texts.push_back(
+      Wrapped(CentredLine(text.title, kStatusTitleY, kStatusTitleHeight, true, title_colour)));
+  double y = kStatusTitleY + 2 * kStatusTitleHeight + 0.02;
+  if (screen == StatusScreen::kWellDone && !text.score.empty()) {
+    scene.texts.push_back(CentredLine(text.score, y, kStatusTitleHeight, true, kScoreBlue));
+    y += kStatusTitleHeight + 0.02;
   }
-  scene.texts.push_back(CentredLine(Subtitle(screen), y, kStatusSubtitleHeight, false, kTextDark));
+  scene.texts.push_back(
+      Wrapped(CentredLine(text.hint, y, kStatusSubtitleHeight, false, kTextDark)));
   return scene;
 }
 

@@ -83,6 +83,23 @@ bool PlaceFromProposals(const JointProposals& proposals, UpperBodyPose* pose) {
   return true;
 }
 
+// Whether the fitted trunk has lost the person the parts see: the head and both shoulders are
+// proposed confidently and each lies more than kTrunkLostM from the fitted joint. ICP from such a
+// pose drags back a few centimetres a frame (after an arm was hidden behind something, or the fit
+// slid onto a bystander), while the proposals need no previous pose (issue #19, "Recovery").
+bool TrunkFarFromProposals(const JointProposals& proposals, const UpperBodyPose& pose) {
+  constexpr double kTrunkLostM = 0.15;
+  const std::pair<int, int> joints[] = {{kProposeHead, kUpperHead},
+                                        {kProposeShoulderLeft, kUpperShoulderL},
+                                        {kProposeShoulderRight, kUpperShoulderR}};
+  for (const auto& [proposed, fitted] : joints) {
+    const JointProposal& p = proposals[static_cast<size_t>(proposed)];
+    if (!Confident(p)) return false;
+    if ((p.position - pose.joints[static_cast<size_t>(fitted)]).norm() <= kTrunkLostM) return false;
+  }
+  return true;
+}
+
 // Moves each shoulder, elbow and wrist of `pose` toward its proposal by `pull` times the
 // proposal's confidence, where the proposal is confident and within kMaxPullM of the joint (a
 // farther one is more likely a misclassified patch than the joint).
@@ -176,6 +193,11 @@ DepthTrackedBody DepthTracker::TrackEvidence(const DepthEvidence& evidence,
       Reset();
       return out;
     }
+    previous_pose_ = pose_;
+    out.reinitialised = true;
+  } else if (proposals && TrunkFarFromProposals(*proposals, pose_) &&
+             PlaceFromProposals(*proposals, &pose_)) {
+    // Placed afresh where the parts see the person; the lengths learnt so far stay.
     previous_pose_ = pose_;
     out.reinitialised = true;
   }

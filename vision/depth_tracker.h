@@ -2,9 +2,10 @@
 // (Eigen), no vendor library; the appliance cannot ship NiTE.
 //
 // Method (why this one): of what is published on depth-only body tracking,
-// - per-pixel random forests (Shotton et al., CVPR 2011, the Kinect SDK) need hundreds of
-//   thousands of labelled training images and a GPU-class budget to train: not something this
-//   project can build or verify;
+// - per-pixel random forests (Shotton et al., CVPR 2011, the Kinect SDK) detect the parts in
+//   every frame with no previous pose, but Shotton's needed hundreds of thousands of labelled
+//   images; ours (vision/part_forest.h, DepthTrackerOptions::parts) is trained on the depth
+//   world's few thousand, so it starts, pulls and re-places the fit below rather than replacing it;
 // - geodesic extrema (Plagemann et al., ICRA 2010; Baak et al., ICCV 2011) find head and hands
 //   cheaply but do not by themselves give elbows and shoulders;
 // - articulated ICP / model fitting (Ganapathi et al., ECCV 2012; Grest et al. 2005) fits a

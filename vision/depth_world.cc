@@ -98,7 +98,7 @@ Result<std::unique_ptr<DepthWorld>> DepthWorld::Create(const motion::SkeletonStr
                                     SceneKind::kTable};
     world->scene_ = kKinds[PickIndex(&rng, 4)];
   }
-  const bool seated = world->scene_ != SceneKind::kStanding;
+  const bool seated = IsSeatedScene(world->scene_);
 
   // The recording turned into the room once, its SpineBase at the floor for now; the body's bones
   // toward its (arms, shoulders, trunk; legs only standing).
@@ -137,8 +137,15 @@ Result<std::unique_ptr<DepthWorld>> DepthWorld::Create(const motion::SkeletonStr
   const std::vector<TriangleMesh> room = BuildRoom(request, room_options);
 
   bool drawn = false;
+  SensorPlacementRanges placement = options.placement;
+  if (world->scene_ == SceneKind::kArmsInFront) {
+    // The person faces the sensor, which stands about shoulder-high: hands reaching forward
+    // reach toward its lens and hide the trunk behind them.
+    placement.azimuth_max_rad = std::min(placement.azimuth_max_rad, kArmsInFrontMaxTurnRad);
+    placement.height_min_m = std::max(placement.height_min_m, kArmsInFrontMinSensorHeightM);
+  }
   world->sensor_pose_ =
-      RandomDepthSensorPose(world->world_, options.intrinsics, options.placement, &rng, &drawn);
+      RandomDepthSensorPose(world->world_, options.intrinsics, placement, &rng, &drawn);
   for (TriangleMesh mesh : room) {
     for (Eigen::Vector3f& p : mesh.positions) {
       p = world->sensor_pose_.ToSensor(p.cast<double>()).cast<float>();

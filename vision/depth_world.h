@@ -36,6 +36,11 @@ const char* DepthSensorKindName(DepthSensorKind kind);
 // Whether a second person walks behind the patient (vision/bystander.h).
 enum class BystanderChoice { kRandom, kNever, kAlways };
 
+// SceneKind::kArmsInFront: the person turned at most this far from facing the sensor, and the
+// sensor at least this high (the standing ranges are vision/depth_sensor_pose.h's).
+inline constexpr double kArmsInFrontMaxTurnRad = 0.174533;  // 10 degrees
+inline constexpr double kArmsInFrontMinSensorHeightM = 1.1;
+
 struct DepthWorldOptions {
   // A body of `bodies_dir` (`male_average`, the *_hires.glb file's stem without _hires), a blend
   // `A+B@W`, or "random" (drawn from the seed).

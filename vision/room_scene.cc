@@ -201,13 +201,17 @@ TriangleMesh Table(const RoomRequest& request, const RoomOptions& options) {
 }  // namespace
 
 Result<SceneKind> ParseSceneKind(std::string_view text) {
-  for (SceneKind kind :
-       {SceneKind::kStanding, SceneKind::kChair, SceneKind::kWheelchair, SceneKind::kTable}) {
+  for (SceneKind kind : {SceneKind::kStanding, SceneKind::kChair, SceneKind::kWheelchair,
+                         SceneKind::kTable, SceneKind::kArmsInFront}) {
     if (text == SceneKindName(kind)) return kind;
   }
   return Error{"", 0,
                "unknown scene \"" + std::string(text) +
-                   "\" (expected standing, chair, wheelchair or table)"};
+                   "\" (expected standing, chair, wheelchair, table or arms-front)"};
+}
+
+bool IsSeatedScene(SceneKind kind) {
+  return kind == SceneKind::kChair || kind == SceneKind::kWheelchair || kind == SceneKind::kTable;
 }
 
 const char* SceneKindName(SceneKind kind) {
@@ -220,6 +224,8 @@ const char* SceneKindName(SceneKind kind) {
       return "wheelchair";
     case SceneKind::kTable:
       return "table";
+    case SceneKind::kArmsInFront:
+      return "arms-front";
   }
   return "standing";
 }
@@ -270,7 +276,7 @@ double TableTopHeight(const RoomRequest& request, const RoomOptions& options) {
 
 Eigen::AlignedBox3d UpperBodyBox(const RoomRequest& request, const RoomOptions& options) {
   Vector3d low = request.person_low;
-  if (options.kind != SceneKind::kStanding) {
+  if (IsSeatedScene(options.kind)) {
     double bottom = request.hip_centre.y() + kUpperBodyAboveHipM;
     if (options.kind == SceneKind::kWheelchair)
       bottom = std::max(bottom, kRearWheelDiameterM + 0.01);
@@ -286,7 +292,7 @@ Eigen::AlignedBox3d UpperBodyBox(const RoomRequest& request, const RoomOptions& 
 std::vector<TriangleMesh> BuildRoom(const RoomRequest& request, const RoomOptions& options) {
   std::vector<TriangleMesh> furniture;
   const double box_bottom = UpperBodyBox(request, options).min().y();
-  if (options.kind != SceneKind::kStanding) {
+  if (IsSeatedScene(options.kind)) {
     const Seat seat = SeatFor(request, options);
     if (options.kind == SceneKind::kWheelchair) {
       furniture.push_back(Wheelchair(seat, options, box_bottom - 0.02));

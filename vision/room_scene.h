@@ -19,10 +19,16 @@
 
 namespace vt::vision {
 
-enum class SceneKind { kStanding, kChair, kWheelchair, kTable };
-// "standing", "chair", "wheelchair" or "table"; anything else is an error listing them.
+// kArmsInFront (issue #19) is the standing room for motions that hold the arms in front of the
+// body with the hands toward the sensor; the depth world turns the person to face the sensor
+// (vision/depth_world.h).
+enum class SceneKind { kStanding, kChair, kWheelchair, kTable, kArmsInFront };
+// "standing", "chair", "wheelchair", "table" or "arms-front"; anything else is an error listing
+// them.
 Result<SceneKind> ParseSceneKind(std::string_view text);
 const char* SceneKindName(SceneKind kind);
+// Whether the person sits (chair, wheelchair, table).
+bool IsSeatedScene(SceneKind kind);
 
 // The person the room is built around, room frame, metres.
 struct RoomRequest {

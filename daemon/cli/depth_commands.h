@@ -24,6 +24,11 @@ void AddTrackCommand(CLI::App& app, int* exit_status);
 // on the same frames.
 void AddEvalTrackerCommand(CLI::App& app, int* exit_status);
 
+// `vtherapist eval-real-frames --annotations FILE [--frames DIR] [--model MODEL] [--baseline]`:
+// the tracker on the real depth frames of DIR (shared/data/depth-real), scored against hand
+// annotations in the image plane, per joint.
+void AddEvalRealFramesCommand(CLI::App& app, int* exit_status);
+
 // `vtherapist depth-picture FILE.oni --png OUT [--frame N] [--skeleton CSV] [--parts MODEL]`:
 // one depth frame as a picture, a skeleton stream's frame and the person's body parts beside it.
 void AddDepthPictureCommand(CLI::App& app, int* exit_status);

@@ -1,6 +1,9 @@
 // `vtherapist eval-tracker --manifest FILE [--json]`: synthesises every recording of a manifest
 // (vision/depth_manifest.h) through the depth world, tracks it with today's tracker and reports
-// its errors against the ground truth per split and scene (vision/tracker_evaluation.h).
+// its errors against the ground truth per split and scene (vision/tracker_evaluation.h). With
+// --event, each recording is tracked a second time with a recovery event drawn into it
+// (vision/recovery_event.h), and how soon the tracker came back is reported too
+// (vision/tracker_recovery.h).
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -21,7 +24,9 @@
 #include "vision/depth_tracker.h"
 #include "vision/depth_world.h"
 #include "vision/part_forest.h"
+#include "vision/recovery_event.h"
 #include "vision/tracker_evaluation.h"
+#include "vision/tracker_recovery.h"
 
 namespace vt::cli {
 namespace {
@@ -36,6 +41,8 @@ struct EvalTrackerArgs {
   int max_frames = 0;
   std::string model;
   bool baseline = false;
+  std::string event_name;
+  std::optional<vision::RecoveryEvent> event;
 };
 
 // The trackers evaluated side by side on the same frames: the one asked for (with the part
@@ -45,27 +52,45 @@ using TrackerSetups = std::vector<vision::DepthTrackerOptions>;
 // One row's outcome, per tracker.
 struct RowResult {
   std::vector<vision::TrackerErrorAccumulator> errors;
+  // With --event: per tracker, how soon it came back (empty when the recording is too short).
+  std::vector<std::optional<vision::RecoveryResult>> recovery;
   std::string error;  // Non-empty when the row could not be evaluated.
 };
 
-// Each tracker over `frames` (rendered one at a time by `next`), as skeleton streams with the
-// tracker's joints; `ms` gets each tracker's time per frame.
+// One frame as the trackers see it: as rendered, and with the event drawn into it (when the
+// frame lies in the event's window).
+struct RowFrame {
+  vision::DepthImage image;
+  std::optional<vision::DepthImage> disturbed;
+};
+
+// Each tracker over `count` frames (rendered one at a time by `next`), as skeleton streams with
+// the tracker's joints; `ms` gets each tracker's time per frame. With `disturbed`, a second copy
+// of every tracker sees the frames with the event; its streams follow the first ones'.
 template <typename NextFrame>
 std::vector<motion::SkeletonStream> TrackFrames(int count, NextFrame next,
-                                                const TrackerSetups& setups,
+                                                const TrackerSetups& setups, bool disturbed,
                                                 std::vector<double>* ms) {
   std::vector<vision::DepthTracker> trackers(setups.begin(), setups.end());
-  std::vector<motion::SkeletonStream> out(setups.size());
+  if (disturbed) {
+    for (const auto& setup : setups) trackers.emplace_back(setup);
+  }
+  std::vector<motion::SkeletonStream> out(trackers.size());
   for (auto& stream : out) stream.joint_names = vision::DepthTracker::JointNames();
   std::vector<double> total_ms(setups.size(), 0.0);
   for (int f = 0; f < count; ++f) {
-    const vision::DepthImage image = next(f);
-    for (size_t t = 0; t < trackers.size(); ++t) {
+    const RowFrame frame = next(f);
+    for (size_t t = 0; t < setups.size(); ++t) {
       const auto start = std::chrono::steady_clock::now();
-      const vision::DepthTrackedBody body = trackers[t].Track(image);
+      const vision::DepthTrackedBody body = trackers[t].Track(frame.image);
       total_ms[t] +=
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count();
+      vision::AppendTrackedFrame(body, f / 30.0, &out[t]);
+    }
+    for (size_t t = setups.size(); t < trackers.size(); ++t) {
+      const vision::DepthTrackedBody body =
+          trackers[t].Track(frame.disturbed ? *frame.disturbed : frame.image);
       vision::AppendTrackedFrame(body, f / 30.0, &out[t]);
     }
   }
@@ -82,6 +107,7 @@ RowResult EvaluateRow(const vision::DepthManifestRow& row, const EvalTrackerArgs
   motion::SkeletonStream truth;
   std::vector<motion::SkeletonStream> tracked;
   std::vector<double> ms;
+  vision::RecoveryWindow window;
   if (row.sensor == vision::DepthSensor::kCapsuleLegacy) {
     int status = 0;
     // LoadMotionStream prints its reason; the row's failure goes into the report too.
@@ -99,8 +125,13 @@ RowResult EvaluateRow(const vision::DepthManifestRow& row, const EvalTrackerArgs
     const int count = args.max_frames > 0
                           ? std::min(args.max_frames, static_cast<int>(frames.size()))
                           : static_cast<int>(frames.size());
+    // The capsule world has no labels to draw an event with: no recovery counted for it.
     tracked = TrackFrames(
-        count, [&](int f) { return frames[static_cast<size_t>(f)]; }, setups, &ms);
+        count,
+        [&](int f) {
+          return RowFrame{frames[static_cast<size_t>(f)], std::nullopt};
+        },
+        setups, false, &ms);
     truth.times.resize(static_cast<size_t>(count));
     truth.positions.resize(static_cast<size_t>(count) * truth.joint_count());
     truth.tracked.resize(static_cast<size_t>(count) * truth.joint_count());
@@ -113,21 +144,43 @@ RowResult EvaluateRow(const vision::DepthManifestRow& row, const EvalTrackerArgs
     const int count = args.max_frames > 0 ? std::min(args.max_frames, (*world)->frame_count())
                                           : (*world)->frame_count();
     truth = vision::EmptyKinectStream();
+    window = args.event ? vision::RecoveryWindowFor(count, (*world)->fps()) : window;
     tracked = TrackFrames(
         count,
         [&](int f) {
           vision::KinectFrame joints;
-          vision::DepthImage image = (*world)->Render(f, &joints);
+          RowFrame frame{(*world)->Render(f, &joints), std::nullopt};
           vision::AppendKinectFrame(joints, f / (*world)->fps(), &truth);
-          return image;
+          if (window.Contains(f)) {
+            frame.disturbed = frame.image;
+            if (*args.event == vision::RecoveryEvent::kLeave) {
+              vision::RemovePerson((*world)->last_ideal(), &*frame.disturbed);
+            } else {
+              vision::OccludeRightArm(joints, &*frame.disturbed);
+            }
+          }
+          return frame;
         },
-        setups, &ms);
+        setups, args.event.has_value(), &ms);
   }
   result.errors.resize(setups.size());
   for (size_t t = 0; t < setups.size(); ++t) {
     if (Status added = result.errors[t].Add(path.string(), truth, tracked[t], ms[t]); !added.ok()) {
       result.error =
           manifest_name + ":" + std::to_string(row.line) + ": " + added.error().Message();
+    }
+  }
+  if (args.event) result.recovery.resize(setups.size());
+  if (args.event && window.first < window.end) {
+    for (size_t t = 0; t < setups.size(); ++t) {
+      auto recovery =
+          vision::MeasureRecovery(truth, tracked[setups.size() + t], tracked[t], window);
+      if (!recovery) {
+        result.error =
+            manifest_name + ":" + std::to_string(row.line) + ": " + recovery.error().Message();
+        continue;
+      }
+      result.recovery[t] = *recovery;
     }
   }
   return result;
@@ -174,8 +227,12 @@ std::string Percent(const std::optional<double>& share) {
   return text;
 }
 
-// Per split: overall ("all") and per scene, in row order (the medians do not depend on it).
+// Per split: overall ("all"), per scene and per sensor model, in row order (the medians do not
+// depend on it). A sensor's group is named kSensorGroup + its name (no scene is called so).
 using SplitGroups = std::map<std::string, std::map<std::string, vision::TrackerErrorAccumulator>>;
+constexpr std::string_view kSensorGroup = "sensor ";
+
+bool IsSensorGroup(const std::string& group) { return group.starts_with(kSensorGroup); }
 
 SplitGroups GroupRows(const std::vector<const vision::DepthManifestRow*>& rows,
                       const std::vector<RowResult>& results, size_t tracker) {
@@ -184,6 +241,8 @@ SplitGroups GroupRows(const std::vector<const vision::DepthManifestRow*>& rows,
     if (!results[i].error.empty()) continue;
     const std::string split(vision::DepthSplitName(rows[i]->split));
     groups[split][vision::SceneKindName(rows[i]->scene)].Merge(results[i].errors[tracker]);
+    groups[split][std::string(kSensorGroup) + std::string(vision::DepthSensorName(rows[i]->sensor))]
+        .Merge(results[i].errors[tracker]);
     groups[split][kAllScenes].Merge(results[i].errors[tracker]);
   }
   return groups;
@@ -192,11 +251,17 @@ SplitGroups GroupRows(const std::vector<const vision::DepthManifestRow*>& rows,
 nlohmann::json SplitsJson(const SplitGroups& groups) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [split, scenes] : groups) {
-    nlohmann::json by_scene = nlohmann::json::object();
-    for (const auto& [scene, errors] : scenes) {
-      if (scene != kAllScenes) by_scene[scene] = SummaryJson(errors.Summary());
+    nlohmann::json by_scene = nlohmann::json::object(), by_sensor = nlohmann::json::object();
+    for (const auto& [group, errors] : scenes) {
+      if (IsSensorGroup(group)) {
+        by_sensor[group.substr(kSensorGroup.size())] = SummaryJson(errors.Summary());
+      } else if (group != kAllScenes) {
+        by_scene[group] = SummaryJson(errors.Summary());
+      }
     }
-    out[split] = {{"overall", SummaryJson(scenes.at(kAllScenes).Summary())}, {"scenes", by_scene}};
+    out[split] = {{"overall", SummaryJson(scenes.at(kAllScenes).Summary())},
+                  {"scenes", by_scene},
+                  {"sensors", by_sensor}};
   }
   return out;
 }
@@ -217,10 +282,76 @@ void PrintTable(const SplitGroups& groups) {
                   Cm(wrist).c_str(), elevation, Percent(s.joint_off_share).c_str(),
                   Percent(s.lost_share).c_str(), s.ms_per_frame.value_or(0.0));
     };
-    for (const auto& [scene, errors] : scenes) {
-      if (scene != kAllScenes) line(scene, errors.Summary());
+    for (const auto& [group, errors] : scenes) {
+      if (group != kAllScenes && !IsSensorGroup(group)) line(group, errors.Summary());
+    }
+    for (const auto& [group, errors] : scenes) {
+      if (IsSensorGroup(group))
+        line("[" + group.substr(kSensorGroup.size()) + "]", errors.Summary());
     }
     line(kAllScenes, scenes.at(kAllScenes).Summary());
+  }
+}
+
+// How many recordings the tracker came back on, of a group (--event).
+struct RecoveryCounts {
+  int64_t recordings = 0;
+  int64_t settled = 0;                // within 5 cm of the truth on the frame before the event
+  int64_t back_to_truth = 0;          // within 5 cm of the truth within 3 frames after it
+  int64_t settled_back_to_truth = 0;  // of the settled ones
+  int64_t back_to_undisturbed = 0;    // within 5 cm of its own run without the event
+
+  void Add(const vision::RecoveryResult& r) {
+    ++recordings;
+    settled += r.settled_before ? 1 : 0;
+    back_to_truth += r.RecoveredFromTruth() ? 1 : 0;
+    settled_back_to_truth += r.settled_before && r.RecoveredFromTruth() ? 1 : 0;
+    back_to_undisturbed += r.RecoveredToUndisturbed() ? 1 : 0;
+  }
+  nlohmann::json Json() const {
+    return {{"recordings", recordings},
+            {"settled_before", settled},
+            {"back_to_truth_within_3_frames", back_to_truth},
+            {"settled_and_back_to_truth_within_3_frames", settled_back_to_truth},
+            {"back_to_undisturbed_within_3_frames", back_to_undisturbed}};
+  }
+};
+
+using RecoveryGroups = std::map<std::string, std::map<std::string, RecoveryCounts>>;
+
+RecoveryGroups GroupRecovery(const std::vector<const vision::DepthManifestRow*>& rows,
+                             const std::vector<RowResult>& results, size_t tracker) {
+  RecoveryGroups groups;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (!results[i].error.empty() || !results[i].recovery[tracker]) continue;
+    const std::string split(vision::DepthSplitName(rows[i]->split));
+    groups[split][vision::SceneKindName(rows[i]->scene)].Add(*results[i].recovery[tracker]);
+    groups[split][kAllScenes].Add(*results[i].recovery[tracker]);
+  }
+  return groups;
+}
+
+nlohmann::json RecoveryJson(const RecoveryGroups& groups) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [split, scenes] : groups) {
+    for (const auto& [scene, counts] : scenes) out[split][scene] = counts.Json();
+  }
+  return out;
+}
+
+void PrintRecovery(vision::RecoveryEvent event, const RecoveryGroups& groups) {
+  std::printf("recovery after \"%s\" (1 s), recordings within 5 cm within 3 frames:\n",
+              std::string(vision::RecoveryEventName(event)).c_str());
+  std::printf("%-10s %-11s %5s %8s %9s %13s %12s\n", "split", "scene", "recs", "settled",
+              "to truth", "settled, back", "to own run");
+  for (const auto& [split, scenes] : groups) {
+    for (const auto& [scene, c] : scenes) {
+      std::printf("%-10s %-11s %5lld %8lld %9lld %13lld %12lld\n", split.c_str(), scene.c_str(),
+                  static_cast<long long>(c.recordings), static_cast<long long>(c.settled),
+                  static_cast<long long>(c.back_to_truth),
+                  static_cast<long long>(c.settled_back_to_truth),
+                  static_cast<long long>(c.back_to_undisturbed));
+    }
   }
 }
 
@@ -236,6 +367,12 @@ int RunEvalTracker(EvalTrackerArgs args) {
     if (!only) return Fail(kExitUsage, "--split must be train or validation, got " + args.split);
   }
   if (args.jobs < 1) return Fail(kExitUsage, "--jobs must be at least 1");
+  if (!args.event_name.empty()) {
+    args.event = vision::RecoveryEventFromName(args.event_name);
+    if (!args.event) {
+      return Fail(kExitUsage, "--event must be leave or occlude, got " + args.event_name);
+    }
+  }
   if (args.data.empty()) args.data = SharedDataDir();
   args.bodies = BodiesDir(args.bodies);
 
@@ -272,14 +409,20 @@ int RunEvalTracker(EvalTrackerArgs args) {
   for (size_t t = 0; t < setups.size(); ++t) {
     const bool baseline = t > 0;
     const SplitGroups groups = GroupRows(rows, results, t);
+    nlohmann::json& tracker_json = baseline ? out["baseline"] : out;
     if (args.json) {
-      (baseline ? out["baseline"]["splits"] : out["splits"]) = SplitsJson(groups);
+      tracker_json["splits"] = SplitsJson(groups);
+      if (args.event) {
+        tracker_json["recovery"] = {{"event", vision::RecoveryEventName(*args.event)},
+                                    {"splits", RecoveryJson(GroupRecovery(rows, results, t))}};
+      }
     } else {
       if (setups.size() > 1) {
         std::printf("%s\n", baseline ? "today's tracker (no part model):"
                                      : ("with the part model " + args.model + ":").c_str());
       }
       PrintTable(groups);
+      if (args.event) PrintRecovery(*args.event, GroupRecovery(rows, results, t));
     }
   }
   if (args.json) std::cout << out.dump(2) << "\n";
@@ -303,6 +446,10 @@ void AddEvalTrackerCommand(CLI::App& app, int* exit_status) {
   cmd->add_option("--model", args->model, "the tracker's body-part model (vtherapist train-parts)");
   cmd->add_flag("--baseline", args->baseline,
                 "also evaluate the tracker without a part model on the same frames");
+  cmd->add_option("--event", args->event_name,
+                  "also track each recording with a 1 s event drawn in and report how soon the "
+                  "tracker comes back: leave (the person leaves the view) or occlude (a board "
+                  "hides the right arm)");
   cmd->add_option("--data", args->data, "folder relative recordings are read from (shared/data)");
   cmd->add_option("--bodies", args->bodies,
                   "folder of *_hires.glb bodies ($VT_BODIES_DIR, else shared/assets/human)");

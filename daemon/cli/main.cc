@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   vt::cli::AddSynthDepthCommand(app, &exit_status);
   vt::cli::AddTrackCommand(app, &exit_status);
   vt::cli::AddEvalTrackerCommand(app, &exit_status);
+  vt::cli::AddEvalRealFramesCommand(app, &exit_status);
   vt::cli::AddTrainPartsCommand(app, &exit_status);
   vt::cli::AddDepthPictureCommand(app, &exit_status);
   vt::cli::AddImportCommand(app, &exit_status);

@@ -7,11 +7,13 @@
 
 #include "daemon/cli/command.h"
 #include "daemon/cli/demonstration_commands.h"
+#include "daemon/cli/shipped_config_dir.h"
 #include "daemon/core/clock.h"
 #include "daemon/core/stream_capture.h"
 #include "hal/openni_body_source.h"
 #include "hal/replay_body_source.h"
 #include "motion/skeleton_stream_csv.h"
+#include "vision/part_forest.h"
 
 namespace vt::cli {
 namespace {
@@ -30,6 +32,8 @@ struct RecordArgs {
   std::string output;
   daemon::DemonstrationOptions options;
   bool sensor_given = false;
+  // The tracker's body-part model; the shipped one unless given ("" fits the body model alone).
+  std::string model = ShippedConfigDir() + "/models/body-parts.forest";
 };
 
 bool IsRecording(const std::string& path) {
@@ -115,7 +119,13 @@ int RunRecord(const RecordArgs& args) {
     if (IsRecording(args.sensor) && !std::filesystem::is_regular_file(args.sensor, ec)) {
       return Fail(kExitNoInput, args.sensor + ": no such file");
     }
-    source = std::make_unique<hal::OpenNiBodySource>(args.sensor);
+    hal::OpenNiBodySourceOptions options;
+    if (!args.model.empty()) {
+      auto model = vision::PartForest::Load(args.model);
+      if (!model) return Fail(kExitDataErr, model.error().Message());
+      options.tracker.parts = std::make_shared<const vision::PartForest>(std::move(model).value());
+    }
+    source = std::make_unique<hal::OpenNiBodySource>(args.sensor, options);
     if (IsRecording(args.sensor)) {
       clock = std::make_unique<daemon::VirtualClock>();
     } else {
@@ -164,6 +174,9 @@ void AddRecordCommand(CLI::App& app, int* exit_status) {
                   "OpenNI2 device URI, \"\" for the first found, or an .oni recording")
       ->each([args](const std::string&) { args->sensor_given = true; });
   cmd->add_option("--replay", args->replay, "a skeleton-stream CSV replayed as the body source");
+  cmd->add_option("--model", args->model,
+                  "the tracker's body-part model (default: the shipped "
+                  "config/models/body-parts.forest; \"\" for the body-model fit alone)");
   cmd->add_option("--seconds", args->seconds, "how long to capture (default 20)");
   cmd->add_option("--countdown", args->countdown_s,
                   "seconds before a live capture starts (default 3)");

@@ -146,7 +146,9 @@ void AddSynthDepthCommand(CLI::App& app, int* exit_status) {
   cmd->add_option("-o,--output", args->output, "output .oni")->required();
   cmd->add_option("--body", args->body,
                   "body: a name (male_average, ...), a blend A+B@W, or random (male_average)");
-  cmd->add_option("--scene", args->scene, "standing (default), chair, wheelchair, table or random");
+  cmd->add_option("--scene", args->scene,
+                  "standing (default), chair, wheelchair, table, arms-front (standing, facing "
+                  "the sensor) or random (one of the first four)");
   cmd->add_option("--sensor", args->sensor, "kinect1 (default), tof or capsule-legacy");
   cmd->add_option("--resolution", args->resolution, "320x240 (default) or 640x480");
   cmd->add_option("--seed", args->seed, "draws body, clothes, room, placement and noise (1)");

@@ -46,7 +46,8 @@ vision::DepthManifestRow VariantRow(const vision::DepthManifestRow& row, int k) 
   if (k == 0) return row;
   vision::DepthManifestRow out = row;
   out.seed = row.seed * 2654435761u + static_cast<uint32_t>(k);  // Knuth's multiplicative hash.
-  constexpr int kScenes = 4;                                     // vision::SceneKind's four rooms.
+  // The first four SceneKinds, the rooms (an arms-in-front row goes round them too).
+  constexpr int kScenes = 4;
   out.scene = static_cast<vision::SceneKind>((static_cast<int>(row.scene) + k) % kScenes);
   if (k % 2 == 1) {
     out.sensor = row.sensor == vision::DepthSensor::kTof ? vision::DepthSensor::kKinect1

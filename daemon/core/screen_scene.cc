@@ -1,6 +1,5 @@
 #include "daemon/core/screen_scene.h"
 
-#include <cstdio>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -14,10 +13,33 @@
 namespace vt::daemon {
 namespace {
 
-std::string ScoreLine(double score) {
-  char text[32];
-  std::snprintf(text, sizeof text, "Score %.0f", score);
-  return text;
+using config::MessageId;
+
+std::string ScoreLine(const config::Messages& m, double score) {
+  return m.Format(MessageId::kScore, {{"score", config::WholeNumber(score)}});
+}
+
+// A status screen's words in the session's language.
+render::Scene StatusScreenOf(const config::Messages& m, render::StatusScreen screen,
+                             std::string_view score = {}) {
+  MessageId title = MessageId::kPressStartTitle, hint = MessageId::kPressStartHint;
+  switch (screen) {
+    case render::StatusScreen::kPressStart:
+      break;
+    case render::StatusScreen::kStepIntoView:
+      title = MessageId::kStepIntoViewTitle;
+      hint = MessageId::kStepIntoViewHint;
+      break;
+    case render::StatusScreen::kSensorDisconnected:
+      title = MessageId::kSensorLostTitle;
+      hint = MessageId::kSensorLostHint;
+      break;
+    case render::StatusScreen::kWellDone:
+      title = MessageId::kWellDoneTitle;
+      hint = MessageId::kWellDoneHint;
+      break;
+  }
+  return render::BuildStatusScene(screen, {m.Text(title), m.Text(hint), score});
 }
 
 // The exercise screen: played while the session runs, including its countdown, pauses and
@@ -26,17 +48,20 @@ render::Scene ExerciseScreen(const Session& session, const ExerciseRunner& runne
                              const PatientView& patient, render::FigureLayout layout, double aspect,
                              ScreenAvatars avatars) {
   const bool exercising = session.state() == SessionState::kExercise;
+  const config::Messages& m = session.messages();
   const motion::TickFeedback& feedback = runner.feedback();
   const motion::ComplianceTracker& tracker = runner.tracker();
 
   // The instruction is the exercise's own while it plays; otherwise what the session says
   // ("Get ready: 3", "Paused: press START to continue").
   const std::string instruction =
-      exercising ? runner.program_exercise().entry.title : session.message();
-  char repetition[64];
-  std::snprintf(repetition, sizeof repetition, "Repetition %d of %d",
-                std::min(runner.completed() + 1, runner.total()), runner.total());
-  const std::string score = runner.completed() > 0 ? ScoreLine(session.last_score()) : "";
+      exercising ? config::ExerciseTitle(runner.program_exercise().entry, m.language())
+                 : session.message();
+  const std::string repetition =
+      m.Format(MessageId::kRepetitionCount,
+               {{"count", std::to_string(std::min(runner.completed() + 1, runner.total()))},
+                {"total", std::to_string(runner.total())}});
+  const std::string score = runner.completed() > 0 ? ScoreLine(m, session.last_score()) : "";
 
   // A reminder being violated now says more than the last repetition's explanation.
   std::vector<std::string> violated;
@@ -45,7 +70,7 @@ render::Scene ExerciseScreen(const Session& session, const ExerciseRunner& runne
     for (int i = 0; i < tracker.check_count(); ++i) {
       if ((feedback.reminders & (1u << i)) == 0) continue;
       violated.push_back(motion::CheckedJointName(tracker.check(i), tracker.patient_side()));
-      if (violated.size() == 1) detail = tracker.reminder(i);
+      if (violated.size() == 1) detail = m.Phrase(tracker.reminder_phrase(i));
     }
   }
 
@@ -77,17 +102,18 @@ namespace {
 // The screen of the session's state alone.
 render::Scene StateScreen(const Session& session, const PatientView& patient,
                           render::FigureLayout layout, double aspect, ScreenAvatars avatars) {
+  const config::Messages& m = session.messages();
   switch (session.state()) {
     case SessionState::kIdle:
-      return render::BuildStatusScene(render::StatusScreen::kPressStart);
+      return StatusScreenOf(m, render::StatusScreen::kPressStart);
     case SessionState::kNoPerson:
-      return render::BuildStatusScene(render::StatusScreen::kStepIntoView);
+      return StatusScreenOf(m, render::StatusScreen::kStepIntoView);
     case SessionState::kSensorLost:
-      return render::BuildStatusScene(render::StatusScreen::kSensorDisconnected);
+      return StatusScreenOf(m, render::StatusScreen::kSensorDisconnected);
     case SessionState::kDone:
-      return render::BuildStatusScene(
-          render::StatusScreen::kWellDone,
-          session.repetitions_done() > 0 ? ScoreLine(session.mean_score()) : "");
+      return StatusScreenOf(
+          m, render::StatusScreen::kWellDone,
+          session.repetitions_done() > 0 ? ScoreLine(m, session.mean_score()) : "");
     case SessionState::kCountdown:
     case SessionState::kExercise:
     case SessionState::kRest:
@@ -98,7 +124,7 @@ render::Scene StateScreen(const Session& session, const PatientView& patient,
     return ExerciseScreen(session, *runner, patient, layout, aspect, avatars);
   }
   // In a session there is always an exercise; should that ever fail, the kiosk still greets.
-  return render::BuildStatusScene(render::StatusScreen::kPressStart);
+  return StatusScreenOf(m, render::StatusScreen::kPressStart);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ render::Scene BuildScreenScene(const Session& session, const PatientView& patien
                                std::string_view store_notice = {}, ScreenAvatars avatars = {});
 
 // Where the store's notice goes, fractions of the screen height: its top and its line height.
-inline constexpr double kStoreNoticeY = 0.12;
+inline constexpr double kStoreNoticeY = 0.21;  // under an instruction of two lines
 inline constexpr double kStoreNoticeHeight = 0.05;
 
 // The scene while `record` is active: its title and line over the demonstrator's live figure.

@@ -64,9 +64,10 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
   if (!display) throw StartupError(kExitUnavailable, "render: " + display.error().Message());
   display_ = std::move(*display);
   if (display_) std::fprintf(stderr, "vtherapistd: display: %s\n", display_->Describe().c_str());
-  OpenSpeech(config_.voice);
   session_ =
       std::make_unique<Session>(config_, options_.clock, recorder_.get(), &timings_, &exercises_);
+  LoadMessages(config_);
+  OpenSpeech(config_.voice);
   record_ = std::make_unique<RecordMode>(config_.record, options_.clock);
 }
 
@@ -193,6 +194,7 @@ void Service::ApplyPendingConfig(double now_s) {
     return;
   }
   session_->Reconfigure(*pending_config_);
+  LoadMessages(*pending_config_);  // the files may have changed too
   record_->Reconfigure(pending_config_->record);
   const config::ProgramConfig& program = pending_config_->program;
   if (!(pending_config_->render == config_.render) ||
@@ -207,12 +209,28 @@ void Service::ApplyPendingConfig(double now_s) {
   pending_config_.reset();
 }
 
+void Service::LoadMessages(const config::DaemonConfig& config) {
+  std::vector<Error> errors;
+  catalogue_ = std::make_shared<const config::MessageCatalogue>(
+      config::LoadMessageCatalogue(config.kiosk.messages_dir, &errors));
+  for (const Error& error : errors) {
+    std::fprintf(stderr, "vtherapistd: messages: %s (that language shows English)\n",
+                 error.Message().c_str());
+  }
+  session_->SetCatalogue(catalogue_);
+  const std::string& wanted = config::TextLanguage(config);
+  if (!catalogue_->Find(wanted)) {
+    std::fprintf(stderr, "vtherapistd: no texts in \"%s\" in %s: the kiosk shows English\n",
+                 wanted.c_str(), config.kiosk.messages_dir.c_str());
+  }
+}
+
 void Service::OpenSpeech(const config::VoiceConfig& voice) {
   if (!voice.enabled) return;
   // Never fatal: a unit without speakers, or with a language no voice speaks, goes on silent
   // after one line in the log.
   hal::SpeechOptions options;
-  options.language = voice.language;
+  options.language = config::SpeechLanguage(voice, session_->messages().language());
   options.voice = voice.voice;
   options.rate_wpm = voice.rate_wpm;
   if (auto checked = hal::CheckSpeechOptions(options); !checked.ok()) {
@@ -229,7 +247,7 @@ void Service::OpenSpeech(const config::VoiceConfig& voice) {
   }
   speech_ = std::make_unique<hal::SpeechPlayer>(std::move(*output), options, voice.volume);
   std::fprintf(stderr, "vtherapistd: voice: %s, %s\n", speech_->Describe().c_str(),
-               voice.language.c_str());
+               options.language.c_str());
 }
 
 void Service::Speak() {
@@ -240,7 +258,10 @@ void Service::Speak() {
     if (!text.empty()) text += (text.back() == '.' || text.back() == '!') ? " " : ". ";
     text += part;
   }
-  if (!text.empty()) speech_->Say(std::move(text));
+  if (!text.empty()) {
+    speech_->Say(std::move(text),
+                 config::SpeechLanguage(config_.voice, session_->messages().language()));
+  }
   if (auto failure = speech_->TakeFailure()) {
     const double now = clock_->Now();
     if (now - last_speech_log_s_ >= kOverrunLogIntervalS) {

@@ -113,6 +113,9 @@ class Service {
   void OpenDevices(const config::DaemonConfig& config);
   void ReopenDisplay(const config::DaemonConfig& config);
   void OpenSpeech(const config::VoiceConfig& voice);
+  // Reads `config`'s message catalogue ([kiosk] messages) and hands it to the session (which
+  // has taken `config`); a bad file is one log line per problem, and its language shows English.
+  void LoadMessages(const config::DaemonConfig& config);
   void Speak();
   KioskDisplay::Drawing Drawing() const;
   void Render();
@@ -137,6 +140,7 @@ class Service {
   // refers to it.
   PreparedExercises exercises_;
   std::unique_ptr<Session> session_;
+  std::shared_ptr<const config::MessageCatalogue> catalogue_;
   std::unique_ptr<RecordMode> record_;
 
   std::unique_ptr<hal::BodySource> body_;

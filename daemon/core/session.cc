@@ -9,6 +9,8 @@ namespace vt::daemon {
 
 namespace {
 
+using config::WholeNumber;
+
 bool SomebodyIn(const motion::BodyPoints* points) {
   return points != nullptr &&
          (points->HasArm(motion::Side::kLeft) || points->HasArm(motion::Side::kRight));
@@ -51,7 +53,14 @@ const ExerciseRunner* Session::runner() const { return in_session_ ? runner_.get
 bool Session::Reconfigure(const config::DaemonConfig& config) {
   if (in_session_) return false;
   config_ = config;
+  if (catalogue_) messages_ = catalogue_->ForLanguage(config::TextLanguage(config_));
   return true;
+}
+
+void Session::SetCatalogue(std::shared_ptr<const config::MessageCatalogue> catalogue) {
+  catalogue_ = std::move(catalogue);
+  messages_ = catalogue_ ? catalogue_->ForLanguage(config::TextLanguage(config_))
+                         : config::Messages::English();
 }
 
 void Session::Enter(SessionState state, double now_s, std::string_view why) {
@@ -119,7 +128,10 @@ void Session::EndSession(double now_s, SessionStatus status) {
   }
   in_session_ = false;
   ++sessions_ended_;
-  message_ = std::string("Well done! ") + summary;
+  message_ = messages_->Format(config::MessageId::kSessionDoneLine,
+                               {{"done", std::to_string(repetitions_done_)},
+                                {"total", std::to_string(repetitions_total_)},
+                                {"score", WholeNumber(mean_score())}});
 }
 
 void Session::Interrupt(SessionState state, double now_s, std::string_view why) {
@@ -236,7 +248,8 @@ SessionOutputs Session::Tick(const SessionInputs& in) {
           ++repetitions_done_;
           score_sum_ += outcome->metrics.score;
           last_score_ = outcome->metrics.score;
-          last_score_text_ = outcome->metrics.score_text;
+          last_score_text_ =
+              messages_->ScoreText(outcome->metrics.score_band, outcome->metrics.score_advice);
           if (recorder_ != nullptr) recorder_->RepetitionDone(*outcome);
         }
         double t2 = StopwatchNow();
@@ -266,36 +279,40 @@ SessionOutputs Session::Tick(const SessionInputs& in) {
 }
 
 void Session::UpdateMessage(double now_s) {
-  char text[200];
+  using config::MessageId;
+  const config::Messages& m = *messages_;
+  countdown_left_ = 0;
   switch (state_) {
     case SessionState::kIdle:
-      message_ = "Press START to begin: " + config_.program.name;
+      message_ = m.Format(MessageId::kIdleLine, {{"program", config_.program.name}});
       return;
     case SessionState::kCountdown:
-      std::snprintf(
-          text, sizeof text, "Get ready: %.0f",
+      countdown_left_ = static_cast<int>(
           std::ceil(std::max(0.0, config_.session.countdown_s - (now_s - state_since_s_))));
-      message_ = text;
+      message_ =
+          m.Format(MessageId::kCountdownLine, {{"seconds", std::to_string(countdown_left_)}});
       return;
     case SessionState::kExercise:
-      std::snprintf(text, sizeof text, "%s: repetition %d of %d",
-                    runner_->program_exercise().entry.title.c_str(),
-                    std::min(runner_->completed() + 1, runner_->total()), runner_->total());
-      message_ = text;
+      message_ = m.Format(
+          MessageId::kExerciseLine,
+          {{"exercise", config::ExerciseTitle(runner_->program_exercise().entry, m.language())},
+           {"count", std::to_string(std::min(runner_->completed() + 1, runner_->total()))},
+           {"total", std::to_string(runner_->total())}});
       return;
     case SessionState::kRest:
-      std::snprintf(text, sizeof text, "Rest: the next exercise starts in %.0f s",
-                    std::ceil(std::max(0.0, config_.session.rest_s - (now_s - state_since_s_))));
-      message_ = text;
+      message_ =
+          m.Format(MessageId::kRestLine,
+                   {{"seconds", WholeNumber(std::ceil(std::max(
+                                    0.0, config_.session.rest_s - (now_s - state_since_s_))))}});
       return;
     case SessionState::kPaused:
-      message_ = "Paused: press START to continue, hold STOP to end";
+      message_ = m.Format(MessageId::kPausedLine);
       return;
     case SessionState::kNoPerson:
-      message_ = "Please step into view";
+      message_ = m.Format(MessageId::kNoPersonLine);
       return;
     case SessionState::kSensorLost:
-      message_ = "Sensor disconnected: reconnecting";
+      message_ = m.Format(MessageId::kSensorLostLine);
       return;
     case SessionState::kDone:
       return;  // set by EndSession

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "config/daemon_config.h"
+#include "config/message_catalogue.h"
 #include "daemon/core/exercise_runner.h"
 #include "daemon/core/prepared_exercises.h"
 #include "daemon/core/session_recorder.h"
@@ -77,10 +78,17 @@ class Session {
   // Takes `config` for the next session; only between sessions (returns false otherwise, and the
   // caller keeps it pending).
   bool Reconfigure(const config::DaemonConfig& config);
+  // The languages the texts may be in; the session speaks its configuration's language
+  // (config::TextLanguage), English when the catalogue lacks it. Without one, English.
+  void SetCatalogue(std::shared_ptr<const config::MessageCatalogue> catalogue);
+  // The texts of the session's language, for everything it shows and says.
+  const config::Messages& messages() const { return *messages_; }
 
   SessionState state() const { return state_; }
   // The line the screen shows, e.g. "Shoulder abduction: repetition 2 of 5".
   const std::string& message() const { return message_; }
+  // The countdown's whole seconds left (in kCountdown; 0 otherwise).
+  int countdown_left() const { return countdown_left_; }
   // The exercise being played (null outside a session).
   const ExerciseRunner* runner() const;
   bool in_session() const { return in_session_; }
@@ -90,7 +98,8 @@ class Session {
   int repetitions_total() const { return repetitions_total_; }
   // The mean score of those done (0 before the first).
   double mean_score() const { return repetitions_done_ > 0 ? score_sum_ / repetitions_done_ : 0.0; }
-  // The last repetition's score and text (0 and empty before the first).
+  // The last repetition's score and text in the session's language (0 and empty before the
+  // first).
   double last_score() const { return last_score_; }
   const std::string& last_score_text() const { return last_score_text_; }
 
@@ -117,6 +126,9 @@ class Session {
   int exercise_index_ = 0;
   std::unique_ptr<ExerciseRunner> runner_;
   std::string message_;
+  int countdown_left_ = 0;
+  std::shared_ptr<const config::MessageCatalogue> catalogue_;
+  std::shared_ptr<const config::Messages> messages_ = config::Messages::English();
   double last_person_s_ = 0;
   double present_since_s_ = -1;
   bool sensor_ok_ = true;

@@ -1,19 +1,22 @@
 #include "daemon/core/spoken_guidance.h"
 
-#include <cstdio>
-
 #include "daemon/core/exercise_runner.h"
 
 namespace vt::daemon {
 namespace {
 
+using config::MessageId;
+using config::WholeNumber;
+
 // "Repetition 2 of 5: score 82. Keep your elbow straight."
-std::string RepetitionSentence(int done, int total, double score, const std::string& why) {
-  char text[400];  // room for any double: a %.0f of one is at most 309 digits
-  std::snprintf(text, sizeof text, "Repetition %d of %d: score %.0f.", done, total, score);
+std::string RepetitionSentence(const config::Messages& m, int done, int total, double score,
+                               const std::string& why) {
+  std::string text = m.Format(MessageId::kSpokenRepetition, {{"count", std::to_string(done)},
+                                                             {"total", std::to_string(total)},
+                                                             {"score", WholeNumber(score)}});
   if (why.empty()) return text;
   const char last = why.back();
-  return std::string(text) + " " + why + (last == '.' || last == '!' || last == '?' ? "" : ".");
+  return text + " " + why + (last == '.' || last == '!' || last == '?' ? "" : ".");
 }
 
 }  // namespace
@@ -23,24 +26,24 @@ std::vector<std::string> SpokenGuidance::Update(const Session& session) {
   const SessionState state = session.state();
   const ExerciseRunner* runner = session.runner();
   const bool state_changed = state != state_;
+  const config::Messages& m = session.messages();
 
   if (runner != nullptr && &runner->program_exercise() != exercise_) {
     // A new exercise: its instruction first, before its countdown's numbers.
     exercise_ = &runner->program_exercise();
     completed_ = runner->completed();
     reminders_ = 0;
-    say.push_back(runner->program_exercise().entry.title);
+    say.push_back(config::ExerciseTitle(runner->program_exercise().entry, m.language()));
   }
-  if (state == SessionState::kCountdown && session.message() != message_) {
+  if (state == SessionState::kCountdown &&
+      (session.countdown_left() != countdown_left_ || state_changed)) {
     // "Get ready: 3" says "3".
-    const std::string& line = session.message();
-    const size_t colon = line.rfind(':');
-    say.push_back(colon == std::string::npos ? line : line.substr(colon + 2));
+    say.push_back(std::to_string(session.countdown_left()));
   }
   if (runner != nullptr) {
     if (runner->completed() > completed_) {
       completed_ = runner->completed();
-      say.push_back(RepetitionSentence(completed_, runner->total(), session.last_score(),
+      say.push_back(RepetitionSentence(m, completed_, runner->total(), session.last_score(),
                                        session.last_score_text()));
     }
     // A reminder the moment its constraint is violated, not again while it stays violated.
@@ -49,19 +52,22 @@ std::vector<std::string> SpokenGuidance::Update(const Session& session) {
         state == SessionState::kExercise && feedback.tracked ? feedback.reminders : 0;
     for (int i = 0; i < runner->tracker().check_count() && i < 32; ++i) {
       const uint32_t bit = 1u << i;
-      if ((now & bit) != 0 && (reminders_ & bit) == 0) say.push_back(runner->tracker().reminder(i));
+      if ((now & bit) != 0 && (reminders_ & bit) == 0) {
+        say.emplace_back(m.Phrase(runner->tracker().reminder_phrase(i)));
+      }
     }
     reminders_ = now;
   }
   if (state_changed && state == SessionState::kDone) {
-    char line[400];
-    std::snprintf(line, sizeof line, "Well done! Your score is %.0f.", session.mean_score());
-    say.push_back(session.repetitions_done() > 0 ? std::string(line) : "Well done!");
+    say.push_back(session.repetitions_done() > 0
+                      ? m.Format(MessageId::kSpokenWellDoneScore,
+                                 {{"score", WholeNumber(session.mean_score())}})
+                      : m.Format(MessageId::kSpokenWellDone));
     exercise_ = nullptr;
   }
   if (state == SessionState::kIdle) exercise_ = nullptr;
   state_ = state;
-  message_ = session.message();
+  countdown_left_ = session.countdown_left();
   return say;
 }
 

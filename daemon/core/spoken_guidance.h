@@ -19,7 +19,7 @@ class SpokenGuidance {
 
  private:
   SessionState state_ = SessionState::kIdle;
-  std::string message_;
+  int countdown_left_ = -1;
   const void* exercise_ = nullptr;  // the runner's entry spoken last (identity only)
   int completed_ = -1;
   uint32_t reminders_ = 0;

@@ -27,11 +27,14 @@ json PatientReference(const FleetIdentity& identity, const StoredSession& sessio
             {"value", PatientPseudonym(identity, session.record.patient_id)}}}};
 }
 
+// FHIR R4's strings are never empty (its JSON schema's pattern): an empty text is left out, and
+// read back as empty (fhir_records.h).
 json ExerciseTherapyCode(const std::string& text) {
-  return {{"coding", json::array({{{"system", kSnomed},
-                                   {"code", kExerciseTherapySnomed},
-                                   {"display", "Exercise therapy"}}})},
-          {"text", text}};
+  json code = {{"coding", json::array({{{"system", kSnomed},
+                                        {"code", kExerciseTherapySnomed},
+                                        {"display", "Exercise therapy"}}})}};
+  if (!text.empty()) code["text"] = text;
+  return code;
 }
 
 json MetricCode(std::string_view code, std::string_view display) {
@@ -139,9 +142,11 @@ json EncounterResource(const FleetIdentity& identity, const StoredSession& sessi
         {"code", "VR"},
         {"display", "virtual"}}},
       {"type", json::array({ExerciseTherapyCode("Exercise therapy with a virtual therapist")})},
-      {"serviceType", {{"text", session.record.program}}},
       {"subject", PatientReference(identity, session)},
   };
+  if (!session.record.program.empty()) {
+    encounter["serviceType"] = {{"text", session.record.program}};
+  }
   json period = json::object();
   json extensions = json::array();
   ComplexExtension record = SessionRecordExtension(session);
@@ -250,7 +255,9 @@ json ObservationResource(const FleetIdentity& identity, const StoredSession& ses
            json::array(
                {{{"system", "http://terminology.hl7.org/CodeSystem/v3-ObservationInterpretation"},
                  {"code", check.violated ? "A" : "N"}}})},
-          {"text", check.violated ? check.reminder : "kept"}}});
+          {"text", !check.violated          ? "kept"
+                   : check.reminder.empty() ? "violated"
+                                            : check.reminder}}});
     components.push_back(std::move(deviation));
     json violated = QuantityComponent("constraint-violated-time",
                                       "Time the constraint was violated", check.violated_s, "s");
@@ -301,13 +308,16 @@ json ObservationResource(const FleetIdentity& identity, const StoredSession& ses
                       change.to);
         text = values + text;
       }
-      notes.push_back({{"text", "Next repetition: " + text},
-                       {"extension", json::array({ComplexExtension(kAdaptationChangeExtension)
-                                                      .Code("parameter", change.parameter)
-                                                      .Decimal("from", change.from)
-                                                      .Decimal("to", change.to)
-                                                      .String("reason", change.reason)
-                                                      .json()})}});
+      json note = {{"text", "Next repetition: " + text}};
+      json record = ComplexExtension(kAdaptationChangeExtension)
+                        .Code("parameter", change.parameter)
+                        .Decimal("from", change.from)
+                        .Decimal("to", change.to)
+                        .String("reason", change.reason)
+                        .json();
+      // An extension with neither a value nor parts is not FHIR (R4's ext-1).
+      if (!record["extension"].empty()) note["extension"] = json::array({std::move(record)});
+      notes.push_back(std::move(note));
     }
     observation["note"] = std::move(notes);
   }

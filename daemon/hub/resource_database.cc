@@ -36,6 +36,16 @@ bool IsDataError(const char* state) {
          (std::strncmp(state, "22", 2) == 0 || std::strncmp(state, "23", 2) == 0);
 }
 
+// `text` with every byte that is not printable ASCII as '?': what a peer sent, made safe for a
+// text column whatever its encoding.
+std::string Ascii(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  }
+  return out;
+}
+
 }  // namespace
 
 ResourceDatabase::ResourceDatabase(pg_conn* connection, std::string name)
@@ -131,6 +141,19 @@ Status ResourceDatabase::MakeSchema() {
       !made) {
     return fail(made);
   }
+  if (auto made = Execute(R"sql(
+      CREATE TABLE IF NOT EXISTS rejected_messages (
+        digest text PRIMARY KEY,
+        topic text NOT NULL,
+        resource_id text,
+        reason text NOT NULL,
+        payload bytea NOT NULL,
+        received_at timestamptz NOT NULL DEFAULT now(),
+        received_by text NOT NULL
+      ))sql");
+      !made) {
+    return fail(made);
+  }
   for (const char* index :
        {"CREATE INDEX IF NOT EXISTS resources_by_unit ON resources (site, unit, resource_type)",
         "CREATE INDEX IF NOT EXISTS resources_by_patient ON resources (patient, effective)",
@@ -171,6 +194,35 @@ Result<StoreOutcome> ResourceDatabase::Store(const ResultMessage& message,
   const bool inserted = std::strcmp(PQcmdTuples(result.get()), "1") == 0;
   if (auto committed = Execute("COMMIT"); !committed) return committed.error();
   return inserted ? StoreOutcome::kStored : StoreOutcome::kDuplicate;
+}
+
+Result<bool> ResourceDatabase::Quarantine(std::string_view topic, std::string_view payload,
+                                          const std::string& digest, const std::string& resource_id,
+                                          const std::string& reason,
+                                          const std::string& received_by) {
+  static constexpr const char* kInsert =
+      "INSERT INTO rejected_messages (digest, topic, resource_id, reason, payload, received_by) "
+      "VALUES ($1, $2, NULLIF($3, ''), $4, $5, $6) ON CONFLICT (digest) DO NOTHING";
+  if (auto begun = Execute("BEGIN"); !begun) return begun.error();
+  const std::string topic_text = Ascii(topic);
+  const std::string reason_text = Ascii(reason);
+  const std::array<const char*, 6> values = {digest.c_str(),      topic_text.c_str(),
+                                             resource_id.c_str(), reason_text.c_str(),
+                                             payload.data(),      received_by.c_str()};
+  // The payload goes as binary (any bytes, NUL included); the rest as text.
+  const std::array<int, 6> lengths = {0, 0, 0, 0, static_cast<int>(payload.size()), 0};
+  const std::array<int, 6> formats = {0, 0, 0, 0, 1, 0};
+  ResultHandle result =
+      Hold(PQexecParams(connection_.get(), kInsert, static_cast<int>(values.size()), nullptr,
+                        values.data(), lengths.data(), formats.data(), /*resultFormat=*/0));
+  if (PQresultStatus(result.get()) != PGRES_COMMAND_OK) {
+    Error error = DatabaseError("cannot quarantine a message of " + topic_text);
+    if (auto rolled_back = Execute("ROLLBACK"); !rolled_back) return rolled_back.error();
+    return error;
+  }
+  const bool inserted = std::strcmp(PQcmdTuples(result.get()), "1") == 0;
+  if (auto committed = Execute("COMMIT"); !committed) return committed.error();
+  return inserted;
 }
 
 }  // namespace vt::daemon::hub

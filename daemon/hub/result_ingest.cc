@@ -59,7 +59,8 @@ void ResultIngest::FailDatabase(double now_s, const std::string& why) {
 void ResultIngest::SendReceipt(std::string_view topic, uplink::ReceiptOutcome outcome,
                                const std::string& resource_id) {
   auto results = ParseResultsTopic(topic);
-  if (!results || resource_id.empty()) return;  // nowhere to say it: the unit offers it again
+  // A topic that names no unit has nobody to tell (the broker's ACL lets no unit publish one).
+  if (!results || resource_id.empty()) return;
   // Queued behind this message's PUBACK on the same connection; a receipt lost with the
   // connection is made good by the unit, which offers the row again (uplink/outbox_publisher.h).
   if (client_->Publish(uplink::ReceiptsTopic(results->site, results->unit),
@@ -73,13 +74,11 @@ void ResultIngest::OnMessage(std::string_view topic, std::string_view payload) {
   // the rest of the read comes again too.
   if (client_->acknowledgements_withheld()) return;
   ++counts_.received;
-  auto message = ParseResultMessage(topic, payload, options_.max_message_bytes);
+  auto message =
+      ParseResultMessage(topic, payload, options_.max_message_bytes, options_.schema.get());
   if (!message) {
-    ++counts_.rejected;
-    rejections_.Log(now_s_, message.error().Message());
-    // Sending it again cannot make it good: the unit may let it go.
-    SendReceipt(topic, uplink::ReceiptOutcome::kRejected,
-                RejectedResourceId(payload, options_.max_message_bytes));
+    Reject(topic, payload, RejectedResourceId(payload, options_.max_message_bytes),
+           message.error().Message());
     return;
   }
   auto stored = database_->Store(*message, options_.mqtt.client_id);
@@ -99,11 +98,33 @@ void ResultIngest::OnMessage(std::string_view topic, std::string_view payload) {
       SendReceipt(topic, uplink::ReceiptOutcome::kDuplicate, message->id);
       break;
     case StoreOutcome::kRefused:
-      ++counts_.rejected;
-      rejections_.Log(now_s_, std::string(topic) + ": " + message->resource_type + " " +
-                                  message->id + ": PostgreSQL refused its data");
-      SendReceipt(topic, uplink::ReceiptOutcome::kRejected, message->id);
+      Reject(topic, payload, message->id,
+             std::string(topic) + ": " + message->resource_type + " " + message->id +
+                 ": PostgreSQL refused its data");
       break;
+  }
+}
+
+void ResultIngest::Reject(std::string_view topic, std::string_view payload,
+                          const std::string& resource_id, const std::string& reason) {
+  const std::string digest = uplink::MessageDigest(payload);
+  auto kept =
+      database_->Quarantine(topic, payload, digest, resource_id, reason, options_.mqtt.client_id);
+  if (!kept) {
+    ++counts_.database_failures;
+    store_error_ = kept.error().Message();
+    client_->WithholdAcknowledgements();
+    return;
+  }
+  ++counts_.rejected;
+  if (*kept) ++counts_.quarantined;
+  rejections_.Log(now_s_, reason);
+  // Sending it again cannot make it good: the unit may let it go, found by its id or, when that
+  // cannot be read, by the digest of what it sent.
+  if (resource_id.empty()) {
+    SendReceipt(topic, uplink::ReceiptOutcome::kUnreadable, digest);
+  } else {
+    SendReceipt(topic, uplink::ReceiptOutcome::kRejected, resource_id);
   }
 }
 

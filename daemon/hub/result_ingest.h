@@ -10,8 +10,12 @@
 //  - after the commit the unit is sent a receipt (daemon/uplink/receipt.h), and only then does
 //    its uplink delete the row: a broker killed with messages it had acknowledged but not yet
 //    delivered loses nothing, since the unit offers again what has no receipt;
-//  - a bad message is counted, logged (throttled), acknowledged and receipted as rejected (when
-//    its id can be read): sending it again cannot make it good, and it must not stop the stream;
+//  - a bad message (its checks, FHIR R4's schema among them, or PostgreSQL's data checks) is
+//    counted, logged (throttled), kept whole in the database's quarantine
+//    (resource_database.h), acknowledged and receipted: "rejected <id>" when its resource id can
+//    be read, "unreadable <digest of the message>" when not (uplink/receipt.h). Sending it again
+//    cannot make it good, it must not stop the stream, and its unit must not offer it forever;
+//    the quarantine and the unit's own records keep what it held;
 //  - a store that fails (the database away) keeps the message unacknowledged: the connection to
 //    the broker is dropped without a PUBACK, and both connections are made again after a backoff.
 //
@@ -23,6 +27,7 @@
 #include <optional>
 #include <string>
 
+#include "daemon/hub/fhir_schema.h"
 #include "daemon/hub/resource_database.h"
 #include "daemon/hub/result_message.h"
 #include "daemon/hub/throttled_log.h"
@@ -41,6 +46,9 @@ struct IngestOptions {
   // The libpq connection string of the clinic's database.
   std::string conninfo;
   size_t max_message_bytes = kDefaultMaxMessageBytes;
+  // HL7's FHIR R4 schema every resource must conform to (fhir_schema.h; vtherapist-hub loads
+  // config's [fhir] schema). Null: only result_message.h's own checks.
+  std::shared_ptr<const FhirSchema> schema;
   // Seconds before the first reconnection (broker or database), doubled after each failure up to
   // the maximum.
   double reconnect_min_s = 1.0;
@@ -52,10 +60,11 @@ std::string SharedResultsSubscription(const std::string& share_group);
 
 // What the hub did, since it started.
 struct IngestCounts {
-  int64_t received = 0;    // messages the broker handed over (redeliveries included)
-  int64_t stored = 0;      // resources new to the database, committed
-  int64_t duplicates = 0;  // resources the database had already (a resend, a redelivery)
-  int64_t rejected = 0;    // messages refused by the checks or by PostgreSQL's data checks
+  int64_t received = 0;     // messages the broker handed over (redeliveries included)
+  int64_t stored = 0;       // resources new to the database, committed
+  int64_t duplicates = 0;   // resources the database had already (a resend, a redelivery)
+  int64_t rejected = 0;     // messages refused by the checks or by PostgreSQL's data checks
+  int64_t quarantined = 0;  // rejected messages new to the quarantine (a redelivery is not)
   // Stores that failed for the database's sake; each message stayed unacknowledged.
   int64_t database_failures = 0;
   int64_t connection_failures = 0;  // broker connections lost or refused
@@ -82,6 +91,10 @@ class ResultIngest {
 
  private:
   void OnMessage(std::string_view topic, std::string_view payload);
+  // Quarantines a refused message, counts and logs it, and receipts it to its unit; a
+  // quarantine that fails keeps it unacknowledged, as a failed store does.
+  void Reject(std::string_view topic, std::string_view payload, const std::string& resource_id,
+              const std::string& reason);
   // Publishes the receipt of `resource_id` (nothing when empty) on the receipts topic of the unit
   // whose results topic is `topic`.
   void SendReceipt(std::string_view topic, uplink::ReceiptOutcome outcome,

@@ -260,7 +260,7 @@ Result<ResultsTopic> ParseResultsTopic(std::string_view topic) {
 }
 
 Result<ResultMessage> ParseResultMessage(std::string_view topic, std::string_view payload,
-                                         size_t max_bytes) {
+                                         size_t max_bytes, const FhirSchema* schema) {
   auto parsed_topic = ParseResultsTopic(topic);
   if (!parsed_topic) return parsed_topic.error();
   const std::string peer(topic);
@@ -322,6 +322,11 @@ Result<ResultMessage> ParseResultMessage(std::string_view topic, std::string_vie
     }
   }
   if (check.failed()) return Error{peer, 0, out.resource_type + " " + out.id + ": " + error};
+  if (schema != nullptr) {
+    if (auto conforms = schema->Check(resource); !conforms) {
+      return Error{peer, 0, out.resource_type + " " + out.id + ": " + conforms.error().reason};
+    }
+  }
   return out;
 }
 

@@ -6,7 +6,8 @@
 // unit's certificate write only its own topic, so a resource that names another unit in its
 // identifiers is refused here.
 //
-// Pure: no I/O, no clock; the fuzz harness (tests/fuzz/result_message_fuzz.cc) drives it.
+// Pure: no I/O (the schema is read beforehand), no clock; the fuzz harness
+// (tests/fuzz/result_message_fuzz.cc) drives it.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +15,7 @@
 #include <string_view>
 
 #include "base/result.h"
+#include "daemon/hub/fhir_schema.h"
 
 namespace vt::daemon::hub {
 
@@ -55,11 +57,14 @@ struct ResultMessage {
 //  - status is one of FHIR R4's codes for the type; an Observation has a code, a non-empty
 //    component array whose entries have codes, and an encounter reference; an Encounter a class;
 //    a ServiceRequest an intent (FHIR's codes), a code and an encounter reference;
-//  - the time (see ResultMessage::effective), when present, is a FHIR dateTime with a zone.
+//  - the time (see ResultMessage::effective), when present, is a FHIR dateTime with a zone;
+//  - with a `schema`, the resource conforms to FHIR R4's JSON schema (fhir_schema.h), checked
+//    last as the costliest (about 0.1-0.2 ms a resource; BENCHMARKS.md).
 // Errors: Error{topic, 0, reason}, the reason naming the field ("subject.identifier.system:
 // \"urn:vtherapist:site:b:patient\" is not this topic's site \"a\"").
 Result<ResultMessage> ParseResultMessage(std::string_view topic, std::string_view payload,
-                                         size_t max_bytes = kDefaultMaxMessageBytes);
+                                         size_t max_bytes = kDefaultMaxMessageBytes,
+                                         const FhirSchema* schema = nullptr);
 
 // The resource id of a message ParseResultMessage refused, when it can still be read (a JSON
 // object of at most `max_bytes` whose "id" is a FHIR id, 1..64 of [A-Za-z0-9.-]), so the unit can

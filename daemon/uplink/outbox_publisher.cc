@@ -34,6 +34,7 @@ void OutboxPublisher::Fail(double now_s, const std::string& why) {
     const auto row = unconfirmed_.find(seq);
     if (row == unconfirmed_.end()) continue;
     seq_of_.erase(row->second.resource_id);
+    seq_of_digest_.erase(row->second.digest);
     unconfirmed_.erase(row);
     offer_again_.erase(seq);
   }
@@ -65,8 +66,10 @@ void OutboxPublisher::OnAcknowledged(int mid) {
 void OutboxPublisher::OnReceipt(std::string_view payload) {
   const std::optional<Receipt> receipt = ParseReceipt(payload);
   if (!receipt) return;
-  const auto found = seq_of_.find(receipt->resource_id);
-  if (found == seq_of_.end()) {
+  const bool unreadable = receipt->outcome == ReceiptOutcome::kUnreadable;
+  const std::map<std::string, int64_t>& rows = unreadable ? seq_of_digest_ : seq_of_;
+  const auto found = rows.find(receipt->resource_id);
+  if (found == rows.end()) {
     // A row of an earlier process, not reached yet by this one's scan: deleted when it is.
     constexpr size_t kMaxEarlyReceipts = 100000;
     if (!scanned_to_end_ && early_receipts_.size() < kMaxEarlyReceipts) {
@@ -76,10 +79,12 @@ void OutboxPublisher::OnReceipt(std::string_view payload) {
   }
   const int64_t seq = found->second;
   const double published_s = unconfirmed_.at(seq).published_s;
-  if (receipt->outcome == ReceiptOutcome::kRejected) {
+  if (receipt->outcome == ReceiptOutcome::kRejected || unreadable) {
     ++rejected_;
-    Log("the hub refused " + receipt->resource_id + " for good; it leaves the outbox (the unit's " +
-        "own records keep it)");
+    const Unconfirmed& row = unconfirmed_.at(seq);
+    Log("the hub refused " + row.resource_id + (unreadable ? " (it could not read its id)" : "") +
+        " for good; it leaves the outbox (the hub quarantines it and the unit's own records keep "
+        "it)");
   }
   ++receipts_;
   receipted_rows_.push_back(seq);
@@ -103,6 +108,7 @@ void OutboxPublisher::Forget(int64_t seq) {
   if (row->second.mid != 0) inflight_.erase(row->second.mid);
   acknowledged_by_time_.erase({row->second.published_s, seq});
   seq_of_.erase(row->second.resource_id);
+  seq_of_digest_.erase(row->second.digest);
   offer_again_.erase(seq);
   unconfirmed_.erase(row);
 }
@@ -172,9 +178,11 @@ bool OutboxPublisher::Offer(int64_t seq, bool again) {
   Unconfirmed& unconfirmed = unconfirmed_[seq];
   acknowledged_by_time_.erase({unconfirmed.published_s, seq});
   unconfirmed.resource_id = row.entry.resource_id;
+  unconfirmed.digest = MessageDigest(row.entry.payload);
   unconfirmed.mid = *mid;
   unconfirmed.published_s = now_s_;
   seq_of_[row.entry.resource_id] = seq;
+  seq_of_digest_[unconfirmed.digest] = seq;
   inflight_[*mid] = seq;
   ++published_;
   if (again) ++offered_again_;
@@ -227,7 +235,8 @@ void OutboxPublisher::PublishMore() {
       if (static_cast<int>(inflight_.size()) >= options_.max_inflight) return;
       last_published_seq_ = row.seq;
       if (unconfirmed_.count(row.seq) != 0) continue;  // the broker has it; its receipt is due
-      if (early_receipts_.erase(row.entry.resource_id) != 0) {
+      if (early_receipts_.erase(row.entry.resource_id) != 0 ||
+          (!early_receipts_.empty() && early_receipts_.erase(MessageDigest(row.entry.payload)))) {
         receipted_rows_.push_back(row.seq);
         ++receipts_;
         continue;

@@ -93,6 +93,7 @@ class OutboxPublisher {
   // latest publish.
   struct Unconfirmed {
     std::string resource_id;
+    std::string digest;  // MessageDigest of its payload, the key of an "unreadable" receipt
     int mid = 0;
     double published_s = 0;
   };
@@ -126,8 +127,9 @@ class OutboxPublisher {
   std::map<int, int64_t> inflight_;
   // seq -> row, of every row published by this process without a receipt.
   std::map<int64_t, Unconfirmed> unconfirmed_;
-  // Resource id -> seq, to find a receipt's row.
+  // Resource id -> seq, and payload digest -> seq, to find a receipt's row.
   std::map<std::string, int64_t> seq_of_;
+  std::map<std::string, int64_t> seq_of_digest_;
   // (published_s, seq) of the rows the broker has acknowledged, oldest first: the candidates for
   // another offer.
   std::set<std::pair<double, int64_t>> acknowledged_by_time_;
@@ -137,7 +139,8 @@ class OutboxPublisher {
   std::vector<int64_t> receipted_rows_;
   // Receipts for rows this process has not published yet (a restarted uplink gets those the
   // broker kept for it): such a row is deleted when the scan of the outbox reaches it, not sent
-  // again. Kept only until the scan has reached the outbox's end.
+  // again. Kept only until the scan has reached the outbox's end. Resource ids and, for
+  // "unreadable" receipts, payload digests.
   std::set<std::string> early_receipts_;
   bool scanned_to_end_ = false;
   // The newest row looked at on this connection; new rows are published after it.

@@ -1,5 +1,7 @@
 #include "daemon/uplink/receipt.h"
 
+#include <openssl/sha.h>
+
 #include <algorithm>
 #include <array>
 #include <utility>
@@ -9,10 +11,11 @@ namespace {
 
 constexpr size_t kMaxFhirIdLength = 64;
 
-constexpr std::array<std::pair<ReceiptOutcome, std::string_view>, 3> kOutcomes = {{
+constexpr std::array<std::pair<ReceiptOutcome, std::string_view>, 4> kOutcomes = {{
     {ReceiptOutcome::kStored, "stored"},
     {ReceiptOutcome::kDuplicate, "duplicate"},
     {ReceiptOutcome::kRejected, "rejected"},
+    {ReceiptOutcome::kUnreadable, "unreadable"},
 }};
 
 bool IsFhirId(std::string_view id) {
@@ -24,6 +27,19 @@ bool IsFhirId(std::string_view id) {
 }
 
 }  // namespace
+
+std::string MessageDigest(std::string_view payload) {
+  unsigned char digest[SHA256_DIGEST_LENGTH];
+  SHA256(reinterpret_cast<const unsigned char*>(payload.data()), payload.size(), digest);
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(2 * SHA256_DIGEST_LENGTH);
+  for (unsigned char byte : digest) {
+    out.push_back(kHex[byte >> 4]);
+    out.push_back(kHex[byte & 0xf]);
+  }
+  return out;
+}
 
 std::string ReceiptsTopic(const std::string& site_id, const std::string& unit_id) {
   return "vtherapist/" + site_id + "/" + unit_id + "/receipts";

@@ -5,8 +5,13 @@
 // and the unit's uplink deletes the row only then (outbox_publisher.h).
 //
 // Topic: vtherapist/<site>/<unit>/receipts (config/mosquitto/acl: the hub writes every unit's, a
-// unit reads only its own). Payload: "<outcome> <resource id>", outcome "stored", "duplicate" or
-// "rejected" (the hub can never store it; the unit stops sending it).
+// unit reads only its own). Payload: "<outcome> <key>", outcome "stored", "duplicate" or
+// "rejected" (the hub can never store it; the unit stops sending it) with the resource's id, or
+// "unreadable" with MessageDigest of the message: a message whose resource id cannot be read
+// (not JSON, no id) is rejected too, and the unit finds its row by the digest of what it sent.
+// Either way a rejected message is kept in the hub's quarantine (daemon/hub/resource_database.h)
+// and in the unit's own records, so letting it go loses nothing, and offering it again forever
+// (it could never become good) is what the receipt prevents.
 #pragma once
 
 #include <optional>
@@ -15,12 +20,17 @@
 
 namespace vt::daemon::uplink {
 
-enum class ReceiptOutcome { kStored, kDuplicate, kRejected };
+enum class ReceiptOutcome { kStored, kDuplicate, kRejected, kUnreadable };
 
 struct Receipt {
   ReceiptOutcome outcome = ReceiptOutcome::kStored;
-  std::string resource_id;  // 1..64 of [A-Za-z0-9.-] (FHIR's id)
+  // The resource's id, 1..64 of [A-Za-z0-9.-] (FHIR's id); for kUnreadable the message's
+  // MessageDigest.
+  std::string resource_id;
 };
+
+// SHA-256 of `payload` as 64 lowercase hex digits: the key of an "unreadable" receipt.
+std::string MessageDigest(std::string_view payload);
 
 // "vtherapist/<site>/<unit>/receipts".
 std::string ReceiptsTopic(const std::string& site_id, const std::string& unit_id);

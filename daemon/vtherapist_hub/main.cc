@@ -1,17 +1,19 @@
 // vtherapist-hub: the clinic's end of the units' results (issue #23; DESIGN.md: the hub is its own
 // program with its own unit):
 //   vtherapist-hub [--config FILE] [--exit-when-idle SECONDS]
-// Reads config/hub.toml's keys (config/hub_config.h), subscribes to every unit's results with
-// the hubs' shared subscription and stores each checked resource into PostgreSQL
-// (daemon/hub/result_ingest.h) until SIGTERM or SIGINT. Exit statuses follow sysexits: 64 usage,
-// 78 a bad configuration (or a certificate that is not the hub's); a broker or database that is
-// away is not an exit: both are retried inside.
+// Reads config/hub.toml's keys (config/hub_config.h) and HL7's FHIR R4 schema ([fhir] schema),
+// subscribes to every unit's results with the hubs' shared subscription and stores each checked
+// resource into PostgreSQL (daemon/hub/result_ingest.h) until SIGTERM or SIGINT. Exit statuses
+// follow sysexits: 64 usage, 78 a bad configuration (a certificate that is not the hub's, a schema
+// that cannot be read); a broker or database that is away is not an exit: both are retried
+// inside.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 
 #include "base/monotonic_seconds.h"
 #include "config/hub_config.h"
+#include "daemon/hub/fhir_schema.h"
 #include "daemon/hub/result_ingest.h"
 #include "daemon/uplink/certificate_name.h"
 
@@ -66,7 +68,16 @@ int main(int argc, char** argv) {
     return kExitConfig;
   }
 
+  // HL7's FHIR R4 schema, read once: every resource is checked against it.
+  auto schema = vt::daemon::hub::FhirSchema::Load(config->fhir_schema);
+  if (!schema) {
+    std::fprintf(stderr, "vtherapist-hub: %s (fhir.schema in %s)\n",
+                 schema.error().Message().c_str(), config_path.c_str());
+    return kExitConfig;
+  }
+
   vt::daemon::hub::IngestOptions options;
+  options.schema = std::move(*schema);
   options.mqtt.host = config->broker_host;
   options.mqtt.port = config->broker_port;
   options.mqtt.keepalive_s = config->keepalive_s;
@@ -102,9 +113,9 @@ int main(int argc, char** argv) {
   const vt::daemon::hub::IngestCounts& c = ingest.counts();
   std::fprintf(stderr,
                "vtherapist-hub: stopping; %lld received, %lld stored, %lld duplicates, %lld "
-               "rejected, %lld database failures\n",
+               "rejected (%lld new to the quarantine), %lld database failures\n",
                static_cast<long long>(c.received), static_cast<long long>(c.stored),
                static_cast<long long>(c.duplicates), static_cast<long long>(c.rejected),
-               static_cast<long long>(c.database_failures));
+               static_cast<long long>(c.quarantined), static_cast<long long>(c.database_failures));
   return 0;
 }

@@ -36,3 +36,26 @@ if(TARGET render)
   vt_warnings(render_bench)
   add_test(NAME render_bench_smoke COMMAND render_bench --benchmark_min_time=0.001)
 endif()
+
+# fleet_scale: the fleet at scale (issue #23): simulated units publishing a real unit's day over
+# TLS to the real Mosquitto, one or two real vtherapist-hubs, a real PostgreSQL; ingest rate and
+# memory for BENCHMARKS.md. The smoke test runs 3 units with a one-session day.
+if(TARGET daemon_hub AND TARGET vtherapist-hub AND TARGET vtherapistd)
+  pkg_check_modules(BENCH_LIBPQ REQUIRED IMPORTED_TARGET libpq)
+  pkg_check_modules(BENCH_LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+  add_executable(fleet_scale fleet_scale.cc unit_certificates.cc)
+  target_include_directories(fleet_scale PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fleet_scale PRIVATE daemon_uplink daemon_fleet daemon_store
+                                            vt_test_support GTest::gtest PkgConfig::BENCH_LIBPQ
+                                            PkgConfig::BENCH_LIBCRYPTO)
+  vt_warnings(fleet_scale)
+  add_dependencies(fleet_scale vtherapist-hub vtherapistd)
+  add_test(NAME fleet_scale_smoke COMMAND fleet_scale --units 3 --hubs 1 --sessions 1)
+  set_tests_properties(fleet_scale_smoke PROPERTIES ENVIRONMENT "${VT_TEST_ENVIRONMENT}")
+
+  # hub_bench: the hub's checks of one message, with and without the FHIR R4 schema.
+  add_executable(hub_bench hub_message_checks.cc)
+  target_link_libraries(hub_bench PRIVATE daemon_hub vt_test_support benchmark::benchmark_main)
+  vt_warnings(hub_bench)
+  add_test(NAME hub_bench_smoke COMMAND hub_bench --benchmark_min_time=0.001)
+endif()

@@ -110,9 +110,16 @@ TEST(CliUnits, ARecordedDemonstrationIsSavedAtThePersonsSize) {
   ASSERT_EQ(track.status, 0) << track.err;
   const auto library = dir / "library";
   std::filesystem::create_directories(library);
-  const auto record =
-      RunCli("record --sensor " + oni + " --name abduction --library " + library.string());
+  // The same tracker as `track` above: the fit alone (record's default is the shipped part model).
+  const auto record = RunCli("record --sensor " + oni +
+                             " --model \"\" --name abduction --library " + library.string());
   ASSERT_EQ(record.status, 0) << record.err;
+  // A part model that cannot be read is refused, naming it.
+  const auto bad_model =
+      RunCli("record --sensor " + oni + " --model " + (dir / "none.forest").string() + " -o " +
+             (dir / "unused.csv").string());
+  EXPECT_EQ(bad_model.status, 65);
+  EXPECT_NE(bad_model.err.find("none.forest"), std::string::npos) << bad_model.err;
 
   const auto folder = library / "abduction";
   EXPECT_NE(ReadText(folder / "exercise.toml").find("\ndemonstration_unit = \"cm\"\n"),

@@ -1,6 +1,7 @@
-// `vtherapist eval-tracker` and `vtherapist depth-picture` on the real binary: a small manifest is
-// synthesised, tracked and reported per split and scene; a bad manifest names its line; a depth
-// frame becomes a picture with the truth skeleton drawn over it.
+// `vtherapist eval-tracker`, `eval-real-frames` and `depth-picture` on the real binary: a small
+// manifest is synthesised, tracked and reported per split and scene, with and without a recovery
+// event; a bad manifest names its line; the annotated real frames are scored; a depth frame
+// becomes a picture with the truth skeleton drawn over it.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -40,6 +41,11 @@ TEST(DepthWorldCli, EvalTrackerReportsEachSplitAndScene) {
   EXPECT_EQ(validation["overall"]["recordings"], 2);
   EXPECT_EQ(validation["overall"]["frames"], 24);
   EXPECT_TRUE(validation["scenes"].contains("chair"));
+  // Per sensor model too: the chair row through time of flight, the capsule row on its own.
+  EXPECT_EQ(validation["sensors"]["tof"]["recordings"], 1);
+  EXPECT_EQ(validation["sensors"]["capsule-legacy"]["recordings"], 1);
+  EXPECT_EQ(train["sensors"]["kinect1"]["frames"], 12);
+  EXPECT_FALSE(validation["scenes"].contains("sensor tof"));
   for (const char* key : {"arm_m", "shoulder_elevation_deg", "joints_m", "joint_off_share",
                           "lost_share", "ms_per_frame"}) {
     EXPECT_TRUE(train["overall"].contains(key)) << key;
@@ -60,6 +66,62 @@ TEST(DepthWorldCli, EvalTrackerNamesTheBadLineOfAManifest) {
   EXPECT_EQ(run.status, 65);
   EXPECT_NE(run.err.find("manifest.csv:2"), std::string::npos) << run.err;
   EXPECT_EQ(RunCli("eval-tracker --manifest " + (dir / "none.csv").string()).status, 66);
+}
+
+TEST(DepthWorldCli, EvalTrackerWithAnEventReportsHowSoonTheTrackerCameBack) {
+  const auto dir = test::TempDir("eval_tracker_event");
+  const std::string manifest = (dir / "manifest.csv").string();
+  {
+    std::ofstream out(manifest);
+    out << "recording,body,scene,sensor,seed,split\n"
+           "kimore_es1_p1.csv,male_average,arms-front,kinect1,3,train\n";
+  }
+  for (const char* event : {"leave", "occlude"}) {
+    const auto run =
+        RunCli("eval-tracker --manifest " + manifest + " --json --max-frames 75 --event " + event);
+    ASSERT_EQ(run.status, 0) << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    EXPECT_EQ(json["recovery"]["event"], event);
+    const auto& counts = json["recovery"]["splits"]["train"]["arms-front"];
+    EXPECT_EQ(counts["recordings"], 1) << json.dump(2);
+    EXPECT_LE(counts["back_to_undisturbed_within_3_frames"].get<int>(), 1);
+    // The undisturbed run is the one the errors are of: 75 frames, as without --event.
+    EXPECT_EQ(json["splits"]["train"]["overall"]["frames"], 75);
+  }
+  const auto bad = RunCli("eval-tracker --manifest " + manifest + " --event vanish");
+  EXPECT_EQ(bad.status, 64);
+  EXPECT_NE(bad.err.find("leave or occlude"), std::string::npos) << bad.err;
+}
+
+TEST(DepthWorldCli, EvalRealFramesScoresTheAnnotatedRealFrames) {
+  const std::string annotations = test::ConfigDir() + "/../eval/real-frames.csv";
+  const auto run = RunCli("eval-real-frames --annotations " + annotations);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("of 16 frames tracked"), std::string::npos) << run.out;
+  for (const char* joint : {"Head", "ShoulderLeft", "WristRight", "all"}) {
+    EXPECT_NE(run.out.find(joint), std::string::npos) << joint;
+  }
+  // A bad annotation names its line; a frame that is not in the folder is refused.
+  const auto dir = test::TempDir("eval_real_frames_bad");
+  const std::string bad = (dir / "bad.csv").string();
+  {
+    std::ofstream out(bad);
+    out << "# one good line, then a joint the tracker does not give\n"
+           "file,person,joint,u,v\n"
+           "pcl_five_people_640x480.raw,1,Head,88,100\n"
+           "pcl_five_people_640x480.raw,1,Knee,88,300\n";
+  }
+  const auto refused = RunCli("eval-real-frames --annotations " + bad);
+  EXPECT_EQ(refused.status, 65);
+  EXPECT_NE(refused.err.find("bad.csv:4"), std::string::npos) << refused.err;
+  const std::string unknown = (dir / "unknown.csv").string();
+  {
+    std::ofstream out(unknown);
+    out << "file,person,joint,u,v\nnobody_640x480.raw,1,Head,10,10\n";
+  }
+  const auto missing = RunCli("eval-real-frames --annotations " + unknown);
+  EXPECT_EQ(missing.status, 65);
+  EXPECT_NE(missing.err.find("unknown.csv:2"), std::string::npos) << missing.err;
 }
 
 TEST(DepthWorldCli, DepthPictureDrawsTheFrameAndTheSkeleton) {

@@ -35,6 +35,8 @@ TEST(HubConfig, LoadsTheShippedFile) {
   EXPECT_EQ(config->cert_file, "/etc/vtherapist/hub/hub.pem");
   EXPECT_EQ(config->max_message_bytes, 262144);
   EXPECT_EQ(config->database_conninfo, "postgresql:///vtherapist?host=/run/postgresql");
+  EXPECT_EQ(config->fhir_schema, test::ConfigDir() + "/fhir/fhir.schema.json");
+  EXPECT_TRUE(fs::is_regular_file(config->fhir_schema));
 }
 
 TEST(HubConfig, ResolvesPathsAgainstTheFileAndTakesTheDefaults) {
@@ -46,6 +48,11 @@ TEST(HubConfig, ResolvesPathsAgainstTheFileAndTakesTheDefaults) {
   EXPECT_EQ(config->client_id, "vtherapist-hub");
   EXPECT_EQ(config->session_expiry_s, 2592000);
   EXPECT_EQ(config->keepalive_s, 60);
+  EXPECT_EQ(config->fhir_schema, (dir / "fhir/fhir.schema.json").string());
+  auto other = LoadHubConfig(
+      WriteFile(dir, "schema.toml", std::string(kHub) + "[fhir]\nschema = \"r4/schema.json\"\n"));
+  ASSERT_TRUE(other) << other.error().Message();
+  EXPECT_EQ(other->fhir_schema, (dir / "r4/schema.json").string());
 }
 
 TEST(HubConfig, NamesTheFileLineAndKeyOfEachError) {

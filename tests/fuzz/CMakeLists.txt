@@ -11,6 +11,7 @@ set(vt_fuzz_harnesses
     program:config
     patient_profile:config
     exercise_metadata:config
+    message_catalogue:config
     oni_file_check:vision
     human_body:vision
     depth_manifest:vision

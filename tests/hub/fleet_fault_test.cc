@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <thread>
@@ -245,6 +246,50 @@ TEST_F(FleetFault, TheUplinkKilledTwentyTimesWhileDrainingLosesAndDoublesNothing
   std::printf("  %zu resources; at the hub at each kill:", expected.size());
   for (long long count : at_hub_at_kill) std::printf(" %lld", count);
   std::printf("; %lld still in the outbox after the 20th\n", static_cast<long long>(pending_after));
+}
+
+TEST_F(FleetFault, AnOutboxRowWhoseIdCannotBeReadIsQuarantinedAndLeavesTheOutbox) {
+  // A row the hub can never read (a damaged payload: not even JSON), among good ones. The hub
+  // keeps it in its quarantine and answers "unreadable <digest>"; the uplink lets it go and
+  // drains the rest, instead of offering it on every probe for ever.
+  RunUnit();
+  const std::string damaged = "{\"resourceType\": \"Observation\", \"id\": \"obs-";
+  std::string damaged_id;
+  {
+    auto store = SessionStore::OpenReadOnly(Db());
+    ASSERT_TRUE(store) << store.error().Message();
+    const std::vector<OutboxRow> rows = store->OutboxAfter(0, 1000).value();
+    for (const OutboxRow& row : rows) {
+      if (row.entry.resource_type == "Observation") {
+        damaged_id = row.entry.resource_id;
+        break;
+      }
+    }
+  }
+  ASSERT_FALSE(damaged_id.empty());
+  const std::string sql =
+      "UPDATE outbox SET payload = '" + damaged + "' WHERE resource_id = '" + damaged_id + "'";
+  std::ofstream(dir_ / "damage.sql") << sql << ";\n";
+  ASSERT_EQ(
+      std::system(("sqlite3 '" + Db() + "' <'" + (dir_ / "damage.sql").string() + "'").c_str()), 0)
+      << sql;
+  std::vector<std::string> expected = UnitResourceIds();
+  expected.erase(std::find(expected.begin(), expected.end(), damaged_id));
+
+  Uplink().Start(/*exit_when_empty=*/true);
+  ExpectExactlyTheUnitsResources(expected, 60);
+  int status = 0;
+  EXPECT_TRUE(WaitFor([&] { return Uplink().Exited(&status); }, 10)) << Uplink().Log();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Uplink().Log();
+  EXPECT_NE(Uplink().Log().find("the hub refused " + damaged_id + " (it could not read its id)"),
+            std::string::npos)
+      << Uplink().Log();
+  // Kept whole at the hub, once, with no id and its reason.
+  EXPECT_EQ(postgres_.Query(kDatabase,
+                            "SELECT convert_from(payload, 'UTF8') FROM rejected_messages WHERE "
+                            "resource_id IS NULL AND reason LIKE '%unit-a/results: not JSON%'"),
+            damaged);
+  EXPECT_EQ(postgres_.Count(kDatabase, "SELECT count(*) FROM rejected_messages"), 1);
 }
 
 TEST_F(FleetFault, TheBrokerDownForASimulatedDayLosesAndDoublesNothing) {

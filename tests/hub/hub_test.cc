@@ -26,6 +26,7 @@
 #include "daemon/uplink/mqtt_client.h"
 #include "daemon/uplink/receipt.h"
 #include "fleet_resources.h"
+#include "test_fhir_schema.h"
 #include "test_postgres.h"
 #include "test_programs.h"
 #include "test_support.h"
@@ -150,6 +151,7 @@ class HubTest : public ::testing::Test {
     options.conninfo = postgres_.Conninfo(kDatabase);
     options.reconnect_min_s = 0.1;
     options.reconnect_max_s = 0.4;
+    options.schema = test::UnitResourceSchema();
     return options;
   }
 
@@ -248,12 +250,28 @@ TEST_F(HubTest, EachMessageIsReceiptedToItsUnitOnceStoredOrRefused) {
   const auto id = [](const std::string& text) {
     return nlohmann::json::parse(text)["id"].get<std::string>();
   };
-  // Stored, stored, a duplicate, a rejection whose id can be read; nothing for the one that is
-  // not even JSON (its unit offers it again, and it is rejected again).
-  EXPECT_EQ(unit.receipts, (std::vector<std::string>{"stored " + id(two[0]), "stored " + id(two[1]),
-                                                     "duplicate " + id(two[0]),
-                                                     "rejected " + id(invalid.dump())}));
-  EXPECT_EQ(ingest.counts().receipts, 4);
+  // Stored, stored, a duplicate, a rejection whose id can be read, and one by the digest of the
+  // message that is not even JSON: its unit finds the row by what it sent.
+  ASSERT_TRUE(unit.Pump([&] {
+    ingest.Step(Now(), 10);
+    return unit.receipts.size() >= 5;
+  }));
+  EXPECT_EQ(unit.receipts,
+            (std::vector<std::string>{"stored " + id(two[0]), "stored " + id(two[1]),
+                                      "duplicate " + id(two[0]), "rejected " + id(invalid.dump()),
+                                      "unreadable " + uplink::MessageDigest("{\"resourceType\"")}));
+  EXPECT_EQ(ingest.counts().receipts, 5);
+  // Both refusals are kept whole in the quarantine, with their reason.
+  EXPECT_EQ(
+      postgres_.Query(kDatabase, "SELECT count(*) FROM rejected_messages WHERE resource_id = '" +
+                                     id(invalid.dump()) + "' AND reason LIKE '%subject%'"),
+      "1");
+  EXPECT_EQ(postgres_.Query(kDatabase,
+                            "SELECT convert_from(payload, 'UTF8') FROM rejected_messages WHERE "
+                            "resource_id IS NULL AND digest = '" +
+                                uplink::MessageDigest("{\"resourceType\"") + "'"),
+            "{\"resourceType\"");
+  EXPECT_EQ(ingest.counts().quarantined, 2);
 }
 
 TEST_F(HubTest, BadMessagesAreRejectedCountedAndTheStreamGoesOn) {
@@ -282,7 +300,39 @@ TEST_F(HubTest, BadMessagesAreRejectedCountedAndTheStreamGoesOn) {
   EXPECT_EQ(ingest.counts().stored, 1);
   EXPECT_EQ(ingest.counts().database_failures, 0);
   EXPECT_EQ(Stored(), 1);
+  EXPECT_EQ(postgres_.Count(kDatabase, "SELECT count(*) FROM rejected_messages"), 5);
   EXPECT_TRUE(ingest.subscribed());
+}
+
+TEST_F(HubTest, AResourceThatBreaksTheFhirSchemaIsRejectedAndQuarantined) {
+  ResultIngest ingest(Options("hub-1"));
+  ASSERT_TRUE(StepUntil(ingest, [&] { return ingest.subscribed(); })) << ingest.last_error();
+  UnitPublisher unit;
+  ASSERT_TRUE(unit.Connect(broker_, "unit-a"));
+  // Each passes the hub's own checks (result_message.h) and breaks FHIR R4: an element R4's
+  // Observation does not have, a quantity whose value is a string, a string of the wrong
+  // pattern, and a string longer than the schema check takes.
+  std::vector<nlohmann::json> broken;
+  for (int i = 0; i < 4; ++i) broken.push_back(nlohmann::json::parse(Observations(1, i)[0]));
+  broken[0]["patientName"] = "Jane Roe";
+  broken[1]["component"][0]["valueQuantity"]["value"] = "7";
+  broken[2]["component"][0]["code"]["coding"][0]["code"] = "duration ";  // a code ends in no space
+  broken[3]["note"] = {{{"text", std::string(kMaxSchemaStringBytes + 1, 'x')}}};
+  std::vector<std::string> texts;
+  for (const nlohmann::json& resource : broken) texts.push_back(resource.dump());
+  ASSERT_TRUE(unit.Publish(texts));
+  ASSERT_TRUE(unit.Publish(Observations(1, 9)));
+  ASSERT_TRUE(StepUntil(ingest, [&] { return ingest.counts().received == 5; }));
+  EXPECT_EQ(ingest.counts().rejected, 4);
+  EXPECT_EQ(ingest.counts().stored, 1);
+  EXPECT_EQ(postgres_.Query(kDatabase,
+                            "SELECT count(*) FROM rejected_messages WHERE reason LIKE "
+                            "'%does not conform to FHIR R4%'"),
+            "3");
+  EXPECT_EQ(postgres_.Query(kDatabase,
+                            "SELECT count(*) FROM rejected_messages WHERE reason LIKE "
+                            "'%the schema check''s limit%'"),
+            "1");
 }
 
 TEST_F(HubTest, ADatabaseThatGoesAwayLosesNothing) {

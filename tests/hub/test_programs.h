@@ -90,6 +90,7 @@ class ChildProgram {
     return true;
   }
   bool running() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
 
  private:
   pid_t pid_ = -1;
@@ -109,7 +110,8 @@ class HubProgram {
                           << broker_.Cert("hub") << "\"\nkey_file = \"" << broker_.Key("hub")
                           << "\"\nclient_id = \"" << client_id_
                           << "\"\nshare_group = \"test-hubs\"\nsession_expiry_s = 3600\n"
-                          << "[database]\nconninfo = \"" << conninfo_ << "\"\n";
+                          << "[database]\nconninfo = \"" << conninfo_ << "\"\n"
+                          << "[fhir]\nschema = \"" << ConfigDir() << "/fhir/fhir.schema.json\"\n";
     const size_t logged = Log().size();
     process_.Start(HubBinary(), {"--config", config.string()}, LogPath());
     const bool subscribed =
@@ -118,6 +120,7 @@ class HubProgram {
     return subscribed;
   }
   int End(int signal) { return process_.End(signal); }
+  pid_t pid() const { return process_.pid(); }
 
   std::filesystem::path LogPath() const { return broker_.dir() / (client_id_ + ".log"); }
   std::string Log() const { return ReadLog(LogPath()); }

@@ -18,9 +18,29 @@
 #include "render/image.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
+#include "render/status_scene.h"
 #include "test_support.h"
 
 namespace vt::render::test_fixtures {
+
+// A status screen with the kiosk's English words (the daemon takes them from its message
+// catalogue, config/message_id.cc; the reference pictures were drawn with these).
+inline Scene EnglishStatusScene(StatusScreen screen, std::string_view score = {}) {
+  switch (screen) {
+    case StatusScreen::kPressStart:
+      return BuildStatusScene(screen,
+                              {"Press START", "Press the START button to begin your exercise", {}});
+    case StatusScreen::kStepIntoView:
+      return BuildStatusScene(screen,
+                              {"Step into view", "Stand about 2 m in front of the screen", {}});
+    case StatusScreen::kSensorDisconnected:
+      return BuildStatusScene(
+          screen, {"Sensor disconnected", "Check the sensor cable. We will resume.", {}});
+    case StatusScreen::kWellDone:
+      return BuildStatusScene(screen, {"Well done!", "Your session is complete", score});
+  }
+  return {};
+}
 
 // UI-PRMD movement 7 (shoulder abduction): its fitted skeleton plays the therapist, its tracked
 // joints the patient.

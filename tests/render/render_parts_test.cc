@@ -2,9 +2,11 @@
 // KMS sink's failure without a device, back-end names, and the exercise and status scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "render/exercise_scene.h"
 #include "render/frame_sink.h"
@@ -49,17 +51,64 @@ TEST(UnitMeshes, TaperedCylinderHasSideAndTwoCaps) {
 TEST(GlyphAtlas, RasterisesDejaVuAtTheAskedLineHeight) {
   auto atlas = BuildGlyphAtlas(kDejaVuSans, 40);
   ASSERT_TRUE(atlas.ok()) << atlas.error().Message();
-  EXPECT_EQ(atlas->line_height, 40);
-  EXPECT_GT(atlas->ascender, 20);
-  EXPECT_LT(atlas->ascender, 40);
-  const Glyph& a = atlas->Find('A');
-  EXPECT_TRUE(a.present);
-  EXPECT_GT(a.width, 10);
-  EXPECT_GT(a.advance, a.width / 2);
-  // Unknown code points fall back to '?'; the em dash is in the extra set.
-  EXPECT_EQ(&atlas->Find(0x4E2D), &atlas->Find('?'));
-  EXPECT_NE(&atlas->Find(0x2014), &atlas->Find('?'));
-  EXPECT_EQ(atlas->coverage.size(), static_cast<size_t>(atlas->width) * atlas->height);
+  EXPECT_EQ(atlas->line_height(), 40);
+  EXPECT_GT(atlas->ascender(), 20);
+  EXPECT_LT(atlas->ascender(), 40);
+  EXPECT_EQ(atlas->glyph_count(), 0u) << "glyphs are added as texts need them";
+  const std::vector<ShapedGlyph> a = atlas->Shape("A");
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_NE(a[0].glyph_id, 0u);
+  const Glyph& glyph = atlas->Add(a[0].glyph_id);
+  EXPECT_GT(glyph.width, 10);
+  EXPECT_GT(a[0].x_advance, glyph.width / 2.0);
+  EXPECT_EQ(atlas->coverage().size(), static_cast<size_t>(atlas->width()) * atlas->height());
+  // A character the font lacks shapes to its .notdef glyph (0); the em dash, the narrow no-break
+  // space and Latin Extended-A (beyond Latin-1) are in it.
+  EXPECT_EQ(atlas->Shape("\xe4\xb8\xad")[0].glyph_id, 0u);
+  for (const char* text : {"\xe2\x80\x94", "\xe2\x80\xaf", "\xc5\x91", "\xc5\x81"}) {
+    EXPECT_NE(atlas->Shape(text)[0].glyph_id, 0u) << text;
+  }
+}
+
+TEST(GlyphAtlas, GrowsAsGlyphsAreAddedAndKeepsThoseAlreadyThere) {
+  auto atlas = BuildGlyphAtlas(kDejaVuSans, 30);
+  ASSERT_TRUE(atlas.ok());
+  std::vector<GlyphQuad> quads;
+  LayoutText(*atlas, "A", 0, 0, TextDrawable::Align::kLeft, &quads);
+  const Glyph a = atlas->Add(atlas->Shape("A")[0].glyph_id);
+  auto pixels_of_a = [&] {
+    std::vector<uint8_t> out;
+    for (int row = 0; row < a.height; ++row) {
+      const auto first = atlas->coverage().begin() + (a.y + row) * atlas->width() + a.x;
+      out.insert(out.end(), first, first + a.width);
+    }
+    return out;
+  };
+  const std::vector<uint8_t> before = pixels_of_a();
+  const int64_t generation = atlas->generation();
+  const int height = atlas->height();
+  LayoutText(*atlas, "A", 0, 0, TextDrawable::Align::kLeft, &quads);
+  EXPECT_EQ(atlas->generation(), generation) << "nothing new to add";
+  // Enough new glyphs to need more rows.
+  LayoutText(*atlas,
+             "BCDEFGHIJKLMNOPQRSTUVWXYZ bcdefghijklmnopqrstuvwxyz 0123456789 \xc3\xa4\xc3\xb6", 0,
+             0, TextDrawable::Align::kLeft, &quads);
+  EXPECT_GT(atlas->generation(), generation);
+  EXPECT_GT(atlas->height(), height);
+  EXPECT_EQ(pixels_of_a(), before);
+  EXPECT_GT(*std::max_element(before.begin(), before.end()), 200);
+}
+
+TEST(GlyphAtlas, ShapingKernsPairsTheFontKerns) {
+  // DejaVu Sans kerns "AV" and "To": shaped, the pair is narrower than its glyphs' advances.
+  auto atlas = BuildGlyphAtlas(kDejaVuSans, 100);
+  ASSERT_TRUE(atlas.ok());
+  for (const char* pair : {"AV", "To"}) {
+    const int together = TextWidth(*atlas, pair);
+    const int apart =
+        TextWidth(*atlas, std::string(1, pair[0])) + TextWidth(*atlas, std::string(1, pair[1]));
+    EXPECT_LT(together, apart) << pair;
+  }
 }
 
 TEST(GlyphAtlas, LayoutAlignsAndAdvances) {
@@ -76,10 +125,16 @@ TEST(GlyphAtlas, LayoutAlignsAndAdvances) {
     EXPECT_GE(q.y0, 10.0f);
     EXPECT_LE(q.y1, 10.0f + 30.0f + 1.0f);
   }
-  // UTF-8: "é" is one glyph.
+  // UTF-8: "é" is one glyph, whether precomposed or as e + combining acute (HarfBuzz composes
+  // it, or places the accent as a mark over the e).
   std::vector<GlyphQuad> accented;
   LayoutText(*atlas, "\xc3\xa9", 0, 0, TextDrawable::Align::kLeft, &accented);
   EXPECT_EQ(accented.size(), 1u);
+  std::vector<GlyphQuad> combined;
+  LayoutText(*atlas, "e\xcc\x81", 0, 0, TextDrawable::Align::kLeft, &combined);
+  ASSERT_FALSE(combined.empty());
+  EXPECT_LE(combined.size(), 2u);
+  EXPECT_NEAR(TextWidth(*atlas, "e\xcc\x81"), TextWidth(*atlas, "\xc3\xa9"), 1);
 }
 
 TEST(GlyphAtlas, MissingFontNamesTheFileAndTheFreeTypeCall) {
@@ -226,15 +281,14 @@ TEST(ExerciseScene, ArrowLengthIsClampedAndUntrackedPatientIsLeftOut) {
 }
 
 TEST(StatusScene, EachScreenHasItsTitleAndWellDoneShowsTheScore) {
-  EXPECT_EQ(StatusTitle(StatusScreen::kPressStart), "Press START");
-  EXPECT_EQ(StatusTitle(StatusScreen::kStepIntoView), "Step into view");
-  EXPECT_EQ(StatusTitle(StatusScreen::kSensorDisconnected), "Sensor disconnected");
-  EXPECT_EQ(StatusTitle(StatusScreen::kWellDone), "Well done!");
-  const Scene done = BuildStatusScene(StatusScreen::kWellDone, "Score 87");
+  const Scene start = BuildStatusScene(StatusScreen::kPressStart, {"Title", "Hint", "ignored"});
+  ASSERT_EQ(start.texts.size(), 2u);
+  EXPECT_EQ(start.texts[0].text, "Title");
+  EXPECT_EQ(start.texts[1].text, "Hint");
+  const Scene done = BuildStatusScene(StatusScreen::kWellDone, {"Well done!", "Hint", "Score 87"});
   ASSERT_EQ(done.texts.size(), 3u);
   EXPECT_EQ(done.texts[1].text, "Score 87");
   EXPECT_GE(done.texts[0].height, 0.1);  // large type for 2 m
-  EXPECT_EQ(BuildStatusScene(StatusScreen::kPressStart, "ignored").texts.size(), 2u);
   EXPECT_TRUE(done.figures.empty());
 }
 

@@ -58,7 +58,7 @@ TEST_P(RendererTest, ContextReportsItsBackEndAndMakesItselfCurrent) {
 TEST_P(RendererTest, DrawFillsTheImageAndReusesItsBuffer) {
   Renderer renderer = MakeRenderer(kCheckWidth, kCheckHeight);
   EXPECT_EQ(renderer.width(), kCheckWidth);
-  Scene scene = BuildStatusScene(StatusScreen::kPressStart);
+  Scene scene = test_fixtures::EnglishStatusScene(StatusScreen::kPressStart);
   Image image;
   ASSERT_TRUE(renderer.Draw(scene, &image).ok());
   ASSERT_EQ(image.width, kCheckWidth);
@@ -95,16 +95,18 @@ TEST_P(RendererTest, PosesMatchTheirReferenceImages) {
 
 TEST_P(RendererTest, StatusScreensMatchTheirReferenceImages) {
   Renderer renderer = MakeRenderer(kReferenceWidth, kReferenceHeight);
-  EXPECT_TRUE(MatchesReference(DrawScene(&renderer, BuildStatusScene(StatusScreen::kPressStart)),
-                               "status_press_start"));
-  EXPECT_TRUE(MatchesReference(DrawScene(&renderer, BuildStatusScene(StatusScreen::kStepIntoView)),
-                               "status_step_into_view"));
-  EXPECT_TRUE(
-      MatchesReference(DrawScene(&renderer, BuildStatusScene(StatusScreen::kSensorDisconnected)),
-                       "status_sensor_disconnected"));
-  EXPECT_TRUE(
-      MatchesReference(DrawScene(&renderer, BuildStatusScene(StatusScreen::kWellDone, "Score 87")),
-                       "status_well_done"));
+  EXPECT_TRUE(MatchesReference(
+      DrawScene(&renderer, test_fixtures::EnglishStatusScene(StatusScreen::kPressStart)),
+      "status_press_start"));
+  EXPECT_TRUE(MatchesReference(
+      DrawScene(&renderer, test_fixtures::EnglishStatusScene(StatusScreen::kStepIntoView)),
+      "status_step_into_view"));
+  EXPECT_TRUE(MatchesReference(
+      DrawScene(&renderer, test_fixtures::EnglishStatusScene(StatusScreen::kSensorDisconnected)),
+      "status_sensor_disconnected"));
+  EXPECT_TRUE(MatchesReference(
+      DrawScene(&renderer, test_fixtures::EnglishStatusScene(StatusScreen::kWellDone, "Score 87")),
+      "status_well_done"));
 }
 
 TEST_P(RendererTest, TherapistIsBlueAndPatientRedWhereTheyStand) {
@@ -182,8 +184,9 @@ TEST_P(RendererTest, TextIsDrawnWhereTheSceneAsksAndNowhereElse) {
   const Image without = DrawScene(&renderer, scene);
   EXPECT_EQ(Count(without, kCheckWidth / 4, 0, 3 * kCheckWidth / 4, band, IsInk), 0);
 
-  const Image status = DrawScene(&renderer, BuildStatusScene(StatusScreen::kSensorDisconnected));
-  const int title_top = static_cast<int>(0.26 * kCheckHeight);
+  const Image status =
+      DrawScene(&renderer, test_fixtures::EnglishStatusScene(StatusScreen::kSensorDisconnected));
+  const int title_top = static_cast<int>(kStatusTitleY * kCheckHeight);
   const int title_bottom = title_top + static_cast<int>(kStatusTitleHeight * kCheckHeight);
   EXPECT_GT(Count(status, 0, title_top, kCheckWidth, title_bottom,
                   [](const uint8_t* px) { return px[0] > px[2] + 60 && px[1] < 100; }),
@@ -201,7 +204,7 @@ TEST_P(RendererTest, RejectsASizeOutsideItsRange) {
   EXPECT_THROW(Renderer::Create(options), std::runtime_error);
 }
 
-TEST_P(RendererTest, MissingFontFailsNamingTheFile) {
+TEST_P(RendererTest, MissingFontLeavesTheTextOutAndNamesTheFile) {
   RendererOptions options;
   options.width = 64;
   options.height = 64;
@@ -212,10 +215,12 @@ TEST_P(RendererTest, MissingFontFailsNamingTheFile) {
   Scene scene;
   scene.texts.push_back(TextDrawable{.text = "hello"});
   Image image;
-  auto drawn = renderer->Draw(scene, &image);
-  ASSERT_FALSE(drawn.ok());
-  EXPECT_NE(drawn.error().Message().find("/nonexistent/font.ttf"), std::string::npos)
-      << drawn.error().Message();
+  ASSERT_TRUE(renderer->Draw(scene, &image).ok()) << "the frame shows without its text";
+  ASSERT_TRUE(renderer->font_failure().has_value());
+  EXPECT_NE(renderer->font_failure()->Message().find("/nonexistent/font.ttf"), std::string::npos)
+      << renderer->font_failure()->Message();
+  const Image again = DrawScene(&*renderer, scene);
+  EXPECT_EQ(again.width, 64);
 }
 
 INSTANTIATE_TEST_SUITE_P(BackEnds, RendererTest,

@@ -190,7 +190,8 @@ TEST_F(WaylandSinkUnderCage, ShowsPixelForPixelWhatTheOffscreenRendererDraws) {
 
   for (const auto& [name, scene] :
        {std::pair{std::string("exercise"), ExerciseScene(16.0 / 9.0)},
-        std::pair{std::string("score"), BuildStatusScene(StatusScreen::kWellDone, "Score 87")}}) {
+        std::pair{std::string("score"),
+                  test_fixtures::EnglishStatusScene(StatusScreen::kWellDone, "Score 87")}}) {
     SCOPED_TRACE(name);
     ASSERT_TRUE(offscreen->context().MakeCurrent().ok());
     Image expected;
@@ -230,7 +231,7 @@ TEST_F(WaylandSinkUnderCage, FitsAFrameOfAnotherAspectBetweenBlackBars) {
   ASSERT_NE(sink, nullptr);
   auto windowed = MakeRenderer(640, 480, sink->window());
   ASSERT_TRUE(windowed.has_value());
-  const Scene scene = BuildStatusScene(StatusScreen::kWellDone, "Score 87");
+  const Scene scene = test_fixtures::EnglishStatusScene(StatusScreen::kWellDone, "Score 87");
   Image unused;
   for (int64_t index = 0; index < 2; ++index) {
     ASSERT_TRUE(sink->Present(*windowed, scene, &unused, index).ok());
@@ -255,7 +256,7 @@ TEST_F(WaylandSinkUnderCage, ACompositorThatGoesAwayStopsTheFramesAfterOneError)
   ASSERT_NE(sink, nullptr);
   auto windowed = MakeRenderer(320, 180, sink->window());
   ASSERT_TRUE(windowed.has_value());
-  const Scene scene = BuildStatusScene(StatusScreen::kPressStart);
+  const Scene scene = test_fixtures::EnglishStatusScene(StatusScreen::kPressStart);
   Image unused;
   ASSERT_TRUE(sink->Present(*windowed, scene, &unused, 0).ok());
   cage_.Stop();

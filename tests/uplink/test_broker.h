@@ -47,6 +47,10 @@ class TestBroker {
            WriteConfig();
   }
 
+  // Makes one more unit's certificate and key, CN `unit`, signed by the clinic's CA (Prepare
+  // makes unit-a and unit-b).
+  bool AddUnit(const std::string& unit) { return Certificate(unit, unit, "ca"); }
+
   // Starts mosquitto and waits until it accepts connections (5 s at most).
   bool Start() {
     pid_ = fork();
@@ -92,6 +96,8 @@ class TestBroker {
   ~TestBroker() { Stop(); }
 
   int port() const { return port_; }
+  // The running broker's process id (-1 when stopped): the scale benchmark reads its memory.
+  pid_t pid() const { return pid_; }
   const std::filesystem::path& dir() const { return dir_; }
   // `name`.pem and `name`.key, and the CA the broker's certificate chains to.
   std::string Cert(const std::string& name) const { return (dir_ / (name + ".pem")).string(); }

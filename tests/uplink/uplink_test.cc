@@ -90,9 +90,10 @@ class TestSubscriber {
     while (Now() < end) (void)client_->Loop(20);
   }
   // Sends the receipt for resource `id` that came on the results topic `topic`.
-  void Receipt(const std::string& topic, const std::string& id) {
+  void Receipt(const std::string& topic, const std::string& id,
+               ReceiptOutcome outcome = ReceiptOutcome::kStored) {
     const std::string receipts_topic = topic.substr(0, topic.rfind('/')) + "/receipts";
-    EXPECT_TRUE(client_->Publish(receipts_topic, ReceiptText({ReceiptOutcome::kStored, id})));
+    EXPECT_TRUE(client_->Publish(receipts_topic, ReceiptText({outcome, id})));
   }
   // How many times `payload` arrived.
   long Count(const std::string& payload) const {
@@ -288,6 +289,28 @@ TEST_F(UplinkTest, ARowLeavesTheOutboxOnlyWithItsReceipt) {
   EXPECT_EQ(left->at(1).entry.resource_id, "obs-3");
   EXPECT_EQ(publisher.receipts(), 2);
   EXPECT_EQ(hub.payloads.size(), 4u);  // nothing was sent twice meanwhile
+}
+
+TEST_F(UplinkTest, ARowTheHubCouldNotReadLeavesTheOutboxByItsDigest) {
+  TestSubscriber hub;
+  hub.receipts = false;
+  ASSERT_TRUE(hub.Connect(broker_));
+  AddRows(1, 3);
+  OutboxPublisher publisher(&*store_, Options("unit-a"));
+  ASSERT_TRUE(StepUntil(publisher, &hub, [&] { return publisher.acknowledged() == 3; }));
+  // A digest of bytes no row holds names nothing; the digest of what row 2 sent names it.
+  hub.Receipt("vtherapist/clinic/unit-a/results", MessageDigest("not a row"),
+              ReceiptOutcome::kUnreadable);
+  hub.Receipt("vtherapist/clinic/unit-a/results", MessageDigest(Payload(2)),
+              ReceiptOutcome::kUnreadable);
+  ASSERT_TRUE(StepUntil(publisher, &hub, [&] { return Pending() == 2; }));
+  auto left = store_->OutboxAfter(0, 10);
+  ASSERT_TRUE(left);
+  ASSERT_EQ(left->size(), 2u);
+  EXPECT_EQ(left->at(0).entry.resource_id, "obs-1");
+  EXPECT_EQ(left->at(1).entry.resource_id, "obs-3");
+  EXPECT_EQ(publisher.rejected(), 1);
+  EXPECT_EQ(publisher.receipts(), 1);
 }
 
 TEST_F(UplinkTest, ARowWhoseReceiptDoesNotComeIsOfferedAgainOnceTheHubIsPastIt) {

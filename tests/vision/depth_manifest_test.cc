@@ -242,7 +242,11 @@ TEST(DepthManifest, TheShippedDevSetCoversTheSharedDataAndItsSplitsShareNoSubjec
         << row.recording;
     // Seated recordings are never placed standing.
     if (row.recording.rfind("wmft_", 0) == 0) {
-      EXPECT_NE(row.scene, SceneKind::kStanding) << row.recording;
+      EXPECT_TRUE(IsSeatedScene(row.scene)) << row.recording;
+    }
+    // The arms-in-front scene is validation's (the training rows made the shipped model).
+    if (row.scene == SceneKind::kArmsInFront) {
+      EXPECT_EQ(row.split, DepthSplit::kValidation) << row.recording;
     }
   }
   // Every recording of the shared folder: 77 CSV files and the BVH (data/README.md).
@@ -275,6 +279,8 @@ TEST(DepthManifest, TheShippedDevSetCoversTheSharedDataAndItsSplitsShareNoSubjec
   EXPECT_GT(blends[DepthSplit::kTrain], 0);
   EXPECT_GT(blends[DepthSplit::kValidation], 0);
   EXPECT_GT(scenes[SceneKind::kStanding], scenes[SceneKind::kChair]);
+  // Issue #19: arms in front of the body, hands toward the sensor, is a scene of its own.
+  EXPECT_GE(scenes[SceneKind::kArmsInFront], 3);
 }
 
 }  // namespace

@@ -14,6 +14,8 @@
 #include "vision/part_forest.h"
 #include "vision/part_proposals.h"
 #include "vision/part_training_set.h"
+#include "vision/recovery_event.h"
+#include "vision/tracker_recovery.h"
 
 namespace vt::vision {
 namespace {
@@ -113,6 +115,50 @@ TEST(DepthTrackerParts, TheTrackerWithPartsFollowsTheArms) {
   }
   EXPECT_GE(tracked, kFrames - 3);
   EXPECT_GE(wrists_near, wrists * 8 / 10);
+}
+
+// Issue #19's recovery: after the person leaves and comes back, or after the right arm was hidden
+// behind a board, the tracker is back on its own undisturbed output within 3 frames (the truth is
+// the eval-tracker measurement's job: a tiny forest is not accurate enough to ask for 5 cm).
+TEST(DepthTrackerParts, TheTrackerComesBackWithinThreeFramesAfterAnEvent) {
+  auto forest = std::make_shared<const PartForest>(TinyForest());
+  DepthTrackerOptions options;
+  options.parts = forest;
+  const RecoveryWindow window{6, 14};
+  constexpr int kTrackedFrames = 22;
+  for (RecoveryEvent event : {RecoveryEvent::kLeave, RecoveryEvent::kArmOccluded}) {
+    SCOPED_TRACE(std::string(RecoveryEventName(event)));
+    auto world = KimoreWorld();
+    ASSERT_NE(world, nullptr);
+    DepthTracker undisturbed_tracker(options), tracker(options);
+    motion::SkeletonStream truth = EmptyKinectStream(), undisturbed, tracked;
+    undisturbed.joint_names = tracked.joint_names = DepthTracker::JointNames();
+    int lost_in_event = 0;
+    for (int f = 0; f < kTrackedFrames; ++f) {
+      KinectFrame joints;
+      DepthImage image = world->Render(f, &joints);
+      AppendKinectFrame(joints, f / 30.0, &truth);
+      AppendTrackedFrame(undisturbed_tracker.Track(image), f / 30.0, &undisturbed);
+      if (window.Contains(f)) {
+        if (event == RecoveryEvent::kLeave) {
+          RemovePerson(world->last_ideal(), &image);
+        } else {
+          OccludeRightArm(joints, &image);
+        }
+      }
+      const DepthTrackedBody body = tracker.Track(image);
+      lost_in_event += window.Contains(f) && !body.tracked ? 1 : 0;
+      AppendTrackedFrame(body, f / 30.0, &tracked);
+    }
+    // The event happened: nobody is tracked while nobody is there.
+    if (event == RecoveryEvent::kLeave) {
+      EXPECT_EQ(lost_in_event, window.end - window.first);
+    }
+    auto recovery = MeasureRecovery(truth, tracked, undisturbed, window);
+    ASSERT_TRUE(recovery) << recovery.error().Message();
+    ASSERT_TRUE(recovery->frames_to_undisturbed);
+    EXPECT_LE(*recovery->frames_to_undisturbed, kRecoveryFrameGoal);
+  }
 }
 
 }  // namespace

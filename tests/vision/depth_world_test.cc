@@ -38,8 +38,8 @@ DepthWorldOptions Options(SceneKind scene, uint32_t seed) {
 
 TEST(DepthWorld, EveryRoomShowsTheBodyItsFurnitureAndTheTruthOnTheBody) {
   const motion::SkeletonStream recording = ShortRecording();
-  for (SceneKind scene :
-       {SceneKind::kStanding, SceneKind::kChair, SceneKind::kWheelchair, SceneKind::kTable}) {
+  for (SceneKind scene : {SceneKind::kStanding, SceneKind::kChair, SceneKind::kWheelchair,
+                          SceneKind::kTable, SceneKind::kArmsInFront}) {
     auto world = DepthWorld::Create(recording, Options(scene, 7), "kimore");
     ASSERT_TRUE(world) << world.error().Message();
     // The recording's span at the sensor's 30 Hz.
@@ -64,7 +64,12 @@ TEST(DepthWorld, EveryRoomShowsTheBodyItsFurnitureAndTheTruthOnTheBody) {
     }
     const std::string name = SceneKindName(scene);
     EXPECT_GT(labels[SurfaceLabel::kPerson], frames * 500) << name;
-    EXPECT_EQ(labels.count(SurfaceLabel::kFurniture) > 0, scene != SceneKind::kStanding) << name;
+    EXPECT_EQ(labels.count(SurfaceLabel::kFurniture) > 0, IsSeatedScene(scene)) << name;
+    if (scene == SceneKind::kArmsInFront) {
+      // Facing the sensor, which stands about shoulder-high.
+      EXPECT_LE(std::abs((*world)->sensor_pose().azimuth_rad), kArmsInFrontMaxTurnRad + 1e-9);
+      EXPECT_GE((*world)->sensor_pose().height_m, kArmsInFrontMinSensorHeightM - 1e-9);
+    }
     EXPECT_GT(labels[SurfaceLabel::kWall] + labels[SurfaceLabel::kFloor], frames * 5000) << name;
     // The Head joint sits inside the head, so its pixel shows the head (the tracker's target).
     EXPECT_EQ(head_on_body, frames) << name;

@@ -21,7 +21,7 @@ namespace {
 using Eigen::Vector3d;
 
 constexpr SceneKind kKinds[] = {SceneKind::kStanding, SceneKind::kChair, SceneKind::kWheelchair,
-                                SceneKind::kTable};
+                                SceneKind::kTable, SceneKind::kArmsInFront};
 
 // Skin bounds over a recording of arm exercises (hands reach ahead, sideways and up), seated as
 // SeatLegs seats the bodies (thighs level: knees at hip height), for a short, an average and a
@@ -144,15 +144,15 @@ TEST(RoomScene, ParsesAndNamesEveryKind) {
 
 TEST(RoomScene, EveryKindHasItsFloorBackWallAndFurniture) {
   for (SceneKind kind : kKinds) {
-    const RoomRequest request = kind == SceneKind::kStanding ? StandingPerson() : SeatedPeople()[1];
+    const RoomRequest request = IsSeatedScene(kind) ? SeatedPeople()[1] : StandingPerson();
     for (uint32_t seed = 1; seed <= 10; ++seed) {
       const std::vector<TriangleMesh> room = BuildRoom(request, RandomRoomOptions(kind, seed));
       ASSERT_GE(room.size(), 2u);
       EXPECT_EQ(room[0].label, SurfaceLabel::kFloor);
       EXPECT_EQ(room[1].label, SurfaceLabel::kWall);
-      const size_t expected_furniture = kind == SceneKind::kStanding ? 0
-                                        : kind == SceneKind::kTable  ? 2
-                                                                     : 1;
+      const size_t expected_furniture = !IsSeatedScene(kind)        ? 0
+                                        : kind == SceneKind::kTable ? 2
+                                                                    : 1;
       EXPECT_EQ(Furniture(room).size(), expected_furniture) << SceneKindName(kind);
       for (const TriangleMesh& mesh : room) {
         EXPECT_GT(mesh.triangle_count(), 0u);
@@ -205,7 +205,7 @@ TEST(RoomScene, FurnitureAndWallsStayOutOfTheUpperBody) {
   int boxes = 0;
   for (SceneKind kind : kKinds) {
     std::vector<RoomRequest> people = SeatedPeople();
-    if (kind == SceneKind::kStanding) people = {StandingPerson()};
+    if (!IsSeatedScene(kind)) people = {StandingPerson()};
     for (const RoomRequest& request : people) {
       for (uint32_t seed = 1; seed <= 25; ++seed) {
         const RoomOptions options = RandomRoomOptions(kind, seed);
@@ -213,7 +213,7 @@ TEST(RoomScene, FurnitureAndWallsStayOutOfTheUpperBody) {
         const Eigen::AlignedBox3d box = UpperBodyBox(request, options);
         // The box is the real upper body: from at most 0.3 m above the hips (or a table top of
         // at most 0.76 m) to the head, over the whole reach.
-        if (kind != SceneKind::kStanding) {
+        if (IsSeatedScene(kind)) {
           EXPECT_LE(box.min().y(), std::max(request.hip_centre.y() + 0.3, 0.76 + 1e-9));
           EXPECT_GE(box.min().y(), request.hip_centre.y() + kUpperBodyAboveHipM - 1e-9);
         } else {
@@ -232,7 +232,7 @@ TEST(RoomScene, FurnitureAndWallsStayOutOfTheUpperBody) {
             TrianglesInside(walls, Eigen::AlignedBox3d(request.person_low, request.person_high)),
             0);
         // The check can fail: the seat is inside the person's whole bounds (under the thighs).
-        if (kind != SceneKind::kStanding) {
+        if (IsSeatedScene(kind)) {
           EXPECT_GT(TrianglesInside(Furniture(room),
                                     Eigen::AlignedBox3d(request.person_low, request.person_high)),
                     0);
@@ -240,7 +240,7 @@ TEST(RoomScene, FurnitureAndWallsStayOutOfTheUpperBody) {
       }
     }
   }
-  EXPECT_EQ(boxes, 25 * (1 + 3 * 3));
+  EXPECT_EQ(boxes, 25 * (2 + 3 * 3));  // two standing kinds, three seated ones with 3 people
 }
 
 TEST(RoomScene, FurnitureStandsOnTheFloor) {

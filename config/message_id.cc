@@ -1,0 +1,80 @@
+#include "config/message_id.h"
+
+namespace vt::config {
+namespace {
+
+struct MessageText {
+  std::string_view key;
+  std::string_view english;  // empty: the English is the compliance phrase's own
+};
+
+// In MessageId's order.
+constexpr std::array<MessageText, kMessageCount> kMessages = {{
+    {"press_start_title", "Press START"},
+    {"press_start_hint", "Press the START button to begin your exercise"},
+    {"step_into_view_title", "Step into view"},
+    {"step_into_view_hint", "Stand about 2 m in front of the screen"},
+    {"sensor_lost_title", "Sensor disconnected"},
+    {"sensor_lost_hint", "Check the sensor cable. We will resume."},
+    {"well_done_title", "Well done!"},
+    {"well_done_hint", "Your session is complete"},
+    {"score", "Score {score}"},
+    {"repetition_count", "Repetition {count} of {total}"},
+    {"idle_line", "Press START to begin: {program}"},
+    {"countdown_line", "Get ready: {seconds}"},
+    {"exercise_line", "{exercise}: repetition {count} of {total}"},
+    {"rest_line", "Rest: the next exercise starts in {seconds} s"},
+    {"paused_line", "Paused: press START to continue, hold STOP to end"},
+    {"no_person_line", "Please step into view"},
+    {"sensor_lost_line", "Sensor disconnected: reconnecting"},
+    {"session_done_line", "Well done! {done} of {total} repetitions, mean score {score}"},
+    {"spoken_repetition", "Repetition {count} of {total}: score {score}."},
+    {"spoken_well_done", "Well done!"},
+    {"spoken_well_done_score", "Well done! Your score is {score}."},
+    {"band_excellent", ""},
+    {"band_good", ""},
+    {"band_keep_going", ""},
+    {"band_try_again", ""},
+    {"advice_followed_closely", ""},
+    {"advice_reach_further", ""},
+    {"advice_hold_position", ""},
+    {"advice_follow_pace", ""},
+    {"advice_not_seen", ""},
+    {"reminder_elbow_straight", ""},
+    {"reminder_elbow_bent", ""},
+    {"reminder_upper_arm_still", ""},
+    {"reminder_arm_to_side", ""},
+    {"reminder_arm_in_front", ""},
+    {"reminder_arm_in_plane", ""},
+}};
+
+constexpr int kFirstPhrase = static_cast<int>(MessageId::kBandExcellent);
+static_assert(kMessageCount - kFirstPhrase == std::size(motion::kFeedbackPhrases),
+              "one message per compliance phrase");
+
+}  // namespace
+
+std::string_view MessageKey(MessageId id) { return kMessages[static_cast<int>(id)].key; }
+
+std::string_view EnglishMessage(MessageId id) {
+  const int index = static_cast<int>(id);
+  if (index >= kFirstPhrase)
+    return motion::EnglishFeedback(motion::kFeedbackPhrases[index - kFirstPhrase]);
+  return kMessages[index].english;
+}
+
+std::optional<MessageId> MessageIdOfKey(std::string_view key) {
+  for (int i = 0; i < kMessageCount; ++i) {
+    if (kMessages[i].key == key) return static_cast<MessageId>(i);
+  }
+  return std::nullopt;
+}
+
+std::optional<MessageId> MessageOf(motion::FeedbackPhrase phrase) {
+  for (size_t i = 0; i < std::size(motion::kFeedbackPhrases); ++i) {
+    if (motion::kFeedbackPhrases[i] == phrase) return static_cast<MessageId>(kFirstPhrase + i);
+  }
+  return std::nullopt;
+}
+
+}  // namespace vt::config
