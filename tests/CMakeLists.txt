@@ -31,8 +31,13 @@ target_link_libraries(vt_test_support INTERFACE vt_test_paths)
 # In the sanitizer build every test, and every process a test starts, reads the one list of
 # leaks that are not ours (sanitizers/lsan_suppressions.txt, each entry with its reason). Only the
 # sanitizer runtime reads LSAN_OPTIONS, so the other builds carry it unused.
+# intercept_tls_get_addr=0: GCC 12's runtime takes a dynamic TLS block that happens to start 16
+# bytes into a page for a pre-2.25 glibc header and reads garbage as its bounds, and its
+# leak-check tracer then dies at exit ("Tracer caught signal 11") after a test has passed; it
+# struck a render test (Mesa's threads) by chance of where malloc put a block. Fixed upstream
+# after GCC 13 / LLVM 16.
 set(VT_TEST_ENVIRONMENT
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_suppressions.txt:print_suppressions=0")
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_suppressions.txt:print_suppressions=0:intercept_tls_get_addr=0")
 
 # One test binary per module; every *_test.cc in a module's folder belongs to it.
 file(GLOB motion_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/motion/*_test.cc)
