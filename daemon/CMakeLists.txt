@@ -114,7 +114,7 @@ target_include_directories(daemon_hub SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
 # inside libstdc++'s regex compiler (-Wmaybe-uninitialized on std::function's members); the
 # warning is about the standard library's code, not ours.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/hub/fhir_schema.cc PROPERTIES
-                            COMPILE_OPTIONS -Wno-maybe-uninitialized)
+                            COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 target_link_libraries(daemon_hub PUBLIC daemon_uplink daemon_fleet nlohmann_json::nlohmann_json
                                  PRIVATE PkgConfig::LIBPQ)
 vt_warnings(daemon_hub)

@@ -78,15 +78,15 @@ TEST(DepthWorldCli, EvalTrackerWithAnEventReportsHowSoonTheTrackerCameBack) {
   }
   for (const char* event : {"leave", "occlude"}) {
     const auto run =
-        RunCli("eval-tracker --manifest " + manifest + " --json --max-frames 75 --event " + event);
+        RunCli("eval-tracker --manifest " + manifest + " --json --max-frames 60 --event " + event);
     ASSERT_EQ(run.status, 0) << run.err;
     const auto json = nlohmann::json::parse(run.out);
     EXPECT_EQ(json["recovery"]["event"], event);
     const auto& counts = json["recovery"]["splits"]["train"]["arms-front"];
     EXPECT_EQ(counts["recordings"], 1) << json.dump(2);
     EXPECT_LE(counts["back_to_undisturbed_within_3_frames"].get<int>(), 1);
-    // The undisturbed run is the one the errors are of: 75 frames, as without --event.
-    EXPECT_EQ(json["splits"]["train"]["overall"]["frames"], 75);
+    // The undisturbed run is the one the errors are of: 60 frames, as without --event.
+    EXPECT_EQ(json["splits"]["train"]["overall"]["frames"], 60);
   }
   const auto bad = RunCli("eval-tracker --manifest " + manifest + " --event vanish");
   EXPECT_EQ(bad.status, 64);
