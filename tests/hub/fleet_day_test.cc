@@ -74,12 +74,7 @@ UnitRows ReadUnitRows(const test::TestUnit& unit, const std::string& db) {
 class FleetDay : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (std::system("command -v mosquitto >/dev/null && command -v openssl >/dev/null && "
-                    "test -x \"$(pg_config --bindir 2>/dev/null || echo /usr/lib/postgresql/15/bin)"
-                    "/initdb\"") != 0) {
-      GTEST_SKIP()
-          << "mosquitto, openssl and PostgreSQL's server are needed (scripts/install-deps)";
-    }
+    if (!test::FleetServersInstalled()) GTEST_SKIP() << test::kFleetServersNeeded;
     dir_ = test::TempDir("fleet_day");
     ASSERT_TRUE(broker_.Prepare(dir_));
     ASSERT_TRUE(broker_.AddUnit("unit-c"));

@@ -43,12 +43,7 @@ constexpr char kDatabase[] = "vtherapist";
 class FleetFault : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (std::system("command -v mosquitto >/dev/null && command -v openssl >/dev/null && "
-                    "test -x \"$(pg_config --bindir 2>/dev/null || echo /usr/lib/postgresql/15/bin)"
-                    "/initdb\"") != 0) {
-      GTEST_SKIP()
-          << "mosquitto, openssl and PostgreSQL's server are needed (scripts/install-deps)";
-    }
+    if (!test::FleetServersInstalled()) GTEST_SKIP() << test::kFleetServersNeeded;
     // One folder, made anew for each test: PostgreSQL's socket path in it must stay short.
     dir_ = test::TempDir("fleet_fault");
     ASSERT_TRUE(broker_.Prepare(dir_));

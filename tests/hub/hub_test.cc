@@ -121,12 +121,7 @@ std::vector<std::string> Observations(int count, int first = 0) {
 class HubTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (std::system("command -v mosquitto >/dev/null && command -v openssl >/dev/null && "
-                    "test -x \"$(pg_config --bindir 2>/dev/null || echo /usr/lib/postgresql/15/bin)"
-                    "/initdb\"") != 0) {
-      GTEST_SKIP()
-          << "mosquitto, openssl and PostgreSQL's server are needed (scripts/install-deps)";
-    }
+    if (!test::FleetServersInstalled()) GTEST_SKIP() << test::kFleetServersNeeded;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = test::TempDir(std::string("hub_") + info->name());
     ASSERT_TRUE(broker_.Prepare(dir_));

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -23,6 +24,17 @@
 #include "uplink/test_broker.h"
 
 namespace vt::test {
+
+// Whether the servers the fleet's tests start are installed: Mosquitto, openssl (for the
+// certificates) and PostgreSQL's server. A test without them skips with kFleetServersNeeded.
+inline bool FleetServersInstalled() {
+  return std::system(
+             "command -v mosquitto >/dev/null && command -v openssl >/dev/null && "
+             "test -x \"$(pg_config --bindir 2>/dev/null || echo /usr/lib/postgresql/15/bin)"
+             "/initdb\"") == 0;
+}
+inline constexpr const char* kFleetServersNeeded =
+    "mosquitto, openssl and PostgreSQL's server are needed (scripts/install-deps)";
 
 inline double SteadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
