@@ -17,11 +17,6 @@ bool ParseNumber(std::string_view text, double* out) {
   return ec == std::errc() && ptr == end && std::isfinite(*out);
 }
 
-bool IsTrackerJoint(const std::string& name) {
-  return std::find(kDepthTrackerJoints.begin(), kDepthTrackerJoints.end(), name) !=
-         kDepthTrackerJoints.end();
-}
-
 }  // namespace
 
 Result<std::vector<FrameAnnotation>> ReadFrameAnnotations(const std::string& path) {
@@ -56,9 +51,11 @@ Result<std::vector<FrameAnnotation>> ReadFrameAnnotations(const std::string& pat
                    "person must be a whole number from 1, got \"" + std::string(f[1]) + "\""};
     }
     a.person = static_cast<int>(person);
-    if (!IsTrackerJoint(a.joint)) {
+    const auto joint = std::find(kDepthTrackerJoints.begin(), kDepthTrackerJoints.end(), a.joint);
+    if (joint == kDepthTrackerJoints.end()) {
       return Error{path, number, "\"" + a.joint + "\" is not a joint the tracker gives"};
     }
+    a.tracker_joint = static_cast<size_t>(joint - kDepthTrackerJoints.begin());
     if (!ParseNumber(f[3], &a.u) || !ParseNumber(f[4], &a.v) || a.u < 0 || a.v < 0) {
       return Error{path, number, "u and v must be pixels (numbers >= 0)"};
     }

@@ -14,11 +14,12 @@
 namespace vt::vision {
 
 struct FrameAnnotation {
-  std::string file;     // the frame's file name
-  int person = 1;       // which person of the frame (>= 1)
-  std::string joint;    // Kinect v2 name
-  double u = 0, v = 0;  // the file's pixels: column from the left, row from the top
-  int line = 0;         // in the annotations file
+  std::string file;          // the frame's file name
+  int person = 1;            // which person of the frame (>= 1)
+  std::string joint;         // Kinect v2 name
+  size_t tracker_joint = 0;  // its index in kDepthTrackerJoints
+  double u = 0, v = 0;       // the file's pixels: column from the left, row from the top
+  int line = 0;              // in the annotations file
 };
 
 // Reads `path`: `#` comments, the header `file,person,joint,u,v`, then one annotation a line.

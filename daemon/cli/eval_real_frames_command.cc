@@ -94,13 +94,6 @@ vision::DepthTrackedBody TrackStill(const vision::DepthTrackerOptions& options,
   return body;
 }
 
-int JointIndex(const std::string& name) {
-  for (size_t j = 0; j < vision::kDepthTrackerJoints.size(); ++j) {
-    if (name == vision::kDepthTrackerJoints[j]) return static_cast<int>(j);
-  }
-  return -1;
-}
-
 void PrintScores(const std::string& title, const std::map<std::string, JointScores>& scores,
                  int frames, int frames_tracked) {
   std::printf("%s: %d of %d frames tracked\n", title.c_str(), frames_tracked, frames);
@@ -188,21 +181,20 @@ int RunEvalRealFrames(EvalRealFramesArgs args) {
         ++tracked_frames;
         for (const vision::FrameAnnotation* a : marks) {
           if (a->joint != "Head") continue;
-          const double e = vision::ImagePlaneErrorM(
-              *image, layout, body.positions[static_cast<size_t>(JointIndex("Head"))], *a);
+          const double e =
+              vision::ImagePlaneErrorM(*image, layout, body.positions[a->tracker_joint], *a);
           if (e < nearest) nearest = e, person = a->person;
         }
       }
       for (const vision::FrameAnnotation* a : marks) {
         if (a->person != person) continue;
-        const int j = JointIndex(a->joint);
+        const size_t j = a->tracker_joint;
         JointScores& s = scores[a->joint];
-        if (!body.tracked || !vision::JointReported(body, static_cast<size_t>(j))) {
+        if (!body.tracked || !vision::JointReported(body, j)) {
           ++s.missed;
           continue;
         }
-        s.errors_m.push_back(
-            vision::ImagePlaneErrorM(*image, layout, body.positions[static_cast<size_t>(j)], *a));
+        s.errors_m.push_back(vision::ImagePlaneErrorM(*image, layout, body.positions[j], *a));
       }
     }
     PrintScores(title, scores, static_cast<int>(files.size()), tracked_frames);

@@ -9,6 +9,7 @@
 
 #include "test_paths.h"
 #include "test_support.h"
+#include "vision/depth_tracker.h"
 
 namespace vt::vision {
 namespace {
@@ -61,6 +62,7 @@ TEST(FrameAnnotations, TheShippedAnnotationsReadAndLieOnTheirFrames) {
   for (const FrameAnnotation& a : *annotations) {
     EXPECT_LT(a.u, 640) << a.line;
     EXPECT_LT(a.v, 480) << a.line;
+    EXPECT_EQ(kDepthTrackerJoints[a.tracker_joint], a.joint) << a.line;
     std::ifstream frame(vt::test::SharedDataDir() + "/depth-real/" + a.file);
     EXPECT_TRUE(frame.good()) << a.file;
   }
