@@ -27,6 +27,43 @@ std::string JoinPlaceholders(const std::vector<std::string>& names) {
   return out;
 }
 
+// The placeholders' values (in the order they appear) when `text` is `pattern` with its
+// placeholders filled, each with a non-empty value; nullopt when it is not. A value ends at the
+// first place the literal after it follows, except the literal that ends the pattern, which
+// must end the text.
+std::optional<std::vector<MessageArg>> MatchPattern(std::string_view pattern,
+                                                    std::string_view text) {
+  std::vector<MessageArg> values;
+  size_t at = 0;  // in text
+  size_t i = 0;   // in pattern
+  while (i < pattern.size()) {
+    const size_t open = pattern.find('{', i);
+    const std::string_view literal = pattern.substr(i, open == std::string_view::npos ? open : open - i);
+    if (text.substr(at, literal.size()) != literal) return std::nullopt;
+    at += literal.size();
+    if (open == std::string_view::npos) break;
+    const size_t close = pattern.find('}', open);
+    if (close == std::string_view::npos) return std::nullopt;
+    const std::string_view name = pattern.substr(open + 1, close - open - 1);
+    i = close + 1;
+    const size_t next = pattern.find('{', i);
+    const std::string_view after = pattern.substr(i, next == std::string_view::npos ? next : next - i);
+    size_t end;
+    if (next == std::string_view::npos) {  // the pattern's last literal ends the text
+      if (text.size() < at + after.size() + 1 || !text.ends_with(after)) return std::nullopt;
+      end = text.size() - after.size();
+    } else {
+      if (after.empty()) return std::nullopt;  // two placeholders in a row: no boundary
+      end = text.find(after, at + 1);
+      if (end == std::string_view::npos) return std::nullopt;
+    }
+    values.push_back(MessageArg{name, std::string(text.substr(at, end - at))});
+    at = end;
+  }
+  if (at != text.size()) return std::nullopt;
+  return values;
+}
+
 }  // namespace
 
 Messages::Messages(std::string language, std::array<std::string, kMessageCount> texts)
@@ -64,6 +101,37 @@ std::string Messages::Format(MessageId id, std::initializer_list<MessageArg> arg
     out += text[i];
   }
   return out;
+}
+
+std::string Messages::FromEnglish(std::string_view english,
+                                  std::span<const MessageId> ids) const {
+  for (const MessageId id : ids) {
+    std::optional<std::vector<MessageArg>> values = MatchPattern(EnglishMessage(id), english);
+    if (!values) continue;
+    for (MessageArg& value : *values) {
+      for (const MessageId word : ids) {
+        if (EnglishMessage(word) == value.value) value.value = std::string(Text(word));
+      }
+    }
+    const std::string_view text = Text(id);
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+      const size_t close = text[i] == '{' ? text.find('}', i) : std::string_view::npos;
+      if (close != std::string_view::npos) {
+        const std::string_view name = text.substr(i + 1, close - i - 1);
+        const auto value = std::find_if(values->begin(), values->end(),
+                                        [&](const MessageArg& v) { return v.name == name; });
+        if (value != values->end()) {
+          out += value->value;
+          i = close;
+          continue;
+        }
+      }
+      out += text[i];
+    }
+    return out;
+  }
+  return std::string(english);
 }
 
 std::string_view Messages::Phrase(motion::FeedbackPhrase phrase) const {

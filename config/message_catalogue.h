@@ -12,6 +12,8 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,6 +45,12 @@ class Messages {
   // The text with each "{name}" of `args` replaced by its value (placeholders without an
   // argument are left as they are).
   std::string Format(MessageId id, std::initializer_list<MessageArg> args = {}) const;
+  // `english`, a text another part of the unit made from the built-in English of one of `ids`
+  // (EnglishMessage, its placeholders filled: "Recording in 3"), in this language: that message
+  // with the same values ("Aufnahme in 3"); a value that is itself the English of one of `ids`
+  // without placeholders is translated too ("disk full"). The first of `ids` that matches wins;
+  // `english` as it is when none does (a library's error text).
+  std::string FromEnglish(std::string_view english, std::span<const MessageId> ids) const;
   // A compliance phrase's text; empty for kNone.
   std::string_view Phrase(motion::FeedbackPhrase phrase) const;
   // A repetition's score text, its band then its advice ("Good. Keep your elbow straight."): in

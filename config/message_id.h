@@ -39,6 +39,32 @@ enum class MessageId {
   kSpokenRepetition,
   kSpokenWellDone,
   kSpokenWellDoneScore,
+  // The therapist's recording screen. daemon/core/record_mode.h writes these in English (its
+  // journal lines stay English); the screen shows them in its language (Messages::FromEnglish).
+  kRecordCountdownTitle,
+  kRecordCountdownHint,
+  kRecordingTitle,
+  kRecordingProgress,
+  kRecordingProgressNoSensor,
+  kRecordSavedTitle,
+  kRecordSavedLeftArm,
+  kRecordSavedRightArm,
+  kRecordSavedBothArms,
+  kRecordNotSavedTitle,
+  kRecordCancelled,
+  kRecordNobodySeen,
+  // The store's line on every screen (daemon/core/session_recorder.h, ScreenNotice), made in
+  // English the same way, and the reasons it names (daemon/core/store_fault.h).
+  kStoreNotSaved,
+  kStoreDiskFull,
+  kStoreReadOnly,
+  kStoreDiskError,
+  kStoreCannotOpen,
+  kStoreBusy,
+  kStoreRefused,
+  kStoreAllSaved,
+  kOutboxFull,
+  kOutboxWaiting,
   // The compliance measures' phrases, in motion::kFeedbackPhrases' order.
   kBandExcellent,
   kBandGood,

@@ -101,7 +101,7 @@ struct Renderer::State {
         floor_background = -1, floor_fade_start = -1, floor_fade_end = -1;
   GLuint shadow_program = 0;
   GLint shadow_view_projection = -1, shadow_rect = -1, shadow_floor_y = -1;
-  GLint text_viewport = -1, text_atlas = -1, text_colour = -1, text_solid = -1;
+  GLint text_viewport = -1, text_atlas = -1, text_colour = -1, text_solid = -1, text_y_sign = -1;
 
   GLuint sphere_vao = 0, sphere_vertices = 0, sphere_indices = 0, sphere_instances = 0;
   GLuint cylinder_vao = 0, cylinder_vertices = 0, cylinder_indices = 0, cylinder_instances = 0;
@@ -271,6 +271,7 @@ struct Renderer::State {
     text_atlas = g.GetUniformLocation(text_program, "u_atlas");
     text_colour = g.GetUniformLocation(text_program, "u_colour");
     text_solid = g.GetUniformLocation(text_program, "u_solid");
+    text_y_sign = g.GetUniformLocation(text_program, "u_y_sign");
 
     const UnitMesh sphere_mesh = UnitSquare();
     sphere_index_count = static_cast<GLsizei>(sphere_mesh.indices.size());
@@ -524,11 +525,12 @@ struct Renderer::State {
                                        x0, y0, u0, v0, x1, y1, u1, v1, x1, y0, u1, v0});
   }
 
-  Status DrawTexts(const Scene& scene) {
+  Status DrawTexts(const Scene& scene, bool upside_down) {
     if (scene.texts.empty()) return {};
     const GlApi& g = gl();
     g.UseProgram(text_program);
     g.Uniform2f(text_viewport, static_cast<float>(width), static_cast<float>(height));
+    g.Uniform1f(text_y_sign, upside_down ? 1.0f : -1.0f);
     g.Uniform1i(text_atlas, 0);
     g.ActiveTexture(GL_TEXTURE0);
     g.BindVertexArray(text_vao);
@@ -571,18 +573,23 @@ struct Renderer::State {
     return {};
   }
 
-  // Draws `scene` into resolve_fbo (through draw_fbo with MSAA), upside down.
-  Status DrawFrame(const Scene& scene) {
+  // Where a frame is drawn: into resolve_fbo (through draw_fbo with MSAA), upside down, for a
+  // read-back or a blit; or straight into the window's own framebuffer, the right way up.
+  enum class Target { kOffscreen, kWindow };
+
+  // Draws `scene` into `target`.
+  Status DrawFrame(const Scene& scene, Target target = Target::kOffscreen) {
     const GlApi& g = gl();
-    g.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo != 0 ? draw_fbo : resolve_fbo);
+    const bool upside_down = target == Target::kOffscreen;
+    g.BindFramebuffer(GL_FRAMEBUFFER, !upside_down ? 0 : draw_fbo != 0 ? draw_fbo : resolve_fbo);
     g.Viewport(0, 0, width, height);
     g.ClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
     g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    // Drawn upside down (clip-space y negated) so that GL's bottom row is the image's top row
-    // and the read-back needs no flip; the winding of front faces flips with it.
+    // Offscreen, drawn upside down (clip-space y negated) so that GL's bottom row is the image's
+    // top row and the read-back needs no flip; the winding of front faces flips with it.
     Eigen::Matrix4d flip = Eigen::Matrix4d::Identity();
-    flip(1, 1) = -1.0;
+    if (upside_down) flip(1, 1) = -1.0;
     const Eigen::Matrix4f view_projection =
         (flip * scene.camera.Projection() * scene.camera.View()).cast<float>();
     // One direction to the viewer for every fragment: the camera stands metres away from
@@ -600,7 +607,7 @@ struct Renderer::State {
     // Closed meshes: the back faces are hidden, so skip rasterising them.
     g.Enable(GL_CULL_FACE);
     g.CullFace(GL_BACK);
-    g.FrontFace(GL_CW);
+    g.FrontFace(upside_down ? GL_CW : GL_CCW);
     CollectInstances(scene);
     Upload(sphere_instances, sphere_data, &sphere_capacity);
     Upload(cylinder_instances, cylinder_data, &cylinder_capacity);
@@ -642,10 +649,10 @@ struct Renderer::State {
 
     g.Disable(GL_DEPTH_TEST);
     g.Disable(GL_CULL_FACE);
-    auto texts = DrawTexts(scene);
+    auto texts = DrawTexts(scene, upside_down);
     if (!texts.ok()) return texts;
 
-    if (draw_fbo != 0) {
+    if (draw_fbo != 0 && upside_down) {
       g.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo);
       g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
       g.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -666,10 +673,21 @@ struct Renderer::State {
   }
 
   Status DrawToWindow(const Scene& scene, int window_width, int window_height) {
-    auto drawn = DrawFrame(scene);
-    if (!drawn.ok()) return drawn;
     const GlApi& g = gl();
     const PixelRect fit = FitCentred(width, height, window_width, window_height);
+    // A window of the frame's size, without multisampling: drawn into directly. The copy from
+    // the framebuffer is a full-screen textured pass: on llvmpipe 2.7 ms of a 12.6 ms frame
+    // (scripts/appliance-real-clock). Some interpolated colours round a level differently.
+    if (fit.width == window_width && fit.height == window_height && fit.width == width &&
+        fit.height == height && samples == 0) {
+      auto drawn = DrawFrame(scene, Target::kWindow);
+      if (!drawn.ok()) return drawn;
+      auto checked = CheckGl("Renderer::DrawToWindow");
+      if (!checked.ok()) return checked;
+      return context.SwapBuffers();
+    }
+    auto drawn = DrawFrame(scene);
+    if (!drawn.ok()) return drawn;
     g.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
     g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     if (fit.width != window_width || fit.height != window_height) {

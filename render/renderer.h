@@ -1,6 +1,5 @@
 // The GL renderer: draws a Scene (render/scene.h) into a caller-owned RGBA image through an
-// offscreen framebuffer of its own GL context, or from that framebuffer straight into a window
-// (the Wayland kiosk's).
+// offscreen framebuffer of its own GL context, or into a window (the Wayland kiosk's).
 //
 // One Renderer owns the context, the shaders, the unit meshes, the glyph atlases and the
 // framebuffers. Draw is allocation-free after the first frame of a given scene shape (the
@@ -51,9 +50,10 @@ class Renderer {
   Status Draw(const Scene& scene, Image* image);
   // Draws `scene` into the window the context was made on (RendererOptions::context.window; the
   // Wayland sink's) and swaps buffers, which hands the frame to the compositor: no read-back.
-  // The frame is fitted into the window of `window_width` x `window_height` pixels (>= 1) by
-  // FitCentred (render/letterbox.h): pixel for pixel when the sizes match. Fails on a GL or EGL
-  // error, or for a context without a window.
+  // A window of `window_width` x `window_height` pixels (>= 1) of the frame's size is drawn into
+  // directly when there is no MSAA; otherwise the frame is drawn offscreen and fitted into the
+  // window by FitCentred (render/letterbox.h). Fails on a GL or EGL error, or for a context
+  // without a window.
   Status DrawToWindow(const Scene& scene, int window_width, int window_height);
 
   // The first font that could not be opened (its file and the FreeType call), if any.

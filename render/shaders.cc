@@ -238,12 +238,14 @@ void main() {
 const std::string_view kTextVertexShader = R"(
 layout(location = 0) in vec4 a_position_uv;  // pixels (y down), atlas uv
 uniform vec2 u_viewport;
+// 1: the framebuffer is drawn upside down (row 0 at the top, see Renderer), so y is not flipped;
+// -1: a window's, row 0 at the bottom.
+uniform float u_y_sign;
 out vec2 v_uv;
 void main() {
   v_uv = a_position_uv.zw;
-  // The framebuffer is drawn upside down (row 0 at the top, see Renderer), so y is not flipped.
   vec2 ndc = vec2(a_position_uv.x / u_viewport.x * 2.0 - 1.0,
-                  a_position_uv.y / u_viewport.y * 2.0 - 1.0);
+                  u_y_sign * (a_position_uv.y / u_viewport.y * 2.0 - 1.0));
   gl_Position = vec4(ndc, 0.0, 1.0);
 }
 )";

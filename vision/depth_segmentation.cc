@@ -71,6 +71,18 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
   PersonSegment out;
   out.mask.assign(n, 0);
   out.floor = FindFloor(image);
+  // The rays' x per column and y per row, as DepthIntrinsics::Ray computes them (so the same
+  // bits): Unproject per pixel took two tangents each time.
+  std::vector<double> ray_x(static_cast<size_t>(w)), ray_y(static_cast<size_t>(h));
+  const double xz = k.XzFactor(), yz = k.YzFactor();
+  for (int u = 0; u < w; ++u)
+    ray_x[static_cast<size_t>(u)] = (static_cast<double>(u) / w - 0.5) * xz;
+  for (int v = 0; v < h; ++v)
+    ray_y[static_cast<size_t>(v)] = (0.5 - static_cast<double>(v) / h) * yz;
+  auto unproject = [&](int u, int v, double z_m) {
+    return Eigen::Vector3d(ray_x[static_cast<size_t>(u)] * z_m, ray_y[static_cast<size_t>(v)] * z_m,
+                           z_m);
+  };
   // Candidate pixels: in range and not floor. Region labels: 0 not candidate, -1 unvisited.
   std::vector<int> label(n, 0);
   const auto min_mm = static_cast<int>(options.min_depth_m * 1000.0);
@@ -83,7 +95,7 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
       if (out.floor.found) {
         // Only what lies on the floor is floor: a hand that dips below the plane (noise, or a
         // plane a little off) stays the person's.
-        const Eigen::Vector3d p = k.Unproject(u, v, d / 1000.0);
+        const Eigen::Vector3d p = unproject(u, v, d / 1000.0);
         if (std::abs(out.floor.normal.dot(p) - out.floor.offset_m) < options.floor_margin_m) {
           continue;
         }
@@ -91,39 +103,78 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
       label[i] = -1;
     }
   }
+  // Regions: candidates joined to their 4-neighbours across depth steps of at most jump_mm.
+  // Union-find over the pixels in two raster passes (the room's every pixel is a candidate when
+  // the range reaches 4 m, so this is the segmentation's largest cost): each set's root is its
+  // first pixel in raster order, so the regions are numbered in the order a flood fill seeded
+  // in raster order would number them.
   const auto jump_mm = static_cast<int>(options.connect_jump_m * 1000.0);
-  std::vector<int> stack;
-  std::vector<int> sizes = {0};
-  std::vector<double> centre_distance = {0.0};
-  std::vector<double> depth_sum = {0.0};
-  for (size_t seed = 0; seed < n; ++seed) {
-    if (label[seed] != -1) continue;
-    const int id = static_cast<int>(sizes.size());
-    int size = 0;
-    double su = 0, sv = 0, sd = 0;
-    stack.assign(1, static_cast<int>(seed));
-    label[seed] = id;
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
-      ++size;
-      const int u = i % w, v = i / w;
-      su += u;
-      sv += v;
-      const int d = image.depth_mm[static_cast<size_t>(i)];
-      sd += d;
-      const int neighbours[4] = {u > 0 ? i - 1 : -1, u + 1 < w ? i + 1 : -1, v > 0 ? i - w : -1,
-                                 v + 1 < h ? i + w : -1};
-      for (const int j : neighbours) {
-        if (j < 0 || label[static_cast<size_t>(j)] != -1) continue;
-        if (std::abs(image.depth_mm[static_cast<size_t>(j)] - d) > jump_mm) continue;
-        label[static_cast<size_t>(j)] = id;
-        stack.push_back(j);
-      }
+  std::vector<int> parent(n);
+  auto root_of = [&parent](int i) {
+    while (parent[static_cast<size_t>(i)] != i) {
+      parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+      i = parent[static_cast<size_t>(i)];
     }
-    sizes.push_back(size);
-    depth_sum.push_back(sd);
-    centre_distance.push_back(std::hypot(su / size - w / 2.0, sv / size - h / 2.0));
+    return i;
+  };
+  auto join = [&](int a, int b) {
+    a = root_of(a);
+    b = root_of(b);
+    if (a < b)
+      parent[static_cast<size_t>(b)] = a;
+    else if (b < a)
+      parent[static_cast<size_t>(a)] = b;
+  };
+  auto connected = [&](size_t i, size_t j) {
+    return label[j] == -1 && std::abs(image.depth_mm[i] - image.depth_mm[j]) <= jump_mm;
+  };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      if (label[i] != -1) continue;
+      parent[i] = static_cast<int>(i);
+      if (u > 0 && connected(i, i - 1)) join(static_cast<int>(i), static_cast<int>(i - 1));
+      if (v > 0 && connected(i, i - w)) join(static_cast<int>(i), static_cast<int>(i - w));
+    }
+  }
+  std::vector<int> sizes = {0};
+  std::vector<double> depth_sum = {0.0};
+  // Each region's bounding box, so that the limbs' search below looks only round the person.
+  struct Box {
+    int u0, v0, u1, v1;  // inclusive
+  };
+  std::vector<Box> boxes = {{0, 0, -1, -1}};
+  std::vector<double> u_sum = {0.0}, v_sum = {0.0};
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const size_t i = static_cast<size_t>(v) * w + u;
+      if (label[i] != -1) continue;
+      const int root = root_of(static_cast<int>(i));
+      int id;
+      if (root == static_cast<int>(i)) {
+        id = static_cast<int>(sizes.size());
+        sizes.push_back(0);
+        depth_sum.push_back(0.0);
+        u_sum.push_back(0.0);
+        v_sum.push_back(0.0);
+        boxes.push_back({u, v, u, v});
+      } else {
+        id = label[static_cast<size_t>(root)];  // numbered when the pass met the root
+      }
+      label[i] = id;
+      const auto r = static_cast<size_t>(id);
+      ++sizes[r];
+      depth_sum[r] += image.depth_mm[i];
+      u_sum[r] += u;
+      v_sum[r] += v;
+      Box& box = boxes[r];
+      box = {std::min(box.u0, u), box.v0, std::max(box.u1, u), v};
+    }
+  }
+  std::vector<double> centre_distance(sizes.size(), 0.0);
+  for (size_t id = 1; id < sizes.size(); ++id) {
+    centre_distance[id] =
+        std::hypot(u_sum[id] / sizes[id] - w / 2.0, v_sum[id] / sizes[id] - h / 2.0);
   }
   const double area_scale = static_cast<double>(n) / (320.0 * 240.0);
   const int min_pixels = static_cast<int>(options.min_person_pixels * area_scale);
@@ -172,38 +223,61 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
   const int min_part = std::max(4, static_cast<int>(options.min_limb_pixels * area_scale));
   const int reach = std::max(1, static_cast<int>(std::lround(options.limb_gap_pixels * w / 320.0)));
   std::vector<uint8_t> near(n, 0), rows(n, 0);
+  std::vector<int> column_count(static_cast<size_t>(w));
+  Box person_box = boxes[static_cast<size_t>(best)];
   for (int pass = 0; pass < 2; ++pass) {
-    // The person's mask dilated by `reach` pixels: a separable box, each pass a sliding count.
+    // The person's mask dilated by `reach` pixels: a separable box, each pass a sliding count
+    // (the columns' counts slide down the rows together, which reads the image in order). Only
+    // within the person's box grown by `reach`: nothing farther can touch it.
+    const int u0 = std::max(0, person_box.u0 - reach), u1 = std::min(w - 1, person_box.u1 + reach);
+    const int v0 = std::max(0, person_box.v0 - reach), v1 = std::min(h - 1, person_box.v1 + reach);
     auto is_person = [&](size_t i) {
       return label[i] > 0 && person[static_cast<size_t>(label[i])] != 0 ? 1 : 0;
     };
-    for (int v = 0; v < h; ++v) {
+    for (int v = v0; v <= v1; ++v) {
       const size_t row = static_cast<size_t>(v) * w;
       int count = 0;
-      for (int u = 0; u < std::min(reach, w); ++u) count += is_person(row + u);
-      for (int u = 0; u < w; ++u) {
+      for (int u = u0; u < std::min(u0 + reach, w); ++u) count += is_person(row + u);
+      for (int u = u0; u <= u1; ++u) {
         if (u + reach < w) count += is_person(row + u + reach);
-        if (u - reach - 1 >= 0) count -= is_person(row + u - reach - 1);
+        if (u - reach - 1 >= u0) count -= is_person(row + u - reach - 1);
         rows[row + u] = count > 0 ? 1 : 0;
       }
     }
-    for (int u = 0; u < w; ++u) {
-      int count = 0;
-      for (int v = 0; v < std::min(reach, h); ++v) count += rows[static_cast<size_t>(v) * w + u];
-      for (int v = 0; v < h; ++v) {
-        if (v + reach < h) count += rows[static_cast<size_t>(v + reach) * w + u];
-        if (v - reach - 1 >= 0) count -= rows[static_cast<size_t>(v - reach - 1) * w + u];
-        near[static_cast<size_t>(v) * w + u] = count > 0 ? 1 : 0;
-      }
+    std::fill(column_count.begin(), column_count.end(), 0);
+    for (int v = v0; v < std::min(v0 + reach, v1 + 1); ++v) {
+      const uint8_t* row = &rows[static_cast<size_t>(v) * w];
+      for (int u = u0; u <= u1; ++u) column_count[static_cast<size_t>(u)] += row[u];
     }
     std::vector<int> touching(sizes.size(), 0);
-    for (size_t i = 0; i < n; ++i) {
-      if (label[i] > 0 && near[i] != 0) ++touching[static_cast<size_t>(label[i])];
+    for (int v = v0; v <= v1; ++v) {
+      if (v + reach <= v1) {
+        const uint8_t* entering = &rows[static_cast<size_t>(v + reach) * w];
+        for (int u = u0; u <= u1; ++u) column_count[static_cast<size_t>(u)] += entering[u];
+      }
+      if (v - reach - 1 >= v0) {
+        const uint8_t* leaving = &rows[static_cast<size_t>(v - reach - 1) * w];
+        for (int u = u0; u <= u1; ++u) column_count[static_cast<size_t>(u)] -= leaving[u];
+      }
+      for (int u = u0; u <= u1; ++u) {
+        const size_t i = static_cast<size_t>(v) * w + u;
+        near[i] = column_count[static_cast<size_t>(u)] > 0 ? 1 : 0;
+        if (label[i] > 0 && near[i] != 0) ++touching[static_cast<size_t>(label[i])];
+      }
     }
+    bool joined = false;
     for (size_t id = 1; id < sizes.size(); ++id) {
       if (person[id] != 0 || touching[id] == 0 || sizes[id] < min_part) continue;
-      if (depth_sum[id] / sizes[id] < body_mm + options.limb_behind_m * 1000.0) person[id] = 1;
+      if (depth_sum[id] / sizes[id] < body_mm + options.limb_behind_m * 1000.0) {
+        person[id] = 1;
+        joined = true;
+        const Box& b = boxes[id];
+        person_box = {std::min(person_box.u0, b.u0), std::min(person_box.v0, b.v0),
+                      std::max(person_box.u1, b.u1), std::max(person_box.v1, b.v1)};
+      }
     }
+    // A second pass finds only what touches a region the first one joined.
+    if (!joined) break;
   }
   const int stride = std::max(1, options.cloud_stride);
   for (int v = 0; v < h; ++v) {
@@ -213,7 +287,7 @@ PersonSegment SegmentPerson(const DepthImage& image, const SegmentationOptions& 
       ++out.pixel_count;
       out.mask[i] = 1;
       if (u % stride == 0 && v % stride == 0) {
-        out.cloud.push_back(k.Unproject(u, v, image.depth_mm[i] / 1000.0).cast<float>());
+        out.cloud.push_back(unproject(u, v, image.depth_mm[i] / 1000.0).cast<float>());
       }
     }
   }

@@ -118,6 +118,13 @@ Result<std::unique_ptr<DepthWorld>> DepthWorld::Create(const motion::SkeletonStr
   world->world_ = AtRate(*placed, options.fps);
   if (seated) SeatLegs(world->body_, &world->world_);
   if (world->world_.frames.empty()) return Error{name, 0, "no frames"};
+  // The augmentation draws from its own generator, so the world's other draws stay as they are.
+  std::mt19937 augmentation_rng(AugmentationSeed(options.seed));
+  JitterArms(options.augmentation.arm_jitter_rad, &augmentation_rng, &world->world_);
+  if (options.augmentation.occluders) {
+    world->occluder_passes_ = RandomOccluderPasses(
+        world->world_.times.back() - world->world_.times.front(), &augmentation_rng);
+  }
 
   RoomRequest request;
   JointBounds(world->world_, &request.person_low, &request.person_high);
@@ -191,17 +198,24 @@ Result<std::unique_ptr<DepthWorld>> DepthWorld::Create(const motion::SkeletonStr
   }
 
   const DepthSensorPose& pose = world->sensor_pose_;
-  world->description_ = "body " + body_name + ", sleeves " +
-                        (clothing.sleeve == Sleeve::kNone    ? "none"
-                         : clothing.sleeve == Sleeve::kShort ? "short"
-                                                             : "long") +
-                        ", scene " + SceneKindName(world->scene_) + ", sensor " +
-                        DepthSensorKindName(options.sensor) + " " + Fixed(pose.distance_m, 2) +
-                        " m away, " + Fixed(pose.height_m, 2) + " m high, tilt " +
-                        Fixed(pose.tilt_rad * kDegreesPerRadian, 1) + " deg, person turned " +
-                        Fixed(pose.azimuth_rad * kDegreesPerRadian, 1) + " deg" +
-                        (drawn ? "" : " (fallback placement)") +
-                        (world->bystander_walk_ ? ", " + walker_name + " walking behind" : "");
+  world->description_ =
+      "body " + body_name + ", sleeves " +
+      (clothing.sleeve == Sleeve::kNone    ? "none"
+       : clothing.sleeve == Sleeve::kShort ? "short"
+                                           : "long") +
+      ", scene " + SceneKindName(world->scene_) + ", sensor " +
+      DepthSensorKindName(options.sensor) + " " + Fixed(pose.distance_m, 2) + " m away, " +
+      Fixed(pose.height_m, 2) + " m high, tilt " + Fixed(pose.tilt_rad * kDegreesPerRadian, 1) +
+      " deg, person turned " + Fixed(pose.azimuth_rad * kDegreesPerRadian, 1) + " deg" +
+      (drawn ? "" : " (fallback placement)") +
+      (world->bystander_walk_ ? ", " + walker_name + " walking behind" : "") +
+      (options.augmentation.arm_jitter_rad > 0.0
+           ? ", arms turned up to " +
+                 Fixed(options.augmentation.arm_jitter_rad * kDegreesPerRadian, 0) + " deg"
+           : "") +
+      (world->occluder_passes_.empty()
+           ? ""
+           : ", " + std::to_string(world->occluder_passes_.size()) + " boards held in front");
   return world;
 }
 
@@ -229,6 +243,24 @@ DepthImage DepthWorld::Render(int index, KinectFrame* truth) {
     meshes.push_back(&bystander_);
   }
   for (const TriangleMesh& mesh : room_) meshes.push_back(&mesh);
+  // The true joints in the sensor frame, which a board held in front is placed by.
+  const double t_s = world_.times[static_cast<size_t>(index)] - world_.times.front();
+  const auto pass = std::find_if(occluder_passes_.begin(), occluder_passes_.end(),
+                                 [t_s](const OccluderPass& p) { return p.Contains(t_s); });
+  const bool occluded = pass != occluder_passes_.end();
+  KinectFrame joints;
+  if (truth || occluded) {
+    joints = PosedKinectJoints(body_, skinning);
+    for (auto& joint : joints) {
+      if (joint) joint = sensor_pose_.ToSensor(*joint);
+    }
+  }
+  if (occluded) {
+    if (auto board = OccluderMesh(*pass, joints)) {
+      occluder_ = std::move(*board);
+      meshes.push_back(&occluder_);
+    }
+  }
   RenderIdealDepth(meshes, options_.intrinsics, 0.2f, &render_scratch_, &ideal_);
 
   const uint64_t timestamp_us =
@@ -236,12 +268,7 @@ DepthImage DepthWorld::Render(int index, KinectFrame* truth) {
   DepthImage image = options_.sensor == DepthSensorKind::kKinect1
                          ? structured_light_->Capture(ideal_, &noise_rng_, timestamp_us)
                          : tof_->Capture(ideal_, &noise_rng_, timestamp_us);
-  if (truth) {
-    *truth = PosedKinectJoints(body_, skinning);
-    for (auto& joint : *truth) {
-      if (joint) joint = sensor_pose_.ToSensor(*joint);
-    }
-  }
+  if (truth) *truth = joints;
   return image;
 }
 

@@ -25,6 +25,7 @@
 #include "vision/scene_render.h"
 #include "vision/structured_light_sensor.h"
 #include "vision/tof_sensor.h"
+#include "vision/training_augmentation.h"
 
 namespace vt::vision {
 
@@ -58,6 +59,8 @@ struct DepthWorldOptions {
   BystanderChoice bystander = BystanderChoice::kRandom;
   StructuredLightOptions structured_light;
   TofOptions time_of_flight;
+  // Training worlds only (vision/training_augmentation.h); off, a seed names the same world.
+  TrainingAugmentation augmentation;
 };
 
 // The names of the shipped bodies (*_hires.glb stems) in `bodies_dir`, sorted.
@@ -109,6 +112,9 @@ class DepthWorld {
   HumanBody bystander_body_;
   std::unique_ptr<BodyPoser> bystander_poser_;
   TriangleMesh bystander_;
+  // Boards held in front of the body (training worlds with augmentation.occluders).
+  std::vector<OccluderPass> occluder_passes_;
+  TriangleMesh occluder_;
   std::mt19937 noise_rng_;
   std::string description_;
 };

@@ -67,7 +67,8 @@ std::string ManifestRecordingPath(const vision::DepthManifestRow& row, const std
 
 Result<std::unique_ptr<vision::DepthWorld>> ManifestRowWorld(
     const vision::DepthManifestRow& row, const std::string& data, const std::string& bodies,
-    const std::string& manifest_name, const vision::DepthIntrinsics& intrinsics) {
+    const std::string& manifest_name, const vision::DepthIntrinsics& intrinsics,
+    const vision::TrainingAugmentation& augmentation) {
   const std::string path = ManifestRecordingPath(row, data);
   if (row.sensor == vision::DepthSensor::kCapsuleLegacy) {
     return Error{manifest_name, row.line, "capsule-legacy has no depth world"};
@@ -78,6 +79,7 @@ Result<std::unique_ptr<vision::DepthWorld>> ManifestRowWorld(
   if (!stream) return Error{manifest_name, row.line, "cannot read " + path};
   vision::DepthWorldOptions options;
   options.intrinsics = intrinsics;
+  options.augmentation = augmentation;
   options.seed = row.seed;
   options.body = vision::FormatBodyName(row.body);
   options.bodies_dir = bodies;

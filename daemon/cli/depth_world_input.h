@@ -25,10 +25,11 @@ std::string BodiesDir(const std::string& flag);
 std::string ManifestRecordingPath(const vision::DepthManifestRow& row, const std::string& data);
 
 // The depth world of a manifest row whose sensor is a body sensor (kinect1 or tof; not
-// capsule-legacy), its recording read from `data` and its bodies from `bodies`. Errors begin with
-// `manifest_name`:line.
+// capsule-legacy), its recording read from `data` and its bodies from `bodies`, with
+// `augmentation` for a training world. Errors begin with `manifest_name`:line.
 Result<std::unique_ptr<vision::DepthWorld>> ManifestRowWorld(
     const vision::DepthManifestRow& row, const std::string& data, const std::string& bodies,
-    const std::string& manifest_name, const vision::DepthIntrinsics& intrinsics);
+    const std::string& manifest_name, const vision::DepthIntrinsics& intrinsics,
+    const vision::TrainingAugmentation& augmentation = {});
 
 }  // namespace vt::cli

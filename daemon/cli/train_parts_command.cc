@@ -8,6 +8,7 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -37,6 +38,8 @@ struct TrainPartsArgs {
   int max_frames = 0;
   int variants = 1;
   int jobs = 1;
+  double arm_jitter_deg = 0.0;
+  bool occluders = false;
 };
 
 // Variant k of a training row (k = 0 is the row itself): the same recording and body in another
@@ -65,7 +68,10 @@ struct RowImages {
 RowImages RowTrainingImages(const vision::DepthManifestRow& row, const TrainPartsArgs& args,
                             const std::string& manifest_name) {
   RowImages out;
-  auto world = ManifestRowWorld(row, args.data, args.bodies, manifest_name, {});
+  vision::TrainingAugmentation augmentation;
+  augmentation.arm_jitter_rad = args.arm_jitter_deg * std::numbers::pi / 180.0;
+  augmentation.occluders = args.occluders;
+  auto world = ManifestRowWorld(row, args.data, args.bodies, manifest_name, {}, augmentation);
   if (!world) {
     out.error = world.error().Message();
     return out;
@@ -82,8 +88,11 @@ std::string Metadata(const TrainPartsArgs& args, size_t rows, size_t images) {
   text << "made by: vtherapist train-parts\n"
        << "manifest: " << args.manifest << " (split " << args.split << ", " << rows
        << " worlds: each row in " << args.variants << " variants)\n"
-       << "images: " << images << " (every " << args.frame_step << " frames, each also mirrored)\n"
-       << "trees: " << args.trees << "\ndepth: " << args.depth << "\nseed: " << args.seed
+       << "images: " << images << " (every " << args.frame_step << " frames, each also mirrored)\n";
+  // Only when asked for, so a model trained without them keeps its metadata.
+  if (args.arm_jitter_deg > 0.0) text << "arms turned up to: " << args.arm_jitter_deg << " deg\n";
+  if (args.occluders) text << "boards held in front: yes\n";
+  text << "trees: " << args.trees << "\ndepth: " << args.depth << "\nseed: " << args.seed
        << "\npixels per image: " << args.pixels << "\nclasses:";
   for (int part = 0; part < vision::kBodyPartClassCount; ++part) {
     text << " " << vision::BodyPartName(part);
@@ -104,6 +113,9 @@ int RunTrainParts(TrainPartsArgs args) {
       args.variants < 1) {
     return Fail(kExitUsage,
                 "--jobs, --trees, --depth, --frame-step, --pixels and --variants must be >= 1");
+  }
+  if (!(args.arm_jitter_deg >= 0.0 && args.arm_jitter_deg <= 90.0)) {
+    return Fail(kExitUsage, "--arm-jitter must be between 0 and 90 degrees");
   }
   if (args.data.empty()) args.data = SharedDataDir();
   args.bodies = BodiesDir(args.bodies);
@@ -179,6 +191,11 @@ void AddTrainPartsCommand(CLI::App& app, int* exit_status) {
   cmd->add_option("--variants", args->variants,
                   "worlds per row: the row's own and others in other rooms and sensors (1)");
   cmd->add_option("--jobs", args->jobs, "threads for rendering and training (1)");
+  cmd->add_option("--arm-jitter", args->arm_jitter_deg,
+                  "turn each arm about its shoulder by up to this many degrees, the forearm "
+                  "by 0.6 of it, along slow curves: poses the subjects never held (0)");
+  cmd->add_flag("--occluders", args->occluders,
+                "hold boards in front of the body in about a quarter of the frames");
   cmd->add_option("--data", args->data, "folder relative recordings are read from (shared/data)");
   cmd->add_option("--bodies", args->bodies,
                   "folder of *_hires.glb bodies ($VT_BODIES_DIR, else shared/assets/human)");

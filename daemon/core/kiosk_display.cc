@@ -1,6 +1,7 @@
 #include "daemon/core/kiosk_display.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 #include <utility>
@@ -48,6 +49,13 @@ Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& 
   return std::unique_ptr<render::FrameSink>(std::move(*kms));
 }
 
+// llvmpipe's rasterizer threads beside the display's own thread (Mesa's LP_NUM_THREADS; its
+// default is one per core): none, so a frame is drawn on the display thread alone. With two, on
+// two cores, a frame took both cores at once and the loop's tracker waited for one; on one
+// thread a frame costs the same CPU (scripts/appliance-real-clock: 9.9 and 10.3 ms a frame,
+// against 10.5 and 10.0 with two) and takes at most one core. An LP_NUM_THREADS set is kept.
+constexpr const char* kRasterizerThreads = "0";
+
 // The avatar of body `name`; the error names the file.
 Result<std::unique_ptr<render::Avatar>> OpenAvatar(const std::string& dir, std::string_view name,
                                                    const render::AvatarLook& look) {
@@ -93,6 +101,8 @@ Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderCon
   options.context.window = (*sink)->window();  // a Wayland window is drawn into directly
   std::unique_ptr<KioskDisplay> display(new KioskDisplay);
   if (drawing == Drawing::kOwnThread) {
+    // Read by Mesa when the display thread makes its GL context, below.
+    setenv("LP_NUM_THREADS", kRasterizerThreads, /*overwrite=*/0);
     auto thread = RenderThread::Start(options, std::move(*sink));
     if (!thread) return thread.error();
     display->thread_ = std::move(*thread);
@@ -114,7 +124,16 @@ Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderCon
   return display;
 }
 
-KioskDisplay::~KioskDisplay() = default;
+KioskDisplay::~KioskDisplay() {
+  // What the display kept up with, for the journal and scripts/appliance-real-clock.
+  if (!thread_) return;
+  thread_->Drain();
+  const auto shown = static_cast<long long>(thread_->frames_shown());
+  const auto replaced = static_cast<long long>(thread_->scenes_replaced());
+  thread_.reset();
+  std::fprintf(stderr, "vtherapistd: display closed: %lld frames drawn, %lld scenes replaced\n",
+               shown, replaced);
+}
 
 Status KioskDisplay::Show(render::Scene scene) {
   if (thread_) {

@@ -5,9 +5,12 @@
 // metrics or the store, and the screen shows the newest state, never a backlog.
 //
 // The GL context belongs to the thread that makes it, so the renderer is made, used and
-// destroyed on this thread only; the sink is used only here after it is handed over.
+// destroyed on this thread only; the sink is used only here after it is handed over. The thread
+// runs below the loop's priority (kRenderThreadNiceness), and the loop's side of the hand-over
+// takes no lock, so a display thread that waits for a core never holds the loop up.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <future>
@@ -24,6 +27,11 @@
 
 namespace vt::daemon {
 
+// How much lower the display thread's priority is than the loop's (nice steps, Linux
+// setpriority): under contention the loop's thread runs first, and waking the display thread
+// does not preempt the loop.
+inline constexpr int kRenderThreadNiceness = 10;
+
 class RenderThread {
  public:
   // Starts the thread, which makes the renderer of `options` and then waits for scenes; returns
@@ -35,7 +43,7 @@ class RenderThread {
   RenderThread(const RenderThread&) = delete;
   RenderThread& operator=(const RenderThread&) = delete;
 
-  // Hands `scene` over, replacing one not drawn yet. Never waits for a frame.
+  // Hands `scene` over, replacing one not drawn yet. Never waits for a frame, nor for a lock.
   void Submit(render::Scene scene);
 
   // Frames drawn and handed to the sink (failed ones included: the index advances, so a PNG
@@ -55,15 +63,23 @@ class RenderThread {
 
   std::unique_ptr<render::FrameSink> sink_;
   std::string description_;
+  // The one slot: the scene waiting to be drawn (owned; null when none, &stop_mark_ once
+  // stopping). The loop's side (Submit, and TakeFailure while no frame failed) touches only
+  // atomics: it never waits for a lock the display thread, at a lower priority, might hold.
+  std::atomic<render::Scene*> slot_{nullptr};
+  render::Scene stop_mark_;
+  // The scene last drawn, handed back for the loop to free at its next Submit: the loop's thread
+  // allocated it, and freeing it here would take that thread's malloc arena lock, which the loop
+  // then waited for whenever the display thread was descheduled holding it.
+  std::atomic<render::Scene*> drawn_{nullptr};
+  std::atomic<int64_t> shown_{0};
+  std::atomic<int64_t> replaced_{0};
+  std::atomic<int64_t> failed_{0};  // since the last TakeFailure
+  // The display thread's state for Drain, and the first failure since the last TakeFailure.
   mutable std::mutex mutex_;
-  std::condition_variable wake_;     // a scene waits, or stop
-  std::condition_variable drained_;  // the slot emptied and nothing is being drawn
-  std::optional<render::Scene> slot_;
+  std::condition_variable drained_;  // a frame ended, or the thread did
   bool drawing_ = false;
-  bool stop_ = false;
-  int64_t shown_ = 0;
-  int64_t replaced_ = 0;
-  int64_t failed_ = 0;
+  bool ended_ = false;
   std::optional<Error> failure_;
   std::thread thread_;
 };

@@ -15,6 +15,23 @@ namespace {
 
 using config::MessageId;
 
+// What other parts of the unit write in English for the screen, and the words they put in it
+// (config/message_id.h): shown in the screen's language by Messages::FromEnglish.
+constexpr MessageId kRecordScreenTexts[] = {
+    MessageId::kRecordCountdownTitle, MessageId::kRecordCountdownHint,
+    MessageId::kRecordingTitle,       MessageId::kRecordingProgressNoSensor,
+    MessageId::kRecordingProgress,    MessageId::kRecordSavedTitle,
+    MessageId::kRecordSavedLeftArm,   MessageId::kRecordSavedRightArm,
+    MessageId::kRecordSavedBothArms,  MessageId::kRecordNotSavedTitle,
+    MessageId::kRecordCancelled,      MessageId::kRecordNobodySeen,
+};
+constexpr MessageId kStoreNoticeTexts[] = {
+    MessageId::kStoreNotSaved,   MessageId::kStoreDiskFull,   MessageId::kStoreReadOnly,
+    MessageId::kStoreDiskError,  MessageId::kStoreCannotOpen, MessageId::kStoreBusy,
+    MessageId::kStoreRefused,    MessageId::kStoreAllSaved,   MessageId::kOutboxFull,
+    MessageId::kOutboxWaiting,
+};
+
 std::string ScoreLine(const config::Messages& m, double score) {
   return m.Format(MessageId::kScore, {{"score", config::WholeNumber(score)}});
 }
@@ -134,19 +151,23 @@ render::Scene BuildScreenScene(const Session& session, const PatientView& patien
                                std::string_view store_notice, ScreenAvatars avatars) {
   render::Scene scene = StateScreen(session, patient, layout, aspect, avatars);
   if (!store_notice.empty()) {
+    const std::string text = session.messages().FromEnglish(store_notice, kStoreNoticeTexts);
     render::TextDrawable notice =
-        render::CentredLine(store_notice, kStoreNoticeY, kStoreNoticeHeight, false);
+        render::CentredLine(text, kStoreNoticeY, kStoreNoticeHeight, false);
     notice.panel = render::Rgba{1.0f, 1.0f, 1.0f, 0.85f};
     scene.texts.push_back(std::move(notice));
   }
   return scene;
 }
 
-render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,
-                                double aspect, render::Avatar* avatar) {
+render::Scene BuildRecordScreen(const RecordMode& record, const config::Messages& messages,
+                                const PatientView& demonstrator, double aspect,
+                                render::Avatar* avatar) {
+  const std::string title = messages.FromEnglish(record.title(), kRecordScreenTexts);
+  const std::string detail = messages.FromEnglish(record.detail(), kRecordScreenTexts);
   render::RecordingFrame frame;
-  frame.title = record.title();
-  frame.detail = record.detail();
+  frame.title = title;
+  frame.detail = detail;
   // The result screen shows the outcome alone.
   if (record.phase() != RecordMode::Phase::kResult) {
     frame.joint_names = demonstrator.joint_names;

@@ -32,9 +32,10 @@ struct ScreenAvatars {
   render::Avatar* patient = nullptr;
 };
 
-// The scene for `session`'s state, framed for `aspect` (width / height). `store_notice`, when
-// not empty, is a line about the results ("Results not saved yet: disk full") on a light panel
-// under the screen's top line, on every screen.
+// The scene for `session`'s state, framed for `aspect` (width / height), in the session's
+// language. `store_notice`, when not empty, is a line about the results in English
+// ("Results not saved yet: disk full", daemon/core/session_recorder.h), shown in that language
+// on a light panel under the screen's top line, on every screen.
 render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
                                render::FigureLayout layout, double aspect,
                                std::string_view store_notice = {}, ScreenAvatars avatars = {});
@@ -43,9 +44,10 @@ render::Scene BuildScreenScene(const Session& session, const PatientView& patien
 inline constexpr double kStoreNoticeY = 0.21;  // under an instruction of two lines
 inline constexpr double kStoreNoticeHeight = 0.05;
 
-// The scene while `record` is active: its title and line over the demonstrator's live figure.
-// `avatar`, when set, draws the demonstrator (as the therapist).
-render::Scene BuildRecordScreen(const RecordMode& record, const PatientView& demonstrator,
-                                double aspect, render::Avatar* avatar = nullptr);
+// The scene while `record` is active: its title and line, in the language of `messages`, over
+// the demonstrator's live figure. `avatar`, when set, draws the demonstrator (as the therapist).
+render::Scene BuildRecordScreen(const RecordMode& record, const config::Messages& messages,
+                                const PatientView& demonstrator, double aspect,
+                                render::Avatar* avatar = nullptr);
 
 }  // namespace vt::daemon

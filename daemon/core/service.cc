@@ -306,7 +306,8 @@ void Service::Render() {
   }
   render::Scene scene =
       record_->active()
-          ? BuildRecordScreen(*record_, patient, display_->aspect(), display_->therapist_avatar())
+          ? BuildRecordScreen(*record_, session_->messages(), patient, display_->aspect(),
+                              display_->therapist_avatar())
           : BuildScreenScene(*session_, patient, display_->layout(), display_->aspect(),
                              recorder_->ScreenNotice(clock_->Now()),
                              {display_->therapist_avatar(), display_->patient_avatar()});

@@ -1,6 +1,7 @@
 #include "daemon/hub/fhir_schema.h"
 
 #include <cerrno>
+#include <cstdint>
 #include <exception>
 #include <fstream>
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
@@ -55,6 +56,37 @@ std::string OverLimits(const json& resource) {
       return "nested deeper than " + std::to_string(kMaxSchemaDepth) + " levels";
     }
     for (const json& child : *value) pending.push_back({&child, depth + 1});
+  }
+  return "";
+}
+
+// The first valueInteger that is not a FHIR integer, as an error's reason naming its element;
+// empty when there is none. FHIR R4's JSON schema gives integer a pattern, which JSON Schema
+// applies to strings only, and "type": "number": so 1.5 and 2^40 would pass it. Recursive,
+// run after OverLimits (the nesting is at most kMaxSchemaDepth).
+std::string IntegerOutOfRange(const json& value, const std::string& path) {
+  if (value.is_object()) {
+    for (const auto& [key, member] : value.items()) {
+      const std::string at = path.empty() ? key : path + "." + key;
+      if (key == "valueInteger") {
+        const bool fits = member.is_number_integer() &&
+                          (member.is_number_unsigned()
+                               ? member.get<uint64_t>() <= uint64_t{kMaxFhirInteger}
+                               : member.get<int64_t>() >= kMinFhirInteger &&
+                                     member.get<int64_t>() <= kMaxFhirInteger);
+        if (!fits) {
+          return at + ": " + member.dump().substr(0, 40) + " is not a FHIR integer (" +
+                 std::to_string(kMinFhirInteger) + ".." + std::to_string(kMaxFhirInteger) + ")";
+        }
+        continue;
+      }
+      if (std::string found = IntegerOutOfRange(member, at); !found.empty()) return found;
+    }
+  } else if (value.is_array()) {
+    for (size_t i = 0; i < value.size(); ++i) {
+      const std::string at = path + "[" + std::to_string(i) + "]";
+      if (std::string found = IntegerOutOfRange(value[i], at); !found.empty()) return found;
+    }
   }
   return "";
 }
@@ -120,6 +152,9 @@ Status FhirSchema::Check(const json& resource) const {
   }
   if (std::string over = OverLimits(resource); !over.empty()) {
     return Error{"fhir", 0, over + " (the schema check's limit)"};
+  }
+  if (std::string out_of_range = IntegerOutOfRange(resource, ""); !out_of_range.empty()) {
+    return Error{"fhir", 0, "does not conform to FHIR R4's " + type + ": " + out_of_range};
   }
   const valijson::adapters::NlohmannJsonAdapter target(resource);
   valijson::ValidationResults results;

@@ -13,6 +13,7 @@
 // Not thread-safe (valijson's validator caches compiled patterns): one per thread.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -31,6 +32,10 @@ namespace vt::daemon::hub {
 // may hold (see the file's comment).
 inline constexpr size_t kMaxSchemaStringBytes = 2048;
 inline constexpr int kMaxSchemaDepth = 32;
+// FHIR R4's integer: 32 bits, signed. The schema alone does not hold a valueInteger to it
+// (fhir_schema.cc says why), so Check does.
+inline constexpr int64_t kMinFhirInteger = -2147483648LL;
+inline constexpr int64_t kMaxFhirInteger = 2147483647LL;
 
 class FhirSchema {
  public:
@@ -50,7 +55,8 @@ class FhirSchema {
   // Whether `resource` conforms to the definition of its resourceType. The error's reason says
   // where and what, one short line: "component[3].valueQuantity.code: does not match the pattern
   // of a FHIR code" style, as valijson words it, the deepest failure first; a resourceType not
-  // prepared, a string or a nesting over the limits are errors too. Error::file is "fhir".
+  // prepared, a string or a nesting over the limits, a valueInteger that is not a 32-bit integer
+  // are errors too. Error::file is "fhir".
   Status Check(const nlohmann::json& resource) const;
 
  private:

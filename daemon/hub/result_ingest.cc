@@ -12,6 +12,18 @@ namespace {
 // Rejected messages logged, at most, per minute (the rest are counted).
 constexpr int kRejectionLinesPerMinute = 20;
 
+// Receipts go with QoS 0 (BENCHMARKS.md, "The fleet at scale"). With QoS 1 they shared the
+// connection's flow control with the stream they answer: the broker let a hub have 20
+// unacknowledged at a time and, busy with the units' traffic, acknowledged them far more slowly
+// than the hub stored (2 hubs, 300 units: 120 receipts had reached their units after 30 s, while
+// the hubs stored all 36,000 resources in 43 s; at the end one hub still held 18,774 of its
+// 37,626). Late receipts made the units offer their rows again, and each duplicate queued one
+// more receipt behind them. QoS 1 bought nothing here: a receipt lost on the way (the hub's or the
+// unit's connection, the broker killed) is made good by the unit, which offers its row again and
+// is answered "duplicate"; and the broker still queues a receipt for a unit that is away
+// (config/mosquitto/vtherapist.conf: queue_qos0_messages).
+constexpr int kReceiptQos = 0;
+
 }  // namespace
 
 std::string SharedResultsSubscription(const std::string& share_group) {
@@ -61,10 +73,10 @@ void ResultIngest::SendReceipt(std::string_view topic, uplink::ReceiptOutcome ou
   auto results = ParseResultsTopic(topic);
   // A topic that names no unit has nobody to tell (the broker's ACL lets no unit publish one).
   if (!results || resource_id.empty()) return;
-  // Queued behind this message's PUBACK on the same connection; a receipt lost with the
+  // Written after this message's PUBACK on the same connection; a receipt lost with the
   // connection is made good by the unit, which offers the row again (uplink/outbox_publisher.h).
   if (client_->Publish(uplink::ReceiptsTopic(results->site, results->unit),
-                       uplink::ReceiptText({outcome, resource_id}))) {
+                       uplink::ReceiptText({outcome, resource_id}), kReceiptQos)) {
     ++counts_.receipts;
   }
 }
@@ -120,11 +132,13 @@ void ResultIngest::Reject(std::string_view topic, std::string_view payload,
   if (*kept) ++counts_.quarantined;
   rejections_.Log(now_s_, reason);
   // Sending it again cannot make it good: the unit may let it go, found by its id or, when that
-  // cannot be read, by the digest of what it sent.
+  // cannot be read, by the digest of what it sent. A readable id may still not be its row's (a
+  // damaged payload), so the digest follows it (uplink/receipt.h).
   if (resource_id.empty()) {
     SendReceipt(topic, uplink::ReceiptOutcome::kUnreadable, digest);
   } else {
     SendReceipt(topic, uplink::ReceiptOutcome::kRejected, resource_id);
+    SendReceipt(topic, uplink::ReceiptOutcome::kRejectedMessage, digest);
   }
 }
 
@@ -138,6 +152,8 @@ void ResultIngest::TryConnect(double now_s) {
     last_error_ = "the broker refused the connection: " + std::string(text);
   };
   callbacks.disconnected = [this](int) { connected_ = subscribed_ = false; };
+  // For a QoS 0 message libmosquitto calls this once it is written.
+  callbacks.acknowledged = [this](int) { ++counts_.receipts_sent; };
   callbacks.subscribed = [this](int granted_qos) {
     subscribed_ = granted_qos <= 2;
     subscription_refused_ = !subscribed_;

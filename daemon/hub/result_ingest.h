@@ -7,14 +7,16 @@
 //    session at the broker and comes again when it reconnects with the same client id;
 //  - a message delivered twice (a redelivery, a unit's resend) is stored once: the resource id is
 //    the table's key;
-//  - after the commit the unit is sent a receipt (daemon/uplink/receipt.h), and only then does
-//    its uplink delete the row: a broker killed with messages it had acknowledged but not yet
-//    delivered loses nothing, since the unit offers again what has no receipt;
+//  - after the commit the unit is sent a receipt (daemon/uplink/receipt.h; QoS 0,
+//    result_ingest.cc says why), and only then does its uplink delete the row: a broker killed
+//    with messages it had acknowledged but not yet delivered loses nothing, since the unit
+//    offers again what has no receipt;
 //  - a bad message (its checks, FHIR R4's schema among them, or PostgreSQL's data checks) is
 //    counted, logged (throttled), kept whole in the database's quarantine
-//    (resource_database.h), acknowledged and receipted: "rejected <id>" when its resource id can
-//    be read, "unreadable <digest of the message>" when not (uplink/receipt.h). Sending it again
-//    cannot make it good, it must not stop the stream, and its unit must not offer it forever;
+//    (resource_database.h), acknowledged and receipted: "rejected <id>" and "rejected-message
+//    <digest of the message>" when its resource id can be read (the id may not be the unit's
+//    row's), "unreadable <digest>" when not (uplink/receipt.h). Sending it again cannot make it
+//    good, it must not stop the stream, and its unit must not offer it forever;
 //    the quarantine and the unit's own records keep what it held;
 //  - a store that fails (the database away) keeps the message unacknowledged: the connection to
 //    the broker is dropped without a PUBACK, and both connections are made again after a backoff.
@@ -69,6 +71,8 @@ struct IngestCounts {
   int64_t database_failures = 0;
   int64_t connection_failures = 0;  // broker connections lost or refused
   int64_t receipts = 0;             // receipts queued for the units
+  // Receipts written to the broker's connection; receipts less this waits in the hub.
+  int64_t receipts_sent = 0;
 };
 
 class ResultIngest {

@@ -163,10 +163,10 @@ Status MqttClient::Loop(int timeout_ms) {
   return {};
 }
 
-Result<int> MqttClient::Publish(const std::string& topic, std::string_view payload) {
+Result<int> MqttClient::Publish(const std::string& topic, std::string_view payload, int qos) {
   int mid = 0;
   const int rc = mosquitto_publish(handle_.get(), &mid, topic.c_str(),
-                                   static_cast<int>(payload.size()), payload.data(), /*qos=*/1,
+                                   static_cast<int>(payload.size()), payload.data(), qos,
                                    /*retain=*/false);
   if (rc != MOSQ_ERR_SUCCESS) return MosquittoError("cannot publish on " + topic, rc);
   return mid;

@@ -78,8 +78,9 @@ class MqttClient {
   // and the caller must Abandon the client; the broker delivers the message again.
   void WithholdAcknowledgements() { withheld_ = true; }
   bool acknowledgements_withheld() const { return withheld_; }
-  // Sends `payload` on `topic` with QoS 1; returns its mid, which `acknowledged` names later.
-  Result<int> Publish(const std::string& topic, std::string_view payload);
+  // Sends `payload` on `topic` with QoS 1 (or `qos`, 0..2); returns its mid, which
+  // `acknowledged` names later (for QoS 0: once it is written).
+  Result<int> Publish(const std::string& topic, std::string_view payload, int qos = 1);
   // Subscribes to `pattern` with QoS 1 (the tests' subscriber, the hub).
   Status Subscribe(const std::string& pattern);
   // Sends DISCONNECT.

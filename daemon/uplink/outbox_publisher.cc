@@ -66,8 +66,8 @@ void OutboxPublisher::OnAcknowledged(int mid) {
 void OutboxPublisher::OnReceipt(std::string_view payload) {
   const std::optional<Receipt> receipt = ParseReceipt(payload);
   if (!receipt) return;
-  const bool unreadable = receipt->outcome == ReceiptOutcome::kUnreadable;
-  const std::map<std::string, int64_t>& rows = unreadable ? seq_of_digest_ : seq_of_;
+  const bool by_digest = KeyedByDigest(receipt->outcome);
+  const std::map<std::string, int64_t>& rows = by_digest ? seq_of_digest_ : seq_of_;
   const auto found = rows.find(receipt->resource_id);
   if (found == rows.end()) {
     // A row of an earlier process, not reached yet by this one's scan: deleted when it is.
@@ -79,10 +79,18 @@ void OutboxPublisher::OnReceipt(std::string_view payload) {
   }
   const int64_t seq = found->second;
   const double published_s = unconfirmed_.at(seq).published_s;
-  if (receipt->outcome == ReceiptOutcome::kRejected || unreadable) {
+  const double first_published_s = unconfirmed_.at(seq).first_published_s;
+  if (receipt->outcome != ReceiptOutcome::kStored &&
+      receipt->outcome != ReceiptOutcome::kDuplicate) {
     ++rejected_;
     const Unconfirmed& row = unconfirmed_.at(seq);
-    Log("the hub refused " + row.resource_id + (unreadable ? " (it could not read its id)" : "") +
+    // A "rejected-message" that finds its row came after a "rejected <id>" that did not: the
+    // message named an id that is not its row's.
+    const char* why = receipt->outcome == ReceiptOutcome::kUnreadable ? " (it could not read its id)"
+                      : receipt->outcome == ReceiptOutcome::kRejectedMessage
+                          ? " (the message it got named another id)"
+                          : "";
+    Log("the hub refused " + row.resource_id + why +
         " for good; it leaves the outbox (the hub quarantines it and the unit's own records keep "
         "it)");
   }
@@ -94,9 +102,14 @@ void OutboxPublisher::OnReceipt(std::string_view payload) {
   next_probe_s_ = 0;
   logged_probe_ = false;
   // The hub is past every row published well before this one: those without a receipt were lost
-  // on the way (a broker that died holding them).
+  // on the way (a broker that died holding them, or dropped them over its queue limit).
+  // Counted from the row's first send, or from this connection's start for a row first sent on
+  // an earlier one: after a reconnection (a broker restarted) nothing the earlier connections
+  // left at the broker is sure to come, so a receipt on the new one may show the hub past it.
+  const double slack_s =
+      ReceiptOrderSlackS(now_s_, std::max(first_published_s, connected_since_s_));
   while (!acknowledged_by_time_.empty() &&
-         acknowledged_by_time_.begin()->first < published_s - kReceiptOrderSlackS) {
+         acknowledged_by_time_.begin()->first < published_s - slack_s) {
     offer_again_.insert(acknowledged_by_time_.begin()->second);
     acknowledged_by_time_.erase(acknowledged_by_time_.begin());
   }
@@ -181,6 +194,7 @@ bool OutboxPublisher::Offer(int64_t seq, bool again) {
   unconfirmed.digest = MessageDigest(row.entry.payload);
   unconfirmed.mid = *mid;
   unconfirmed.published_s = now_s_;
+  if (unconfirmed.first_published_s < 0) unconfirmed.first_published_s = now_s_;
   seq_of_[row.entry.resource_id] = seq;
   seq_of_digest_[unconfirmed.digest] = seq;
   inflight_[*mid] = seq;
@@ -279,6 +293,7 @@ void OutboxPublisher::Step(double now_s, int timeout_ms) {
     }
     // Counted from now: a unit that was offline did not miss receipts it could not get.
     last_receipt_s_ = std::max(last_receipt_s_, now_s);
+    connected_since_s_ = now_s;
   }
   DeleteReceipted();
   PublishMore();

@@ -12,10 +12,14 @@
 // order: a row whose PUBACK was lost arrives twice, which the receiver's resource ids make
 // harmless (at-least-once; the hub stores a resource id once). A row the broker acknowledged
 // whose receipt does not come is offered again when the hub is seen to be past it (a receipt for
-// a row published later has come), or, while no receipt comes at all (the hub away, or the
-// broker lost them), as a probe: one row (the one waiting longest since it was sent), after
-// `receipt_wait_s`, then at doubling intervals up to an hour, so a hub away for a day is not sent
-// the outbox again and again; the probe's receipt shows the hub back and past the others.
+// a row published later has come, later by more than that row waited: ReceiptOrderSlackS), or,
+// while no receipt comes at all (the hub away, or the broker lost them), as a probe: one row (the
+// one waiting longest since it was sent), after `receipt_wait_s`, then at doubling intervals up
+// to an hour, so a hub away for a day is not sent the outbox again and again. The probe's receipt
+// shows the hub back, and past the rows sent before it when the probe went on a new connection
+// (the broker restarted); on the same connection its receipt may be its first copy's, which
+// proves nothing of the others, so those go again once a row first sent after them is receipted,
+// or as further probes.
 //
 // Single-threaded: the caller's loop calls Step. Never throws; failures are logged (throttled)
 // and retried with a backoff.
@@ -52,10 +56,24 @@ struct PublisherOptions {
 // The topic of a unit's results: vtherapist/<site_id>/<unit_id>/results.
 std::string ResultsTopic(const std::string& site_id, const std::string& unit_id);
 
-// A receipt may come this long before the receipt of a row published earlier (two hubs sharing
-// the stream each keep their own order), seconds: only a row published longer before a receipted
-// one is taken as lost.
+// Two hubs sharing the stream each keep their own order, so a receipt may come before the
+// receipt of a row published earlier: a row is taken as lost only when it was published longer
+// before a receipted one than that one waited for its receipt since its first send, and at least
+// this long, seconds.
+// (A fixed second was not enough: with a day's backlog each hub's queue at the broker is minutes
+// deep, the two queues' positions differ by seconds, and every row of the slower hub was offered
+// again, which made its queue deeper still; BENCHMARKS.md, "The fleet at scale".)
 inline constexpr double kReceiptOrderSlackS = 1.0;
+
+// How much earlier than the row receipted at `now_s` a row without a receipt must have been
+// published to be offered again: how long the receipted row waited since it was first sent (a
+// row offered again may be answered by its first copy's receipt, which would look quick from
+// the second send) or since the connection it was sent again on began, whichever is later, at
+// least kReceiptOrderSlackS.
+inline double ReceiptOrderSlackS(double now_s, double waiting_since_s) {
+  const double waited_s = now_s - waiting_since_s;
+  return waited_s > kReceiptOrderSlackS ? waited_s : kReceiptOrderSlackS;
+}
 // The longest interval between two probes while no receipt comes, seconds.
 inline constexpr double kMaxProbeIntervalS = 3600.0;
 
@@ -90,12 +108,13 @@ class OutboxPublisher {
  private:
   // A row published by this process without a receipt yet: on this connection awaiting the
   // broker's PUBACK (`mid` != 0), or acknowledged by the broker (`mid` == 0). `published_s`: its
-  // latest publish.
+  // latest publish; `first_published_s`: its first (ReceiptOrderSlackS).
   struct Unconfirmed {
     std::string resource_id;
-    std::string digest;  // MessageDigest of its payload, the key of an "unreadable" receipt
+    std::string digest;  // MessageDigest of its payload, the key of a receipt KeyedByDigest
     int mid = 0;
     double published_s = 0;
+    double first_published_s = -1;
   };
 
   void TryConnect(double now_s);
@@ -140,12 +159,14 @@ class OutboxPublisher {
   // Receipts for rows this process has not published yet (a restarted uplink gets those the
   // broker kept for it): such a row is deleted when the scan of the outbox reaches it, not sent
   // again. Kept only until the scan has reached the outbox's end. Resource ids and, for
-  // "unreadable" receipts, payload digests.
+  // receipts KeyedByDigest, payload digests.
   std::set<std::string> early_receipts_;
   bool scanned_to_end_ = false;
   // The newest row looked at on this connection; new rows are published after it.
   int64_t last_published_seq_ = 0;
   double last_receipt_s_ = 0;
+  // When the current connection was made (ReceiptOrderSlackS's wait starts no earlier).
+  double connected_since_s_ = 0;
   double next_probe_s_ = 0;
   double probe_interval_s_ = 0;
   int64_t published_ = 0;

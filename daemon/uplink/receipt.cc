@@ -11,11 +11,12 @@ namespace {
 
 constexpr size_t kMaxFhirIdLength = 64;
 
-constexpr std::array<std::pair<ReceiptOutcome, std::string_view>, 4> kOutcomes = {{
+constexpr std::array<std::pair<ReceiptOutcome, std::string_view>, 5> kOutcomes = {{
     {ReceiptOutcome::kStored, "stored"},
     {ReceiptOutcome::kDuplicate, "duplicate"},
     {ReceiptOutcome::kRejected, "rejected"},
     {ReceiptOutcome::kUnreadable, "unreadable"},
+    {ReceiptOutcome::kRejectedMessage, "rejected-message"},
 }};
 
 bool IsFhirId(std::string_view id) {

@@ -9,6 +9,9 @@
 // "rejected" (the hub can never store it; the unit stops sending it) with the resource's id, or
 // "unreadable" with MessageDigest of the message: a message whose resource id cannot be read
 // (not JSON, no id) is rejected too, and the unit finds its row by the digest of what it sent.
+// A rejected message whose id can be read is answered twice: "rejected <id>", then
+// "rejected-message <digest>", since the id it carries may not be its row's (a damaged payload
+// naming another id): the unit finds its row by what it sent, as for "unreadable".
 // Either way a rejected message is kept in the hub's quarantine (daemon/hub/resource_database.h)
 // and in the unit's own records, so letting it go loses nothing, and offering it again forever
 // (it could never become good) is what the receipt prevents.
@@ -20,12 +23,17 @@
 
 namespace vt::daemon::uplink {
 
-enum class ReceiptOutcome { kStored, kDuplicate, kRejected, kUnreadable };
+enum class ReceiptOutcome { kStored, kDuplicate, kRejected, kUnreadable, kRejectedMessage };
+
+// Whether the receipt's key is the message's MessageDigest (else its resource id).
+inline bool KeyedByDigest(ReceiptOutcome outcome) {
+  return outcome == ReceiptOutcome::kUnreadable || outcome == ReceiptOutcome::kRejectedMessage;
+}
 
 struct Receipt {
   ReceiptOutcome outcome = ReceiptOutcome::kStored;
-  // The resource's id, 1..64 of [A-Za-z0-9.-] (FHIR's id); for kUnreadable the message's
-  // MessageDigest.
+  // The resource's id, 1..64 of [A-Za-z0-9.-] (FHIR's id); for kUnreadable and
+  // kRejectedMessage the message's MessageDigest.
   std::string resource_id;
 };
 

@@ -113,9 +113,11 @@ int main(int argc, char** argv) {
   const vt::daemon::hub::IngestCounts& c = ingest.counts();
   std::fprintf(stderr,
                "vtherapist-hub: stopping; %lld received, %lld stored, %lld duplicates, %lld "
-               "rejected (%lld new to the quarantine), %lld database failures\n",
+               "rejected (%lld new to the quarantine), %lld database failures, %lld receipts "
+               "(%lld written to the broker)\n",
                static_cast<long long>(c.received), static_cast<long long>(c.stored),
                static_cast<long long>(c.duplicates), static_cast<long long>(c.rejected),
-               static_cast<long long>(c.quarantined), static_cast<long long>(c.database_failures));
+               static_cast<long long>(c.quarantined), static_cast<long long>(c.database_failures),
+               static_cast<long long>(c.receipts), static_cast<long long>(c.receipts_sent));
   return 0;
 }

@@ -4,7 +4,9 @@
 // subscription store them into a real PostgreSQL; the time until every resource is receipted
 // (the hub sends a receipt after its commit) gives the ingest rate, /proc the memory.
 //
-//   fleet_scale [--units 10,100,1000] [--hubs 1,2] [--sessions 12]
+//   fleet_scale [--units 10,100,1000] [--hubs 1,2] [--sessions 12] [--limit-s 900]
+//
+// `--limit-s`: seconds after the first publish before a run that has not every receipt fails.
 //
 // A unit's day is a real one: vtherapistd on the virtual clock runs `--sessions` sessions two
 // hours apart once (tests/hub/test_unit.h), and each simulated unit's resources are that day's
@@ -51,6 +53,7 @@ constexpr int kMaxInflight = 20;  // config/uplink_config.h's default
 constexpr int kUnitsPerWorker = 200;
 constexpr double kReceiptWaitS = 30;  // [uplink] receipt_wait_s's default
 constexpr char kDatabase[] = "vtherapist";
+constexpr double kReportEveryS = 30;  // a worker's progress line
 
 double Now() { return test::SteadySeconds(); }
 
@@ -129,7 +132,7 @@ Day EncodeDay(const DayRecords& day,
 // A simulated unit: its client and where it is in its day.
 // A simulated unit: its client and where it is in its day. Rows are offered again by the
 // uplink's rules (daemon/uplink/outbox_publisher.h): once a receipt shows the hub past a row
-// published more than kReceiptOrderSlackS earlier, and, while no receipt comes, one row as a
+// published more than ReceiptOrderSlackS earlier, and, while no receipt comes, one row as a
 // probe after receipt_wait_s at doubling intervals.
 struct Unit {
   std::string id;
@@ -138,6 +141,7 @@ struct Unit {
   const Day* day = nullptr;
   std::unordered_map<std::string, size_t> index_of;
   std::vector<double> published_s;  // each row's latest publish; -1 before the first
+  std::vector<double> first_published_s;  // each row's first publish; -1 before it
   std::vector<bool> receipted;
   std::deque<size_t> again;  // rows to offer again
   size_t next = 0;           // the next row never published
@@ -145,6 +149,9 @@ struct Unit {
   int inflight = 0;
   size_t receipts = 0;
   size_t offered_again = 0;
+  size_t late_receipts = 0;  // receipts for rows receipted already (a re-offer's, or its original's)
+  size_t order_offers = 0;   // rows queued again because a later row's receipt came first
+  size_t probes = 0;
   double last_receipt_s = 0;
   double next_probe_s = 0;
   double probe_interval_s = kReceiptWaitS;
@@ -156,7 +163,11 @@ struct Unit {
     const auto receipt = daemon::uplink::ParseReceipt(payload);
     if (!receipt) return;
     const auto found = index_of.find(receipt->resource_id);
-    if (found == index_of.end() || receipted[found->second]) return;
+    if (found == index_of.end()) return;
+    if (receipted[found->second]) {
+      ++late_receipts;
+      return;
+    }
     const size_t row = found->second;
     receipted[row] = true;
     ++receipts;
@@ -164,10 +175,11 @@ struct Unit {
     probe_interval_s = kReceiptWaitS;
     next_probe_s = 0;
     while (oldest < next && receipted[oldest]) ++oldest;
+    const double slack_s = daemon::uplink::ReceiptOrderSlackS(now_s, first_published_s[row]);
     for (size_t r = oldest; r < next; ++r) {
-      if (!receipted[r] && published_s[r] >= 0 &&
-          published_s[r] < published_s[row] - daemon::uplink::kReceiptOrderSlackS) {
+      if (!receipted[r] && published_s[r] >= 0 && published_s[r] < published_s[row] - slack_s) {
         again.push_back(r);
+        ++order_offers;
         published_s[r] = now_s;  // not queued twice before it goes
       }
     }
@@ -178,6 +190,7 @@ struct Unit {
       return;
     }
     again.push_back(oldest);
+    ++probes;
     next_probe_s = now_s + probe_interval_s;
     probe_interval_s = std::min(daemon::uplink::kMaxProbeIntervalS, probe_interval_s * 2);
   }
@@ -194,12 +207,32 @@ struct RunResult {
   bool ok = false;
 };
 
+// A worker's progress on stderr: what has been receipted, and what the re-offer rules cost
+// (rows offered again, by which rule, and receipts that came for rows receipted already).
+void Report(const std::vector<Unit>& fleet, int first, int last, double elapsed_s,
+            size_t receipted, size_t resources) {
+  size_t again = 0, order = 0, probes = 0, late = 0, waiting = 0;
+  for (const Unit& unit : fleet) {
+    again += unit.offered_again;
+    order += unit.order_offers;
+    probes += unit.probes;
+    late += unit.late_receipts;
+    waiting += unit.next - unit.receipts;
+  }
+  std::fprintf(stderr,
+               "fleet_scale: units %d-%d at %.0f s: %zu of %zu receipted, %zu published without "
+               "a receipt; %zu offered again (%zu by the order rule, %zu probes), %zu late "
+               "receipts\n",
+               first, last - 1, elapsed_s, receipted, resources, waiting, again, order, probes,
+               late);
+}
+
 // A worker's part of the fleet, units [first, last): connects them, says so on `ready_fd`, waits
 // for the go on `go_fd`, publishes each unit's day and returns once every resource is receipted.
 bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
                   const std::vector<std::string>& names,
                   const std::vector<Day>& days, int first, int last, int ready_fd,
-                  int go_fd) {
+                  int go_fd, double limit_s) {
   std::vector<Unit> fleet(static_cast<size_t>(last - first));
   size_t resources = 0;
   for (int i = first; i < last; ++i) {
@@ -210,6 +243,7 @@ bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
     resources += unit.day->size();
     for (size_t r = 0; r < unit.day->size(); ++r) unit.index_of[unit.day->ids[r]] = r;
     unit.published_s.assign(unit.day->size(), -1.0);
+    unit.first_published_s.assign(unit.day->size(), -1.0);
     unit.receipted.assign(unit.day->size(), false);
     daemon::uplink::MqttClient::Callbacks callbacks;
     callbacks.connected = [&unit](int code, std::string_view) { unit.connected = code == 0; };
@@ -263,6 +297,7 @@ bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
   char byte = 'R';
   if (write(ready_fd, &byte, 1) != 1 || read(go_fd, &byte, 1) != 1 || byte != 'G') return false;
   const double start = Now();
+  double next_report_s = start + kReportEveryS;
   for (Unit& unit : fleet) unit.last_receipt_s = start;
   for (size_t receipted = 0; receipted < resources;) {
     receipted = 0;
@@ -282,6 +317,7 @@ bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
         }
         if (!unit.client->Publish(unit.topic, unit.day->payloads[row])) return false;
         unit.published_s[row] = now_s;
+        if (unit.first_published_s[row] < 0) unit.first_published_s[row] = now_s;
         ++unit.inflight;
         busy = true;
       }
@@ -293,16 +329,16 @@ bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
     // Idle units wait as an uplink does (its Step sleeps in poll), not spin: the broker, the hubs
     // and PostgreSQL share these cores.
     if (!busy) usleep(2000);
-    if (Now() - start > 900) {
-      std::fprintf(stderr, "fleet_scale: %zu of %zu receipted after 900 s\n", receipted, resources);
+    const bool over = Now() - start > limit_s;
+    if (over || Now() >= next_report_s || receipted >= resources) {
+      Report(fleet, first, last, Now() - start, receipted, resources);
+      next_report_s += kReportEveryS;
+    }
+    if (over) {
+      std::fprintf(stderr, "fleet_scale: %zu of %zu receipted after %.0f s\n", receipted,
+                   resources, limit_s);
       return false;
     }
-  }
-  size_t offered_again = 0;
-  for (Unit& unit : fleet) offered_again += unit.offered_again;
-  if (offered_again > 0) {
-    std::fprintf(stderr, "fleet_scale: units %d-%d offered %zu rows again\n", first, last - 1,
-                 offered_again);
   }
   for (Unit& unit : fleet) unit.client->Disconnect();
   for (Unit& unit : fleet) (void)unit.client->Loop(10);
@@ -310,8 +346,8 @@ bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
 }
 
 // One run: a fresh broker, database and hubs; `units` units publish `days` (unit i the i-th).
-RunResult Run(const fs::path& dir, int units, int hubs,
-              const std::vector<Day>& days) {
+RunResult Run(const fs::path& dir, int units, int hubs, const std::vector<Day>& days,
+              double limit_s) {
   RunResult result;
   result.units = units;
   result.hubs = hubs;
@@ -361,7 +397,7 @@ RunResult Run(const fs::path& dir, int units, int hubs,
     const pid_t pid = fork();
     if (pid == 0) {
       const bool ok = PublishSlice(run_dir, broker.port(), broker.Ca(), names, days, first, last,
-                                   ready[1], go[0]);
+                                   ready[1], go[0], limit_s);
       const char byte = ok ? 'D' : 'F';
       (void)!write(done[1], &byte, 1);
       _exit(ok ? 0 : 1);  // the parent's helpers (broker, database, hubs) are the parent's to end
@@ -384,7 +420,8 @@ RunResult Run(const fs::path& dir, int units, int hubs,
   result.ingest_s = Now() - start;
   for (pid_t child : children) waitpid(child, nullptr, 0);
   for (int fd : {ready[0], ready[1], go[0], go[1], done[0], done[1]}) close(fd);
-  if (!published) return failed("publishing");
+  // A run that failed to publish still reads the memory and the hubs' counts: they say why.
+  if (!published) std::fprintf(stderr, "fleet_scale: publishing failed (under %s)\n", run_dir.c_str());
   result.broker_mib = PeakRssMib(broker.pid());
   // max_queued_messages (the shipped 100,000) full for a hub: the broker drops and says so once.
   if (broker.Log().find("are being dropped") != std::string::npos) {
@@ -392,7 +429,15 @@ RunResult Run(const fs::path& dir, int units, int hubs,
   }
   for (auto& hub : hub_programs) result.hub_mib.push_back(PeakRssMib(hub->pid()));
   const long long stored = postgres.Count(kDatabase, "SELECT count(*) FROM resources");
-  result.ok = stored == static_cast<long long>(result.resources);
+  // How long the hubs took to store it all (their commits' span), beside the time to the last
+  // receipt.
+  std::fprintf(stderr, "fleet_scale: %lld resources stored in %s s (received_at's span)\n", stored,
+               postgres
+                   .Query(kDatabase,
+                          "SELECT round(extract(epoch FROM max(received_at) - "
+                          "min(received_at))::numeric, 1) FROM resources")
+                   .c_str());
+  result.ok = published && stored == static_cast<long long>(result.resources);
   if (!result.ok) {
     std::fprintf(stderr, "fleet_scale: %lld resources in PostgreSQL, %zu sent\n", stored,
                  result.resources);
@@ -415,6 +460,7 @@ int main(int argc, char** argv) {
   std::vector<int> unit_counts = {10, 100, 1000};
   std::vector<int> hub_counts = {1, 2};
   int sessions = 12;
+  double limit_s = 900;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--units") {
@@ -423,9 +469,12 @@ int main(int argc, char** argv) {
       hub_counts = vt::bench::NumberList(argv[i + 1]);
     } else if (flag == "--sessions") {
       sessions = std::atoi(argv[i + 1]);
+    } else if (flag == "--limit-s") {
+      limit_s = std::atof(argv[i + 1]);
     } else {
       std::fprintf(stderr,
-                   "usage: fleet_scale [--units 10,100,1000] [--hubs 1,2] [--sessions 12]\n");
+                   "usage: fleet_scale [--units 10,100,1000] [--hubs 1,2] [--sessions 12] "
+                   "[--limit-s 900]\n");
       return 64;
     }
   }
@@ -466,7 +515,7 @@ int main(int argc, char** argv) {
   bool ok = true;
   for (int hubs : hub_counts) {
     for (int units : unit_counts) {
-      const vt::bench::RunResult r = vt::bench::Run(dir, units, hubs, days);
+      const vt::bench::RunResult r = vt::bench::Run(dir, units, hubs, days, limit_s);
       std::string hub_mib;
       for (double mib : r.hub_mib) {
         hub_mib += (hub_mib.empty() ? "" : " + ") + std::to_string(static_cast<int>(mib + 0.5));

@@ -92,6 +92,34 @@ TEST(MessageCatalogue, FormatFillsNamedPlaceholdersInAnyOrder) {
   EXPECT_EQ(WholeNumber(86.6), "87");
 }
 
+// Texts other parts write in English (the recording screen, the store's line) are matched
+// against the built-in English of the ids given and shown in the language, values kept.
+TEST(MessageCatalogue, FromEnglishTranslatesATextMadeFromAnEnglishMessage) {
+  auto german = LoadMessagesFile(MessagesDir() + "/de.toml");
+  ASSERT_TRUE(german.ok()) << german.error().Message();
+  const MessageId record[] = {MessageId::kRecordCountdownTitle, MessageId::kRecordingProgressNoSensor,
+                              MessageId::kRecordingProgress, MessageId::kRecordSavedRightArm};
+  EXPECT_EQ((*german)->FromEnglish("Recording in 3", record), "Aufnahme in 3");
+  // The literal that ends a message must end the text: the line with the sensor's note is not
+  // the plain line with a longer value.
+  EXPECT_EQ((*german)->FromEnglish("4 s of 20: press START when done", record),
+            "4 s von 20: Drücken Sie START, wenn Sie fertig sind");
+  EXPECT_EQ((*german)->FromEnglish("4 s of 20: press START when done (sensor disconnected)", record),
+            "4 s von 20: Drücken Sie START, wenn Sie fertig sind (Sensor getrennt)");
+  EXPECT_EQ((*german)->FromEnglish("recorded-20261225-093000: right arm, 2 constraint(s)", record),
+            "recorded-20261225-093000: rechter Arm, 2 Regel(n)");
+  // A value that is itself one of the messages is translated too.
+  const MessageId store[] = {MessageId::kStoreNotSaved, MessageId::kStoreDiskFull};
+  EXPECT_EQ((*german)->FromEnglish("Results not saved yet: disk full", store),
+            "Ergebnisse noch nicht gespeichert: Speicher voll");
+  // No match, an empty value, or a message not among `ids`: the text as it is.
+  EXPECT_EQ((*german)->FromEnglish("cannot write /var/lib/x: No space", record),
+            "cannot write /var/lib/x: No space");
+  EXPECT_EQ((*german)->FromEnglish("Recording in ", record), "Recording in ");
+  EXPECT_EQ((*german)->FromEnglish("All results saved", store), "All results saved");
+  EXPECT_EQ(Messages::English()->FromEnglish("Recording in 3", record), "Recording in 3");
+}
+
 TEST(MessageCatalogue, EnglishScoreTextIsTheOneTheResultsStore) {
   using motion::FeedbackPhrase;
   const auto english = Messages::English();

@@ -148,5 +148,34 @@ TEST_F(LocalizedSessionTest, ALanguageWithoutACatalogueShowsEnglish) {
   EXPECT_EQ(session_->messages().language(), "es");
 }
 
+// The store's line (daemon/core/session_recorder.h writes it in English) is shown in the
+// screen's language, its reason and its count with it; a line the catalogue does not know
+// stays as it is.
+TEST_F(LocalizedSessionTest, TheStoreNoticeIsShownInTheProgramsLanguage) {
+  const auto notice = [&](std::string_view english) {
+    const render::Scene scene = BuildScreenScene(*session_, {}, render::FigureLayout::kSideBySide,
+                                                 16.0 / 9, english);
+    return scene.texts.back().text;  // the notice comes last
+  };
+  UseLanguage("de");
+  Run(0.5);
+  EXPECT_EQ(notice("Results not saved yet: disk full"),
+            "Ergebnisse noch nicht gespeichert: Speicher voll");
+  EXPECT_EQ(notice("All results saved"), "Alle Ergebnisse gespeichert");
+  EXPECT_EQ(notice("230 results waiting to be sent to the clinic"),
+            "230 Ergebnisse warten auf das Senden an die Praxis");
+  EXPECT_EQ(notice("Results outbox full: new results stay on this unit"),
+            "Ausgang voll: Neue Ergebnisse bleiben auf diesem Gerät");
+  EXPECT_EQ(notice("Something else"), "Something else");
+  UseLanguage("fr");
+  Run(0.5);
+  EXPECT_EQ(notice("Results not saved yet: database busy"),
+            "Résultats pas encore enregistrés\u00a0: base de données occupée");
+  UseLanguage("es");
+  Run(0.5);
+  EXPECT_EQ(notice("Results not saved yet: storage is read-only"),
+            "Resultados aún no guardados: almacenamiento de solo lectura");
+}
+
 }  // namespace
 }  // namespace vt::daemon

@@ -6,11 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "config/exercise_library.h"
+#include "config/message_catalogue.h"
 #include "daemon/core/screen_scene.h"
 #include "daemon/core/service.h"
 #include "daemon/store/session_store.h"
@@ -38,6 +40,11 @@ std::string StandMoveStand(const fs::path& dir, double before_s, double after_s)
 struct RecordRun {
   std::vector<RecordMode::Phase> phases;  // each phase as it was entered
   std::vector<std::string> titles;        // each new title shown
+  // The screen's title and line in German at each new title or line, and each English line.
+  std::vector<std::string> german_titles;
+  std::vector<std::string> german_details;
+  std::vector<std::string> details;
+  std::vector<std::string> english_titles;  // with each of `details`
   std::vector<std::string> saved;
   // The first frame of the capture kept after trimming the rest (of the first entry saved).
   int kept_first = -1;
@@ -57,6 +64,10 @@ RecordRun RunWithScript(const std::string& script) {
           test_fixture::ShippedProgram(),
       0);
   Service service(options, nullptr);
+  const config::MessageCatalogue catalogue =
+      config::LoadMessageCatalogue(test::ConfigDir() + "/messages", nullptr);
+  const std::shared_ptr<const config::Messages> german = catalogue.Find("de");
+  EXPECT_NE(german, nullptr);
   RecordRun run;
   for (int tick = 0; tick < 30 * 12 && service.Step(); ++tick) {
     const RecordMode& record = service.record_mode();
@@ -65,9 +76,23 @@ RecordRun RunWithScript(const std::string& script) {
       run.titles.push_back(record.title());
       // The screen while recording: the title, and the demonstrator's figure until the result.
       PatientView view;
-      const render::Scene scene = BuildRecordScreen(record, view, 16.0 / 9.0);
+      const render::Scene scene =
+          BuildRecordScreen(record, *config::Messages::English(), view, 16.0 / 9.0);
       EXPECT_FALSE(scene.texts.empty());
       EXPECT_EQ(scene.texts.front().text, record.title());
+    }
+    if (record.active() && german != nullptr &&
+        (run.details.empty() || run.details.back() != record.detail() ||
+         run.english_titles.back() != record.title())) {
+      run.details.push_back(record.detail());
+      run.english_titles.push_back(record.title());
+      PatientView view;
+      const render::Scene scene = BuildRecordScreen(record, *german, view, 16.0 / 9.0);
+      EXPECT_EQ(scene.texts.size(), 2u);
+      if (scene.texts.size() == 2) {
+        run.german_titles.push_back(scene.texts[0].text);
+        run.german_details.push_back(scene.texts[1].text);
+      }
     }
   }
   run.saved = service.record_mode().saved();
@@ -109,6 +134,33 @@ TEST(RecordMode, StopCancelsAndSavesNothing) {
   EXPECT_TRUE(run.saved.empty());
   ASSERT_FALSE(run.titles.empty());
   EXPECT_EQ(run.titles.back(), "Not saved");
+  ASSERT_FALSE(run.german_titles.empty());
+  EXPECT_EQ(run.german_titles.back(), "Nicht gespeichert");
+  EXPECT_EQ(run.german_details.back(), "Aufnahme abgebrochen");
+}
+
+// The screen's texts come from the message catalogue: every title and line of a recording, in
+// German, from the countdown to the saved entry (record_mode.cc writes them in English).
+TEST(RecordMode, AGermanRecordingScreenShowsEveryStepInGerman) {
+  const RecordRun run = RunWithScript("0.5 start long\n");
+  ASSERT_EQ(run.saved.size(), 1u);
+  ASSERT_FALSE(run.german_titles.empty());
+  EXPECT_EQ(run.german_titles.front(), "Aufnahme in 1");
+  EXPECT_EQ(run.german_details.front(), "Stehen Sie still und zeigen Sie dann die Übung einmal");
+  EXPECT_NE(std::find(run.german_titles.begin(), run.german_titles.end(), "Aufnahme läuft"),
+            run.german_titles.end());
+  EXPECT_NE(std::find(run.german_details.begin(), run.german_details.end(),
+                      "0 s von 20: Drücken Sie START, wenn Sie fertig sind"),
+            run.german_details.end());
+  EXPECT_EQ(run.german_titles.back(), "Übung gespeichert");
+  EXPECT_EQ(run.german_details.back().rfind(run.saved[0] + ": rechter Arm, ", 0), 0u)
+      << run.german_details.back();
+  // No English left on the screen: each German line differs from the English it came from.
+  ASSERT_EQ(run.german_details.size(), run.details.size());
+  for (size_t i = 0; i < run.details.size(); ++i) {
+    EXPECT_NE(run.german_details[i], run.details[i]);
+    EXPECT_NE(run.german_titles[i], run.english_titles[i]);
+  }
 }
 
 TEST(RecordMode, AShortStartStillStartsASession) {

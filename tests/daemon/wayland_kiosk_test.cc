@@ -61,8 +61,11 @@ double MeanDelta(const render::Image& a, const render::Image& b) {
 }
 
 // The same renderer (llvmpipe) draws both sides and the compositor copies the window's pixels
-// one for one: measured 0. The screens differ from each other by far more (the checks below).
-constexpr double kMaxMeanDelta = 0.5;
+// one for one; the PNG sink's frame is drawn upside down for its read-back and the window's the
+// right way up, straight into it, which rounds some interpolated colours by a level or two
+// (tests/render/wayland_sink_test.cc: mean 0.3-0.5, max 2). The screens differ from each other
+// by far more (the checks below).
+constexpr double kMaxMeanDelta = 1.0;
 // Two different screens of this session differ by at least this much (measured: idle against
 // score 8.3, idle against exercise 31, exercise against score 31).
 constexpr double kMinMeanDeltaOfOtherScreens = 3.0;

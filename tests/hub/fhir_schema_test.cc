@@ -152,6 +152,37 @@ TEST(FhirSchema, ResourcesThatBreakFhirR4AreRefusedNamingTheElement) {
   EXPECT_NE(Refusal(json::array()), "");
 }
 
+TEST(FhirSchema, AValueIntegerMustBeA32BitInteger) {
+  // FHIR R4's integer is 32-bit signed; its JSON schema says only "number" (its pattern is for
+  // strings), so without the hub's own check 2^31 or 1.5 would conform.
+  const json good = json::parse(test::ObservationText(test::Unit("unit-a"), 1, 2));
+  const auto with_integer = [&](const json& value) {
+    json resource = good;
+    if (!resource.contains("extension")) resource["extension"] = json::array();
+    resource["extension"].push_back(
+        {{"url", "urn:vtherapist:test-integer"}, {"valueInteger", value}});
+    return resource;
+  };
+  const std::string path =
+      "extension[" + std::to_string(with_integer(0)["extension"].size() - 1) + "].valueInteger";
+  EXPECT_TRUE(Conforms(with_integer(0)));
+  EXPECT_TRUE(Conforms(with_integer(2147483647)));
+  EXPECT_TRUE(Conforms(with_integer(-2147483647 - 1)));
+  for (const json& bad : {json(2147483648LL), json(-2147483649LL), json(4294967296ULL),
+                          json(18446744073709551615ULL), json(1.5), json(1e20), json("7")}) {
+    const std::string refusal = Refusal(with_integer(bad));
+    EXPECT_NE(refusal.find(path + ": " + bad.dump() + " is not a FHIR integer"),
+              std::string::npos)
+        << bad.dump() << ": " << refusal;
+  }
+  // Inside a component too: the walk reaches every element.
+  json nested = good;
+  nested["component"][0]["extension"] = {
+      {{"url", "urn:vtherapist:test-integer"}, {"valueInteger", 3000000000LL}}};
+  EXPECT_NE(Refusal(nested).find("component[0].extension[0].valueInteger"), std::string::npos)
+      << Refusal(nested);
+}
+
 TEST(FhirSchema, StringsAndNestingBeyondTheLimitsAreRefusedNotCrashedOn) {
   // std::regex recurses per character (fhir_schema.h): a megabyte string would end the process.
   json resource = json::parse(test::ObservationText(test::Unit("unit-a"), 1, 2));

@@ -7,7 +7,9 @@
 //  - the uplink killed with SIGKILL 20 times at seeded random moments while it drains a large
 //    outbox;
 //  - the broker down for a simulated day while the unit works (the outbox grows on the virtual
-//    clock), then back.
+//    clock), then back;
+//  - outbox rows damaged so the hub refuses them: one it cannot read an id in, one whose message
+//    names another id; each leaves the outbox by the digest of what the unit sent.
 // tests/hub/hub_test.cc has the hub's own faults (killed mid-transaction and mid-stream, the
 // database away, duplicate deliveries, two hubs).
 #include <gtest/gtest.h>
@@ -23,6 +25,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "daemon/fleet/fhir_resources.h"
 #include "daemon/store/session_store.h"
@@ -283,6 +287,62 @@ TEST_F(FleetFault, AnOutboxRowWhoseIdCannotBeReadIsQuarantinedAndLeavesTheOutbox
   EXPECT_EQ(postgres_.Query(kDatabase,
                             "SELECT convert_from(payload, 'UTF8') FROM rejected_messages WHERE "
                             "resource_id IS NULL AND reason LIKE '%unit-a/results: not JSON%'"),
+            damaged);
+  EXPECT_EQ(postgres_.Count(kDatabase, "SELECT count(*) FROM rejected_messages"), 1);
+}
+
+TEST_F(FleetFault, AnOutboxRowWhoseMessageNamesAnotherIdIsQuarantinedAndLeavesTheOutbox) {
+  // A row whose payload was damaged into a message that still has a readable id, but not the
+  // row's (one hex digit changed), and that the hub refuses (no subject). "rejected <that id>"
+  // finds no row at the unit; the "rejected-message <digest>" that follows it does (the digest of
+  // what the unit sent), so the uplink lets the row go and drains the rest. Without it the row
+  // would be offered on every probe for ever and the uplink would never find its outbox empty.
+  RunUnit();
+  std::string damaged_id;
+  std::string damaged;
+  {
+    auto store = SessionStore::OpenReadOnly(Db());
+    ASSERT_TRUE(store) << store.error().Message();
+    const std::vector<OutboxRow> rows = store->OutboxAfter(0, 1000).value();
+    for (const OutboxRow& row : rows) {
+      if (row.entry.resource_type != "Observation") continue;
+      damaged_id = row.entry.resource_id;
+      nlohmann::json resource = nlohmann::json::parse(row.entry.payload);
+      std::string other = damaged_id;
+      other.back() = other.back() == '0' ? '1' : '0';
+      resource["id"] = other;
+      resource.erase("subject");
+      damaged = resource.dump();
+      break;
+    }
+  }
+  ASSERT_FALSE(damaged_id.empty());
+  std::string other_id = damaged_id;
+  other_id.back() = other_id.back() == '0' ? '1' : '0';
+  // The payload as an SQL literal (a JSON dump holds no single quote, but be sure).
+  ASSERT_EQ(damaged.find('\''), std::string::npos);
+  const std::string sql =
+      "UPDATE outbox SET payload = '" + damaged + "' WHERE resource_id = '" + damaged_id + "'";
+  std::ofstream(dir_ / "damage.sql") << sql << ";\n";
+  ASSERT_EQ(
+      std::system(("sqlite3 '" + Db() + "' <'" + (dir_ / "damage.sql").string() + "'").c_str()), 0)
+      << sql;
+  std::vector<std::string> expected = UnitResourceIds();
+  expected.erase(std::find(expected.begin(), expected.end(), damaged_id));
+
+  Uplink().Start(/*exit_when_empty=*/true);
+  ExpectExactlyTheUnitsResources(expected, 60);
+  int status = 0;
+  EXPECT_TRUE(WaitFor([&] { return Uplink().Exited(&status); }, 10)) << Uplink().Log();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Uplink().Log();
+  EXPECT_NE(Uplink().Log().find("the hub refused " + damaged_id +
+                                " (the message it got named another id)"),
+            std::string::npos)
+      << Uplink().Log();
+  // Kept whole at the hub, once, under the id it carried, with its reason.
+  EXPECT_EQ(postgres_.Query(kDatabase,
+                            "SELECT convert_from(payload, 'UTF8') FROM rejected_messages WHERE "
+                            "resource_id = '" + other_id + "' AND reason LIKE '%subject%'"),
             damaged);
   EXPECT_EQ(postgres_.Count(kDatabase, "SELECT count(*) FROM rejected_messages"), 1);
 }

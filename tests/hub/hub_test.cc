@@ -238,24 +238,22 @@ TEST_F(HubTest, EachMessageIsReceiptedToItsUnitOnceStoredOrRefused) {
   invalid.erase("subject");
   ASSERT_TRUE(unit.Publish({two[0], two[1], two[0], invalid.dump(), "{\"resourceType\""}));
   ASSERT_TRUE(StepUntil(ingest, [&] { return ingest.counts().received == 5; }));
-  ASSERT_TRUE(unit.Pump([&] {
-    ingest.Step(Now(), 10);
-    return unit.receipts.size() >= 4;
-  }));
   const auto id = [](const std::string& text) {
     return nlohmann::json::parse(text)["id"].get<std::string>();
   };
-  // Stored, stored, a duplicate, a rejection whose id can be read, and one by the digest of the
+  // Stored, stored, a duplicate, a rejection whose id can be read (by that id, then by the
+  // digest of the message, since the id may not be its row's), and one by the digest of the
   // message that is not even JSON: its unit finds the row by what it sent.
   ASSERT_TRUE(unit.Pump([&] {
     ingest.Step(Now(), 10);
-    return unit.receipts.size() >= 5;
+    return unit.receipts.size() >= 6;
   }));
   EXPECT_EQ(unit.receipts,
             (std::vector<std::string>{"stored " + id(two[0]), "stored " + id(two[1]),
                                       "duplicate " + id(two[0]), "rejected " + id(invalid.dump()),
+                                      "rejected-message " + uplink::MessageDigest(invalid.dump()),
                                       "unreadable " + uplink::MessageDigest("{\"resourceType\"")}));
-  EXPECT_EQ(ingest.counts().receipts, 5);
+  EXPECT_EQ(ingest.counts().receipts, 6);
   // Both refusals are kept whole in the quarantine, with their reason.
   EXPECT_EQ(
       postgres_.Query(kDatabase, "SELECT count(*) FROM rejected_messages WHERE resource_id = '" +

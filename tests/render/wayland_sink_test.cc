@@ -27,8 +27,12 @@ using test_fixtures::Compare;
 using test_fixtures::ImageDelta;
 
 // What a screenshot of the window may differ from the offscreen frame by: the mean over pixels of
-// the largest channel difference, 0..255.
-constexpr double kMaxMeanDelta = 0.1;
+// the largest channel difference, 0..255, and the largest. The offscreen frame is drawn upside
+// down for its read-back, the window's straight into the window the right way up (no copy), so
+// llvmpipe sets up each triangle from mirrored vertices and rounds some interpolated colours
+// differently: measured mean 0.45 and 0.33, max 2 (a blit of the same frame measured 0).
+constexpr double kMaxMeanDelta = 1.0;
+constexpr int kMaxDelta = 4;
 
 // Sets an environment variable (or unsets it, for nullopt) for one scope.
 class ScopedEnv {
@@ -206,7 +210,7 @@ TEST_F(WaylandSinkUnderCage, ShowsPixelForPixelWhatTheOffscreenRendererDraws) {
     }
     EXPECT_EQ(sink->width(), test::HeadlessCage::kWidth);
     EXPECT_EQ(sink->height(), test::HeadlessCage::kHeight);
-    // The same rasteriser on both sides and a 1:1 copy: measured equal (max 0). Present returns
+    // The same rasteriser on both sides, drawn the other way up (kMaxMeanDelta). Present returns
     // once the frame is committed: a few tries, 100 ms apart, for it to be on the output.
     std::optional<Image> actual;
     ImageDelta delta{255.0, 255.0};
@@ -219,6 +223,7 @@ TEST_F(WaylandSinkUnderCage, ShowsPixelForPixelWhatTheOffscreenRendererDraws) {
       delta = Compare(*actual, expected);
     }
     EXPECT_LE(delta.mean, kMaxMeanDelta) << "max " << delta.max;
+    EXPECT_LE(delta.max, kMaxDelta);
   }
   EXPECT_GE(sink->frames_paced(), 3);
   EXPECT_FALSE(sink->stopped());

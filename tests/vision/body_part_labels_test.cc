@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <map>
 
+#include "kimore_frames.h"
 #include "motion/kinect_joints.h"
 #include "motion/skeleton_stream_csv.h"
 #include "test_support.h"
@@ -19,16 +20,7 @@ namespace {
 
 namespace kinect = motion::kinect;
 
-motion::SkeletonStream FirstFrames(int frames) {
-  auto stream = motion::ReadSkeletonStreamCsvFile(vt::test::SharedData("kimore_es1_p1.csv"));
-  EXPECT_TRUE(stream) << stream.error().Message();
-  motion::SkeletonStream out = stream ? *stream : motion::SkeletonStream{};
-  const int keep = std::min(out.frame_count(), frames);
-  out.times.resize(static_cast<size_t>(keep));
-  out.positions.resize(static_cast<size_t>(keep) * out.joint_count());
-  out.tracked.resize(static_cast<size_t>(keep) * out.joint_count());
-  return out;
-}
+motion::SkeletonStream FirstFrames(int frames) { return test::KimoreFirstFrames(frames); }
 
 std::unique_ptr<DepthWorld> World(SceneKind scene, uint32_t seed,
                                   BystanderChoice bystander = BystanderChoice::kNever) {

@@ -9,23 +9,15 @@
 #include <cmath>
 #include <map>
 
+#include "kimore_frames.h"
 #include "motion/skeleton_stream_csv.h"
 #include "test_support.h"
 
 namespace vt::vision {
 namespace {
 
-motion::SkeletonStream ShortRecording(int frames = 30) {
-  auto stream = motion::ReadSkeletonStreamCsvFile(vt::test::SharedData("kimore_es1_p1.csv"));
-  EXPECT_TRUE(stream) << stream.error().Message();
-  motion::SkeletonStream out = stream ? *stream : motion::SkeletonStream{};
-  // The first second is enough and keeps the test quick.
-  const int keep = std::min(out.frame_count(), frames);
-  out.times.resize(static_cast<size_t>(keep));
-  out.positions.resize(static_cast<size_t>(keep) * out.joint_count());
-  out.tracked.resize(static_cast<size_t>(keep) * out.joint_count());
-  return out;
-}
+// The first second is enough and keeps the test quick.
+motion::SkeletonStream ShortRecording(int frames = 30) { return test::KimoreFirstFrames(frames); }
 
 DepthWorldOptions Options(SceneKind scene, uint32_t seed) {
   DepthWorldOptions options;
