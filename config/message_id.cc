@@ -41,7 +41,7 @@ constexpr std::array<MessageText, kMessageCount> kMessages = {{
     {"record_saved_title", "Exercise saved"},
     {"record_saved_left_arm", "{name}: left arm, {count} constraint(s)"},
     {"record_saved_right_arm", "{name}: right arm, {count} constraint(s)"},
-    {"record_saved_both_arms", "{name}: both arm, {count} constraint(s)"},
+    {"record_saved_both_arms", "{name}: both arms, {count} constraint(s)"},
     {"record_not_saved_title", "Not saved"},
     {"record_cancelled", "Recording cancelled"},
     {"record_nobody_seen", "Nobody was seen during the recording"},

@@ -131,7 +131,8 @@ void RecordMode::Finish(double now_s, bool cancelled) {
     return;
   }
   saved_.push_back(options.name);
-  std::string detail = options.name + ": " + saved->entry.arm + " arm, " +
+  const std::string arm = saved->entry.arm == "both" ? "both arms" : saved->entry.arm + " arm";
+  std::string detail = options.name + ": " + arm + ", " +
                        std::to_string(saved->entry.constraints.size()) + " constraint(s)";
   Show(now_s, "Exercise saved", detail);
 }

@@ -97,17 +97,23 @@ TEST(MessageCatalogue, FormatFillsNamedPlaceholdersInAnyOrder) {
 TEST(MessageCatalogue, FromEnglishTranslatesATextMadeFromAnEnglishMessage) {
   auto german = LoadMessagesFile(MessagesDir() + "/de.toml");
   ASSERT_TRUE(german.ok()) << german.error().Message();
-  const MessageId record[] = {MessageId::kRecordCountdownTitle, MessageId::kRecordingProgressNoSensor,
-                              MessageId::kRecordingProgress, MessageId::kRecordSavedRightArm};
+  const MessageId record[] = {MessageId::kRecordCountdownTitle,
+                              MessageId::kRecordingProgressNoSensor, MessageId::kRecordingProgress,
+                              MessageId::kRecordSavedRightArm};
   EXPECT_EQ((*german)->FromEnglish("Recording in 3", record), "Aufnahme in 3");
   // The literal that ends a message must end the text: the line with the sensor's note is not
   // the plain line with a longer value.
   EXPECT_EQ((*german)->FromEnglish("4 s of 20: press START when done", record),
             "4 s von 20: Drücken Sie START, wenn Sie fertig sind");
-  EXPECT_EQ((*german)->FromEnglish("4 s of 20: press START when done (sensor disconnected)", record),
-            "4 s von 20: Drücken Sie START, wenn Sie fertig sind (Sensor getrennt)");
+  EXPECT_EQ(
+      (*german)->FromEnglish("4 s of 20: press START when done (sensor disconnected)", record),
+      "4 s von 20: Drücken Sie START, wenn Sie fertig sind (Sensor getrennt)");
   EXPECT_EQ((*german)->FromEnglish("recorded-20261225-093000: right arm, 2 constraint(s)", record),
             "recorded-20261225-093000: rechter Arm, 2 Regel(n)");
+  // What record mode writes for a two-arm exercise (daemon/core/record_mode.cc).
+  const MessageId both[] = {MessageId::kRecordSavedBothArms};
+  EXPECT_EQ((*german)->FromEnglish("lift: both arms, 1 constraint(s)", both),
+            "lift: beide Arme, 1 Regel(n)");
   // A value that is itself one of the messages is translated too.
   const MessageId store[] = {MessageId::kStoreNotSaved, MessageId::kStoreDiskFull};
   EXPECT_EQ((*german)->FromEnglish("Results not saved yet: disk full", store),
