@@ -21,12 +21,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "daemon/fleet/fhir_resources.h"
 #include "daemon/store/session_store.h"
@@ -85,6 +84,17 @@ class FleetFault : public ::testing::Test {
   // Writes the unit's sessions (vtherapistd on the virtual clock) into db_.
   void RunUnit() { ASSERT_TRUE(unit_.Run(dir_ / "unit", Db())); }
   std::string Db() const { return (dir_ / "sessions.db").string(); }
+  // Overwrites the outbox row of `resource_id` with `payload` (no single quote in it), through
+  // the sqlite3 shell: the damage a unit's store could hold.
+  void OverwriteOutboxPayload(const std::string& resource_id, const std::string& payload) {
+    const std::string sql =
+        "UPDATE outbox SET payload = '" + payload + "' WHERE resource_id = '" + resource_id + "'";
+    std::ofstream(dir_ / "damage.sql") << sql << ";\n";
+    ASSERT_EQ(
+        std::system(("sqlite3 '" + Db() + "' <'" + (dir_ / "damage.sql").string() + "'").c_str()),
+        0)
+        << sql;
+  }
   test::UplinkProgram& Uplink() {
     if (!uplink_) {
       uplink_ = std::make_unique<test::UplinkProgram>(dir_ / "unit" / "vtherapist.toml", Db(),
@@ -266,12 +276,7 @@ TEST_F(FleetFault, AnOutboxRowWhoseIdCannotBeReadIsQuarantinedAndLeavesTheOutbox
     }
   }
   ASSERT_FALSE(damaged_id.empty());
-  const std::string sql =
-      "UPDATE outbox SET payload = '" + damaged + "' WHERE resource_id = '" + damaged_id + "'";
-  std::ofstream(dir_ / "damage.sql") << sql << ";\n";
-  ASSERT_EQ(
-      std::system(("sqlite3 '" + Db() + "' <'" + (dir_ / "damage.sql").string() + "'").c_str()), 0)
-      << sql;
+  ASSERT_NO_FATAL_FAILURE(OverwriteOutboxPayload(damaged_id, damaged));
   std::vector<std::string> expected = UnitResourceIds();
   expected.erase(std::find(expected.begin(), expected.end(), damaged_id));
 
@@ -299,6 +304,7 @@ TEST_F(FleetFault, AnOutboxRowWhoseMessageNamesAnotherIdIsQuarantinedAndLeavesTh
   // would be offered on every probe for ever and the uplink would never find its outbox empty.
   RunUnit();
   std::string damaged_id;
+  std::string other_id;
   std::string damaged;
   {
     auto store = SessionStore::OpenReadOnly(Db());
@@ -308,25 +314,18 @@ TEST_F(FleetFault, AnOutboxRowWhoseMessageNamesAnotherIdIsQuarantinedAndLeavesTh
       if (row.entry.resource_type != "Observation") continue;
       damaged_id = row.entry.resource_id;
       nlohmann::json resource = nlohmann::json::parse(row.entry.payload);
-      std::string other = damaged_id;
-      other.back() = other.back() == '0' ? '1' : '0';
-      resource["id"] = other;
+      other_id = damaged_id;
+      other_id.back() = other_id.back() == '0' ? '1' : '0';
+      resource["id"] = other_id;
       resource.erase("subject");
       damaged = resource.dump();
       break;
     }
   }
   ASSERT_FALSE(damaged_id.empty());
-  std::string other_id = damaged_id;
-  other_id.back() = other_id.back() == '0' ? '1' : '0';
   // The payload as an SQL literal (a JSON dump holds no single quote, but be sure).
   ASSERT_EQ(damaged.find('\''), std::string::npos);
-  const std::string sql =
-      "UPDATE outbox SET payload = '" + damaged + "' WHERE resource_id = '" + damaged_id + "'";
-  std::ofstream(dir_ / "damage.sql") << sql << ";\n";
-  ASSERT_EQ(
-      std::system(("sqlite3 '" + Db() + "' <'" + (dir_ / "damage.sql").string() + "'").c_str()), 0)
-      << sql;
+  ASSERT_NO_FATAL_FAILURE(OverwriteOutboxPayload(damaged_id, damaged));
   std::vector<std::string> expected = UnitResourceIds();
   expected.erase(std::find(expected.begin(), expected.end(), damaged_id));
 
@@ -342,7 +341,8 @@ TEST_F(FleetFault, AnOutboxRowWhoseMessageNamesAnotherIdIsQuarantinedAndLeavesTh
   // Kept whole at the hub, once, under the id it carried, with its reason.
   EXPECT_EQ(postgres_.Query(kDatabase,
                             "SELECT convert_from(payload, 'UTF8') FROM rejected_messages WHERE "
-                            "resource_id = '" + other_id + "' AND reason LIKE '%subject%'"),
+                            "resource_id = '" +
+                                other_id + "' AND reason LIKE '%subject%'"),
             damaged);
   EXPECT_EQ(postgres_.Count(kDatabase, "SELECT count(*) FROM rejected_messages"), 1);
 }
