@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <span>
 #include <system_error>
 #include <utility>
+#include <variant>
 
 #include "config/error_log.h"
 #include "config/language_code.h"
@@ -27,41 +30,31 @@ std::string JoinPlaceholders(const std::vector<std::string>& names) {
   return out;
 }
 
-// The placeholders' values (in the order they appear) when `text` is `pattern` with its
-// placeholders filled, each with a non-empty value; nullopt when it is not. A value ends at the
-// first place the literal after it follows, except the literal that ends the pattern, which
-// must end the text.
-std::optional<std::vector<MessageArg>> MatchPattern(std::string_view pattern,
-                                                    std::string_view text) {
-  std::vector<MessageArg> values;
-  size_t at = 0;  // in text
-  size_t i = 0;   // in pattern
-  while (i < pattern.size()) {
-    const size_t open = pattern.find('{', i);
-    const std::string_view literal = pattern.substr(i, open == std::string_view::npos ? open : open - i);
-    if (text.substr(at, literal.size()) != literal) return std::nullopt;
-    at += literal.size();
-    if (open == std::string_view::npos) break;
-    const size_t close = pattern.find('}', open);
-    if (close == std::string_view::npos) return std::nullopt;
-    const std::string_view name = pattern.substr(open + 1, close - open - 1);
-    i = close + 1;
-    const size_t next = pattern.find('{', i);
-    const std::string_view after = pattern.substr(i, next == std::string_view::npos ? next : next - i);
-    size_t end;
-    if (next == std::string_view::npos) {  // the pattern's last literal ends the text
-      if (text.size() < at + after.size() + 1 || !text.ends_with(after)) return std::nullopt;
-      end = text.size() - after.size();
-    } else {
-      if (after.empty()) return std::nullopt;  // two placeholders in a row: no boundary
-      end = text.find(after, at + 1);
-      if (end == std::string_view::npos) return std::nullopt;
+// `text` with each "{name}" of `args` replaced by its value; a message value is `messages`'s
+// text of that message.
+std::string FillPlaceholders(const Messages& messages, std::string_view text,
+                             std::span<const MessageArg> args) {
+  std::string out;
+  out.reserve(text.size() + 16);
+  for (size_t i = 0; i < text.size(); ++i) {
+    const size_t close = text[i] == '{' ? text.find('}', i) : std::string_view::npos;
+    if (close != std::string_view::npos) {
+      const std::string_view name = text.substr(i + 1, close - i - 1);
+      const auto arg = std::find_if(args.begin(), args.end(),
+                                    [&](const MessageArg& a) { return a.name == name; });
+      if (arg != args.end()) {
+        if (const MessageId* message = std::get_if<MessageId>(&arg->value)) {
+          out += messages.Text(*message);
+        } else {
+          out += std::get<std::string>(arg->value);
+        }
+        i = close;
+        continue;
+      }
     }
-    values.push_back(MessageArg{name, std::string(text.substr(at, end - at))});
-    at = end;
+    out += text[i];
   }
-  if (at != text.size()) return std::nullopt;
-  return values;
+  return out;
 }
 
 }  // namespace
@@ -81,57 +74,12 @@ std::shared_ptr<const Messages> Messages::English() {
 }
 
 std::string Messages::Format(MessageId id, std::initializer_list<MessageArg> args) const {
-  const std::string_view text = Text(id);
-  std::string out;
-  out.reserve(text.size() + 16);
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '{') {
-      const size_t close = text.find('}', i);
-      if (close != std::string_view::npos) {
-        const std::string_view name = text.substr(i + 1, close - i - 1);
-        const auto arg = std::find_if(args.begin(), args.end(),
-                                      [&](const MessageArg& a) { return a.name == name; });
-        if (arg != args.end()) {
-          out += arg->value;
-          i = close;
-          continue;
-        }
-      }
-    }
-    out += text[i];
-  }
-  return out;
+  return FillPlaceholders(*this, Text(id), std::span<const MessageArg>(args.begin(), args.size()));
 }
 
-std::string Messages::FromEnglish(std::string_view english,
-                                  std::span<const MessageId> ids) const {
-  for (const MessageId id : ids) {
-    std::optional<std::vector<MessageArg>> values = MatchPattern(EnglishMessage(id), english);
-    if (!values) continue;
-    for (MessageArg& value : *values) {
-      for (const MessageId word : ids) {
-        if (EnglishMessage(word) == value.value) value.value = std::string(Text(word));
-      }
-    }
-    const std::string_view text = Text(id);
-    std::string out;
-    for (size_t i = 0; i < text.size(); ++i) {
-      const size_t close = text[i] == '{' ? text.find('}', i) : std::string_view::npos;
-      if (close != std::string_view::npos) {
-        const std::string_view name = text.substr(i + 1, close - i - 1);
-        const auto value = std::find_if(values->begin(), values->end(),
-                                        [&](const MessageArg& v) { return v.name == name; });
-        if (value != values->end()) {
-          out += value->value;
-          i = close;
-          continue;
-        }
-      }
-      out += text[i];
-    }
-    return out;
-  }
-  return std::string(english);
+std::string Messages::Format(const MessageText& text) const {
+  if (!text.id) return text.verbatim;
+  return FillPlaceholders(*this, Text(*text.id), text.args);
 }
 
 std::string_view Messages::Phrase(motion::FeedbackPhrase phrase) const {

@@ -12,23 +12,16 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
-#include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "base/result.h"
 #include "config/message_id.h"
+#include "config/message_text.h"
 #include "motion/feedback_phrase.h"
 
 namespace vt::config {
-
-// A placeholder's value: Format(kRepetitionCount, {{"count", "2"}, {"total", "5"}}).
-struct MessageArg {
-  std::string_view name;
-  std::string value;
-};
 
 // The texts of one language.
 class Messages {
@@ -42,15 +35,11 @@ class Messages {
   const std::string& language() const { return language_; }
   // The text with its placeholders unfilled.
   std::string_view Text(MessageId id) const { return texts_[static_cast<int>(id)]; }
-  // The text with each "{name}" of `args` replaced by its value (placeholders without an
-  // argument are left as they are).
+  // The text with each "{name}" of `args` replaced by its value, a message value by that
+  // message's text in this language (placeholders without an argument are left as they are).
   std::string Format(MessageId id, std::initializer_list<MessageArg> args = {}) const;
-  // `english`, a text another part of the unit made from the built-in English of one of `ids`
-  // (EnglishMessage, its placeholders filled: "Recording in 3"), in this language: that message
-  // with the same values ("Aufnahme in 3"); a value that is itself the English of one of `ids`
-  // without placeholders is translated too ("disk full"). The first of `ids` that matches wins;
-  // `english` as it is when none does (a library's error text).
-  std::string FromEnglish(std::string_view english, std::span<const MessageId> ids) const;
+  // `text` in this language: its message formatted with its values, or its verbatim text.
+  std::string Format(const MessageText& text) const;
   // A compliance phrase's text; empty for kNone.
   std::string_view Phrase(motion::FeedbackPhrase phrase) const;
   // A repetition's score text, its band then its advice ("Good. Keep your elbow straight."): in

@@ -3,13 +3,13 @@
 namespace vt::config {
 namespace {
 
-struct MessageText {
+struct MessageEntry {
   std::string_view key;
   std::string_view english;  // empty: the English is the compliance phrase's own
 };
 
 // In MessageId's order.
-constexpr std::array<MessageText, kMessageCount> kMessages = {{
+constexpr std::array<MessageEntry, kMessageCount> kMessages = {{
     {"press_start_title", "Press START"},
     {"press_start_hint", "Press the START button to begin your exercise"},
     {"step_into_view_title", "Step into view"},
@@ -31,7 +31,7 @@ constexpr std::array<MessageText, kMessageCount> kMessages = {{
     {"spoken_repetition", "Repetition {count} of {total}: score {score}."},
     {"spoken_well_done", "Well done!"},
     {"spoken_well_done_score", "Well done! Your score is {score}."},
-    // As daemon/core/record_mode.cc writes them.
+    // What daemon/core/record_mode.cc shows.
     {"record_countdown_title", "Recording in {seconds}"},
     {"record_countdown_hint", "Stand still, then show the exercise once"},
     {"recording_title", "Recording"},
@@ -45,7 +45,7 @@ constexpr std::array<MessageText, kMessageCount> kMessages = {{
     {"record_not_saved_title", "Not saved"},
     {"record_cancelled", "Recording cancelled"},
     {"record_nobody_seen", "Nobody was seen during the recording"},
-    // As daemon/core/session_recorder.cc and store_fault.cc write them.
+    // What daemon/core/session_recorder.cc and store_fault.cc show.
     {"store_not_saved", "Results not saved yet: {reason}"},
     {"store_disk_full", "disk full"},
     {"store_read_only", "storage is read-only"},

@@ -39,8 +39,8 @@ enum class MessageId {
   kSpokenRepetition,
   kSpokenWellDone,
   kSpokenWellDoneScore,
-  // The therapist's recording screen. daemon/core/record_mode.h writes these in English (its
-  // journal lines stay English); the screen shows them in its language (Messages::FromEnglish).
+  // The therapist's recording screen: daemon/core/record_mode.h hands them to the screen with
+  // their values (config/message_text.h), which says them in its language; its journal, in English.
   kRecordCountdownTitle,
   kRecordCountdownHint,
   kRecordingTitle,
@@ -53,8 +53,8 @@ enum class MessageId {
   kRecordNotSavedTitle,
   kRecordCancelled,
   kRecordNobodySeen,
-  // The store's line on every screen (daemon/core/session_recorder.h, ScreenNotice), made in
-  // English the same way, and the reasons it names (daemon/core/store_fault.h).
+  // The store's line on every screen (daemon/core/session_recorder.h, ScreenNotice), handed over
+  // the same way, and the reasons it names (daemon/core/store_fault.h; the journal's words too).
   kStoreNotSaved,
   kStoreDiskFull,
   kStoreReadOnly,

@@ -1,6 +1,7 @@
 # render: the scene description (what to draw, testable without a GL context), the offscreen GL
 # renderer (EGL device/surfaceless, OSMesa loaded at run time), text and the frame sinks (PNG,
-# DRM/KMS, a Wayland window drawn into through EGL on the compositor's display). Text is shaped by
+# DRM/KMS drawn into through EGL on the card's GBM device, a Wayland window drawn into through EGL
+# on the compositor's display). Text is shaped by
 # HarfBuzz and rasterised by FreeType (render/font_face.h).
 # Every .cc in this folder belongs to it.
 #
@@ -10,7 +11,7 @@
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(render ${render_sources})
 pkg_check_modules(VT_RENDER_DEPS REQUIRED IMPORTED_TARGET egl libpng freetype2 harfbuzz
-                  libdrm wayland-client wayland-egl)
+                  libdrm gbm wayland-client wayland-egl)
 target_link_libraries(render PUBLIC motion vision PRIVATE PkgConfig::VT_RENDER_DEPS ${CMAKE_DL_LIBS})
 vt_warnings(render)
 

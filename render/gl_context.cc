@@ -143,6 +143,7 @@ struct GlContext::State {
   // connection closed would be handed to the next connection malloc places there.
   EGLSurface surface = EGL_NO_SURFACE;
   bool owns_display = false;
+  uint32_t window_format = 0;  // the config's EGL_NATIVE_VISUAL_ID, for a window
   const OsMesaLibrary* osmesa = nullptr;
   OsMesaContextHandle osmesa_context = nullptr;
   std::vector<uint8_t> osmesa_buffer;
@@ -169,9 +170,42 @@ struct GlContext::State {
 
 namespace {
 
-// The first of `display`'s configs matching `attribs`, preferring one without alpha for a
-// window (an opaque XRGB buffer: the compositor blends nothing under the kiosk).
-Result<EGLConfig> ChooseConfig(EGLDisplay display, const EGLint* attribs, bool opaque) {
+// "XR24" for DRM_FORMAT_XRGB8888: a fourcc's four characters.
+std::string FourccName(EGLint fourcc) {
+  std::string name;
+  for (int shift = 0; shift < 32; shift += 8) {
+    const char c = static_cast<char>((static_cast<uint32_t>(fourcc) >> shift) & 0xff);
+    name += (c >= ' ' && c <= '~') ? c : '?';
+  }
+  return name;
+}
+
+// The attributes every context's config asks for: 8-bit colour, 24-bit depth, the API's
+// renderable bit; a window surface for a window, else a pbuffer (a config that offers it exists on
+// both offscreen platforms; the context is then made current with no surface at all,
+// EGL_KHR_surfaceless_context, and draws into its own FBO).
+std::array<EGLint, 13> ConfigAttribs(bool gles, bool window) {
+  return {EGL_SURFACE_TYPE,
+          window ? EGL_WINDOW_BIT : EGL_PBUFFER_BIT,
+          EGL_RENDERABLE_TYPE,
+          gles ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
+          EGL_RED_SIZE,
+          8,
+          EGL_GREEN_SIZE,
+          8,
+          EGL_BLUE_SIZE,
+          8,
+          EGL_DEPTH_SIZE,
+          24,
+          EGL_NONE};
+}
+
+// The first of `display`'s configs matching `attribs`. For a window: one whose native visual is
+// `native_visual` when that is set (a GBM surface's buffers have one format, and Mesa lists its
+// 10-bit configs first: "at least 8 bits" matches XR30 before XR24), else preferring one without
+// alpha (an opaque XRGB buffer: the compositor blends nothing under the kiosk).
+Result<EGLConfig> ChooseConfig(EGLDisplay display, const EGLint* attribs, bool opaque,
+                               EGLint native_visual = 0) {
   constexpr EGLint kMaxConfigs = 64;
   std::array<EGLConfig, kMaxConfigs> configs{};
   EGLint count = 0;
@@ -179,6 +213,21 @@ Result<EGLConfig> ChooseConfig(EGLDisplay display, const EGLint* attribs, bool o
           EGL_TRUE ||
       count < 1) {
     return Error{"", 0, EglFailure("eglChooseConfig").reason + (count < 1 ? " (no config)" : "")};
+  }
+  if (native_visual != 0) {
+    std::string found;
+    for (EGLint i = 0; i < count; ++i) {
+      EGLint visual = 0;
+      if (eglGetConfigAttrib(display, configs[i], EGL_NATIVE_VISUAL_ID, &visual) != EGL_TRUE) {
+        continue;
+      }
+      if (visual == native_visual) return configs[i];
+      const std::string name = FourccName(visual);
+      if (found.find(name) == std::string::npos) found += (found.empty() ? "" : ", ") + name;
+    }
+    return Error{"", 0,
+                 "eglChooseConfig: no config of the window's format " + FourccName(native_visual) +
+                     " (found " + (found.empty() ? "none" : found) + ")"};
   }
   for (EGLint i = 0; opaque && i < count; ++i) {
     EGLint alpha = -1;
@@ -209,23 +258,9 @@ Status CreateEglContext(EGLDisplay display, GlProfile profile, const NativeWindo
           "; ";
       continue;
     }
-    // Pbuffer-capable configs exist on both offscreen platforms; the context is then made current
-    // with no surface at all (EGL_KHR_surfaceless_context) and draws into its own FBO.
-    const std::array<EGLint, 13> config_attribs = {
-        EGL_SURFACE_TYPE,
-        window.empty() ? EGL_PBUFFER_BIT : EGL_WINDOW_BIT,
-        EGL_RENDERABLE_TYPE,
-        gles ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
-        EGL_RED_SIZE,
-        8,
-        EGL_GREEN_SIZE,
-        8,
-        EGL_BLUE_SIZE,
-        8,
-        EGL_DEPTH_SIZE,
-        24,
-        EGL_NONE};
-    auto config = ChooseConfig(display, config_attribs.data(), !window.empty());
+    const auto config_attribs = ConfigAttribs(gles, !window.empty());
+    auto config = ChooseConfig(display, config_attribs.data(), !window.empty(),
+                               static_cast<EGLint>(window.gbm_format));
     if (!config.ok()) {
       failures += config.error().reason + "; ";
       continue;
@@ -246,16 +281,20 @@ Status CreateEglContext(EGLDisplay display, GlProfile profile, const NativeWindo
     }
     state->egl_context = context;
     if (!window.empty()) {
-      state->surface =
-          eglCreatePlatformWindowSurface(display, *config, window.wayland_window, nullptr);
+      void* native = window.is_gbm() ? window.gbm_surface : window.wayland_window;
+      state->surface = eglCreatePlatformWindowSurface(display, *config, native, nullptr);
       if (state->surface == EGL_NO_SURFACE) return EglFailure("eglCreatePlatformWindowSurface");
+      EGLint visual = 0;
+      eglGetConfigAttrib(display, *config, EGL_NATIVE_VISUAL_ID, &visual);
+      state->window_format = static_cast<uint32_t>(visual);
     }
     if (eglMakeCurrent(display, state->surface, state->surface, context) != EGL_TRUE) {
       return EglFailure(window.empty() ? "eglMakeCurrent (surfaceless)" : "eglMakeCurrent");
     }
     // The sink waits for the compositor's frame callbacks itself, with a time limit; Mesa's own
-    // wait in eglSwapBuffers would block for good on a window that is not shown.
-    if (!window.empty() && eglSwapInterval(display, 0) != EGL_TRUE) {
+    // wait in eglSwapBuffers would block for good on a window that is not shown. (On GBM a swap
+    // never waits: the sink's page flips pace the frames.)
+    if (!window.empty() && !window.is_gbm() && eglSwapInterval(display, 0) != EGL_TRUE) {
       return EglFailure("eglSwapInterval(0)");
     }
     state->gles = gles;
@@ -341,6 +380,24 @@ Result<std::unique_ptr<GlContext::State>> CreateEglWayland(GlProfile profile,
   return state;
 }
 
+Result<std::unique_ptr<GlContext::State>> CreateEglGbm(GlProfile profile,
+                                                       const NativeWindow& window) {
+  if (!window.is_gbm()) {
+    return Error{"", 0, "egl-gbm draws into a GBM surface, and only the kms sink makes one"};
+  }
+  PinDriver();
+  EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_GBM_KHR, window.gbm_device, nullptr);
+  if (display == EGL_NO_DISPLAY) return EglFailure("eglGetPlatformDisplay(EGL_PLATFORM_GBM_KHR)");
+  auto state = std::make_unique<GlContext::State>();
+  state->backend = GlBackend::kEglGbm;
+  // The device's own display, as a Wayland connection's is (above): ended with the context, and
+  // by the sink before it destroys the device (TerminateGbmDisplay).
+  state->owns_display = true;
+  auto made = CreateEglContext(display, profile, window, state.get());
+  if (!made.ok()) return made.error();
+  return state;
+}
+
 Result<std::unique_ptr<GlContext::State>> CreateOsMesa(GlProfile profile) {
   if (profile == GlProfile::kGles3) return Error{"", 0, "OSMesa offers no OpenGL ES context"};
   auto library = LoadOsMesa();
@@ -381,11 +438,14 @@ Result<std::unique_ptr<GlContext::State>> CreateOsMesa(GlProfile profile) {
 
 Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfile profile,
                                                       const NativeWindow& window) {
-  if (!window.empty() && backend != GlBackend::kAuto && backend != GlBackend::kEglWayland) {
+  const GlBackend window_backend = window.is_gbm() ? GlBackend::kEglGbm : GlBackend::kEglWayland;
+  if (!window.empty() && backend != GlBackend::kAuto && backend != window_backend) {
     return Error{"", 0,
-                 "a window is drawn into through egl-wayland only, not " +
-                     std::string(GlBackendName(backend))};
+                 std::string(window.is_gbm() ? "a GBM surface" : "a Wayland window") +
+                     " is drawn into through " + std::string(GlBackendName(window_backend)) +
+                     " only, not " + std::string(GlBackendName(backend))};
   }
+  if (window.is_gbm() || backend == GlBackend::kEglGbm) return CreateEglGbm(profile, window);
   if (!window.empty() || backend == GlBackend::kEglWayland) {
     return CreateEglWayland(profile, window);
   }
@@ -398,6 +458,7 @@ Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfi
       return CreateOsMesa(profile);
     case GlBackend::kAuto:
     case GlBackend::kEglWayland:
+    case GlBackend::kEglGbm:
       break;
   }
   std::string failures;
@@ -413,14 +474,39 @@ Result<std::unique_ptr<GlContext::State>> CreateState(GlBackend backend, GlProfi
 
 }  // namespace
 
+Status CheckGbmWindowSupport(void* gbm_device, uint32_t format) {
+  EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_GBM_KHR, gbm_device, nullptr);
+  if (display == EGL_NO_DISPLAY) return EglFailure("eglGetPlatformDisplay(EGL_PLATFORM_GBM_KHR)");
+  if (eglInitialize(display, nullptr, nullptr) != EGL_TRUE) {
+    return EglFailure("eglInitialize(EGL_PLATFORM_GBM_KHR)");
+  }
+  std::string failures;
+  for (const bool gles : {false, true}) {
+    const auto attribs = ConfigAttribs(gles, /*window=*/true);
+    auto config =
+        ChooseConfig(display, attribs.data(), /*opaque=*/true, static_cast<EGLint>(format));
+    if (config.ok()) return {};
+    failures += std::string(gles ? "OpenGL ES 3: " : "OpenGL: ") + config.error().reason +
+                (gles ? "" : "; ");
+  }
+  eglTerminate(display);
+  return Error{"", 0, failures};
+}
+
+void TerminateGbmDisplay(void* gbm_device) {
+  EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_GBM_KHR, gbm_device, nullptr);
+  if (display != EGL_NO_DISPLAY) eglTerminate(display);
+}
+
 Result<GlBackend> ParseGlBackend(std::string_view name) {
   for (const GlBackend each : {GlBackend::kAuto, GlBackend::kEglDevice, GlBackend::kEglSurfaceless,
-                               GlBackend::kOsMesa, GlBackend::kEglWayland}) {
+                               GlBackend::kOsMesa, GlBackend::kEglWayland, GlBackend::kEglGbm}) {
     if (name == GlBackendName(each)) return each;
   }
-  return Error{"", 0,
-               "unknown GL back end '" + std::string(name) +
-                   "' (expected auto, egl-device, egl-surfaceless, osmesa or egl-wayland)"};
+  return Error{
+      "", 0,
+      "unknown GL back end '" + std::string(name) +
+          "' (expected auto, egl-device, egl-surfaceless, osmesa, egl-wayland or egl-gbm)"};
 }
 
 GlContext::GlContext(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -465,6 +551,8 @@ Status GlContext::MakeCurrent() const {
   }
   return {};
 }
+
+uint32_t GlContext::window_format() const { return state_->window_format; }
 
 Status GlContext::SwapBuffers() const {
   if (state_->surface == EGL_NO_SURFACE) {

@@ -16,10 +16,13 @@ enum class GlBackend {
   // EGL_KHR_platform_wayland: a window on the compositor (the wayland sink's own context; not a
   // [render] backend choice, since only a window sink can make one).
   kEglWayland,
+  // EGL_KHR_platform_gbm: the scanout buffers of the kms sink's card (its own context, likewise
+  // not a [render] choice).
+  kEglGbm,
 };
 
 // "auto", "egl-device", "egl-surfaceless", "osmesa", as configuration files spell it, and
-// "egl-wayland".
+// "egl-wayland", "egl-gbm".
 constexpr std::string_view GlBackendName(GlBackend backend) {
   switch (backend) {
     case GlBackend::kAuto:
@@ -32,6 +35,8 @@ constexpr std::string_view GlBackendName(GlBackend backend) {
       return "osmesa";
     case GlBackend::kEglWayland:
       return "egl-wayland";
+    case GlBackend::kEglGbm:
+      return "egl-gbm";
   }
   return "unknown";
 }

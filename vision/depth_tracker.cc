@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vision/depth_upper_body_detection.h"
+#include "vision/reported_joints.h"
 
 namespace vt::vision {
 namespace {
@@ -18,11 +19,6 @@ constexpr double kFullSupportPoints = 25.0;
 // Frame interval assumed when timestamps are missing or not increasing, seconds (30 fps).
 constexpr double kDefaultFrameS = 1.0 / 30.0;
 
-// A proposal the arm is started from when it is at least this confident.
-constexpr double kMinProposalConfidence = 0.3;
-
-bool Confident(const JointProposal& p) { return p.found && p.confidence >= kMinProposalConfidence; }
-
 // The arm hypotheses the part proposals give for the arm of `shoulder`: elbow and wrist where
 // both were proposed, and the arm reaching for the proposed hand, straight or bent
 // (ArmHypothesesFromHand). A pair both confident goes first, so the fit keeps it unless tracking
@@ -33,11 +29,11 @@ void AddProposedArms(const JointProposals& proposals, int shoulder, const UpperB
   const int first = side == 0 ? kProposeShoulderLeft : kProposeShoulderRight;
   const JointProposal& elbow = proposals[static_cast<size_t>(first + 1)];
   const JointProposal& wrist = proposals[static_cast<size_t>(first + 2)];
-  if (Confident(elbow) && Confident(wrist)) {
+  if (ProposalConfident(elbow) && ProposalConfident(wrist)) {
     hypotheses->insert(hypotheses->begin(), {elbow.position, wrist.position});
   }
   const JointProposal& hand = proposals[static_cast<size_t>(first + 3)];
-  if (Confident(hand)) {
+  if (ProposalConfident(hand)) {
     const auto reaching = ArmHypothesesFromHand(pose, shoulder, hand.position);
     hypotheses->insert(hypotheses->end(), reaching.begin() + 1, reaching.end());
   }
@@ -49,7 +45,9 @@ void AddProposedArms(const JointProposals& proposals, int shoulder, const UpperB
 // (EnforceUpperBodyConstraints). False unless the head and both shoulders were proposed
 // confidently; the shape-based detector (DetectTrunk) then has its turn.
 bool PlaceFromProposals(const JointProposals& proposals, UpperBodyPose* pose) {
-  auto confident = [&](int joint) { return Confident(proposals[static_cast<size_t>(joint)]); };
+  auto confident = [&](int joint) {
+    return ProposalConfident(proposals[static_cast<size_t>(joint)]);
+  };
   if (!confident(kProposeHead) || !confident(kProposeShoulderLeft) ||
       !confident(kProposeShoulderRight)) {
     return false;
@@ -94,27 +92,10 @@ bool TrunkFarFromProposals(const JointProposals& proposals, const UpperBodyPose&
                                         {kProposeShoulderRight, kUpperShoulderR}};
   for (const auto& [proposed, fitted] : joints) {
     const JointProposal& p = proposals[static_cast<size_t>(proposed)];
-    if (!Confident(p)) return false;
+    if (!ProposalConfident(p)) return false;
     if ((p.position - pose.joints[static_cast<size_t>(fitted)]).norm() <= kTrunkLostM) return false;
   }
   return true;
-}
-
-// Moves each shoulder, elbow and wrist of `pose` toward its proposal by `pull` times the
-// proposal's confidence, where the proposal is confident and within kMaxPullM of the joint (a
-// farther one is more likely a misclassified patch than the joint).
-void PullTowardProposals(const JointProposals& proposals, double pull, UpperBodyPose* pose) {
-  constexpr double kMaxPullM = 0.15;
-  for (const int shoulder : {kUpperShoulderL, kUpperShoulderR}) {
-    const int first = shoulder == kUpperShoulderL ? kProposeShoulderLeft : kProposeShoulderRight;
-    for (int k = 0; k < 3; ++k) {
-      const JointProposal& p = proposals[static_cast<size_t>(first + k)];
-      Eigen::Vector3d& joint = pose->joints[static_cast<size_t>(shoulder + k)];
-      if (!Confident(p)) continue;
-      if ((p.position - joint).norm() > kMaxPullM) continue;
-      joint += pull * p.confidence * (p.position - joint);
-    }
-  }
 }
 
 }  // namespace
@@ -254,6 +235,7 @@ DepthTrackedBody DepthTracker::TrackEvidence(const DepthEvidence& evidence,
   UpperBodyPose reported = pose_;
   if (proposals && options_.proposal_pull > 0.0) {
     PullTowardProposals(*proposals, options_.proposal_pull, &reported);
+    ReplaceDisputedJoints(*proposals, &reported, &conf);
   }
   const auto& j = reported.joints;
   const Eigen::Vector3d neck = j[kUpperTop] + 0.3 * (j[kUpperHead] - j[kUpperTop]);

@@ -61,7 +61,9 @@ struct DepthTrackerOptions {
   // from the joints the parts propose (vision/part_proposals.h), which need no previous pose.
   std::shared_ptr<const PartForest> parts;
   // With `parts`: how far, in [0, 1] times a proposal's confidence, each reported shoulder, elbow
-  // and wrist moves from the fitted model toward its proposal (0: the fit as it is).
+  // and wrist moves from the fitted model toward its proposal within kProposalDisputeM; one
+  // farther than that is reported where its proposal is (vision/reported_joints.h; 0: the fit as
+  // it is).
   double proposal_pull = 0.5;
 };
 

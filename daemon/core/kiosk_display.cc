@@ -42,10 +42,11 @@ Result<std::unique_ptr<render::FrameSink>> OpenSink(const config::RenderConfig& 
   options.device = config.kms_device;
   options.width = config.width;
   options.height = config.height;
+  // An offscreen back end chosen in [render] draws into its own framebuffer: dumb buffers then.
+  options.draw_through_gbm = config.backend == render::GlBackend::kAuto;
   auto kms = render::KmsSink::TryOpen(options);
   if (!kms) return kms.error();
-  *description =
-      "kms " + std::to_string((*kms)->mode_width()) + "x" + std::to_string((*kms)->mode_height());
+  *description = "kms " + (*kms)->Describe();
   return std::unique_ptr<render::FrameSink>(std::move(*kms));
 }
 
@@ -98,7 +99,8 @@ Result<std::unique_ptr<KioskDisplay>> KioskDisplay::Open(const config::RenderCon
   options.height = config.height;
   options.samples = config.samples;
   options.context.backend = config.backend;
-  options.context.window = (*sink)->window();  // a Wayland window is drawn into directly
+  // A Wayland window or the card's GBM surface is drawn into directly.
+  options.context.window = (*sink)->window();
   std::unique_ptr<KioskDisplay> display(new KioskDisplay);
   if (drawing == Drawing::kOwnThread) {
     // Read by Mesa when the display thread makes its GL context, below.

@@ -6,6 +6,7 @@
 #include <system_error>
 #include <utility>
 
+#include "config/message_catalogue.h"
 #include "daemon/core/clock.h"
 #include "daemon/core/demonstration_import.h"
 
@@ -30,6 +31,21 @@ bool Pressed(const std::vector<hal::ButtonEvent>& buttons, hal::Button button) {
 
 }  // namespace
 
+config::MessageText RecordSavedText(const std::string& name, std::string_view arm,
+                                    size_t constraints) {
+  using config::MessageId;
+  const std::string count = std::to_string(constraints);
+  std::optional<MessageId> id;
+  if (arm == "left") id = MessageId::kRecordSavedLeftArm;
+  if (arm == "right") id = MessageId::kRecordSavedRightArm;
+  if (arm == "both") id = MessageId::kRecordSavedBothArms;
+  if (!id) {
+    return config::MessageText::Verbatim(name + ": " + std::string(arm) + " arm, " + count +
+                                         " constraint(s)");
+  }
+  return {*id, {{"name", name}, {"count", count}}};
+}
+
 RecordMode::RecordMode(const config::RecordConfig& config, ClockKind clock)
     : config_(config), clock_(clock) {}
 
@@ -46,24 +62,29 @@ void RecordMode::Begin(double now_s) {
   std::fprintf(stderr, "vtherapistd: record: starting\n");
 }
 
-void RecordMode::Show(double now_s, std::string title, std::string detail) {
+std::string RecordMode::title() const { return config::Messages::English()->Format(title_); }
+
+std::string RecordMode::detail() const { return config::Messages::English()->Format(detail_); }
+
+void RecordMode::Show(double now_s, config::MessageText title, config::MessageText detail) {
   phase_ = Phase::kResult;
   phase_since_s_ = now_s;
   title_ = std::move(title);
   detail_ = std::move(detail);
-  std::fprintf(stderr, "vtherapistd: record: %s: %s\n", title_.c_str(), detail_.c_str());
+  std::fprintf(stderr, "vtherapistd: record: %s: %s\n", this->title().c_str(),
+               this->detail().c_str());
 }
 
 void RecordMode::Tick(double now_s, const std::vector<hal::ButtonEvent>& buttons,
                       hal::SourceStatus status, const hal::BodyFrame& frame,
                       const std::vector<std::string>& joint_names) {
-  char text[160];
+  using config::MessageId;
   switch (phase_) {
     case Phase::kOff:
       return;
     case Phase::kCountdown:
       if (Pressed(buttons, hal::Button::kStop)) {
-        Show(now_s, "Not saved", "Recording cancelled");
+        Show(now_s, {MessageId::kRecordNotSavedTitle}, {MessageId::kRecordCancelled});
         return;
       }
       if (now_s - phase_since_s_ >= config_.countdown_s) {
@@ -72,10 +93,10 @@ void RecordMode::Tick(double now_s, const std::vector<hal::ButtonEvent>& buttons
         capture_.emplace(joint_names, "recorded on the unit " + Timestamp(clock_, now_s));
         break;  // this tick's frame is the capture's first
       }
-      std::snprintf(text, sizeof text, "Recording in %.0f",
-                    std::ceil(config_.countdown_s - (now_s - phase_since_s_)));
-      title_ = text;
-      detail_ = "Stand still, then show the exercise once";
+      title_ = {MessageId::kRecordCountdownTitle,
+                {{"seconds",
+                  config::WholeNumber(std::ceil(config_.countdown_s - (now_s - phase_since_s_)))}}};
+      detail_ = {MessageId::kRecordCountdownHint};
       return;
     case Phase::kCapturing:
       break;
@@ -95,28 +116,34 @@ void RecordMode::Tick(double now_s, const std::vector<hal::ButtonEvent>& buttons
     Finish(now_s, false);
     return;
   }
-  title_ = "Recording";
-  std::snprintf(text, sizeof text, "%.0f s of %.0f: press START when done%s", std::floor(elapsed),
-                config_.seconds,
-                status == hal::SourceStatus::kDisconnected ? " (sensor disconnected)" : "");
-  detail_ = text;
+  title_ = {MessageId::kRecordingTitle};
+  detail_ = {status == hal::SourceStatus::kDisconnected ? MessageId::kRecordingProgressNoSensor
+                                                        : MessageId::kRecordingProgress,
+             {{"elapsed", config::WholeNumber(std::floor(elapsed))},
+              {"limit", config::WholeNumber(config_.seconds)}}};
 }
 
 void RecordMode::Finish(double now_s, bool cancelled) {
+  using config::MessageId;
+  using config::MessageText;
   StreamCapture capture = std::move(*capture_);
   capture_.reset();
+  const MessageText not_saved{MessageId::kRecordNotSavedTitle};
   if (cancelled) {
-    Show(now_s, "Not saved", "Recording cancelled");
+    Show(now_s, not_saved, {MessageId::kRecordCancelled});
     return;
   }
   if (capture.frames() < 2) {
-    Show(now_s, "Not saved", "Nobody was seen during the recording");
+    Show(now_s, not_saved, {MessageId::kRecordNobodySeen});
     return;
   }
+  // The errors below are a library's words with a path or the OS's reason, which no catalogue
+  // has: shown as they are.
   bool could_not_write = false;
   auto motion = FitCapturedStream(capture, "vtherapistd", &could_not_write);
   if (!motion) {
-    Show(now_s, "Not saved", could_not_write ? motion.error().Message() : motion.error().reason);
+    Show(now_s, not_saved,
+         MessageText::Verbatim(could_not_write ? motion.error().Message() : motion.error().reason));
     return;
   }
   std::error_code ec;
@@ -127,14 +154,12 @@ void RecordMode::Finish(double now_s, bool cancelled) {
   options.source = capture.stream().Metadata("source");
   auto saved = SaveDemonstration(*motion, options);
   if (!saved) {
-    Show(now_s, "Not saved", saved.error().Message());
+    Show(now_s, not_saved, MessageText::Verbatim(saved.error().Message()));
     return;
   }
   saved_.push_back(options.name);
-  const std::string arm = saved->entry.arm == "both" ? "both arms" : saved->entry.arm + " arm";
-  std::string detail = options.name + ": " + arm + ", " +
-                       std::to_string(saved->entry.constraints.size()) + " constraint(s)";
-  Show(now_s, "Exercise saved", detail);
+  Show(now_s, {MessageId::kRecordSavedTitle},
+       RecordSavedText(options.name, saved->entry.arm, saved->entry.constraints.size()));
 }
 
 }  // namespace vt::daemon

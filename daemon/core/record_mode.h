@@ -5,11 +5,14 @@
 // the capture early, STOP cancels it. Driven tick by tick with the time passed in; never throws.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "config/daemon_config.h"
+#include "config/message_text.h"
 #include "daemon/core/stream_capture.h"
 #include "daemon/store/records.h"
 #include "hal/body_frame.h"
@@ -17,6 +20,12 @@
 #include "hal/buttons.h"
 
 namespace vt::daemon {
+
+// The line under "Exercise saved" for the entry `name` with the moving `arm` ("left", "right",
+// "both") and `constraints` rules: kRecordSavedLeftArm, ...; another arm ("none") as English
+// words, as no catalogue has them ("name: none arm, 0 constraint(s)").
+config::MessageText RecordSavedText(const std::string& name, std::string_view arm,
+                                    size_t constraints);
 
 class RecordMode {
  public:
@@ -35,24 +44,27 @@ class RecordMode {
 
   Phase phase() const { return phase_; }
   bool active() const { return phase_ != Phase::kOff; }
-  // What the screen says: "Recording in 3" / "Recording" / "Exercise saved" / "Not saved", and
-  // the line under it.
-  const std::string& title() const { return title_; }
-  const std::string& detail() const { return detail_; }
+  // What the screen says, for it to put in its language: "Recording in 3" / "Recording" /
+  // "Exercise saved" / "Not saved", and the line under it (a library's error as it is).
+  const config::MessageText& title_message() const { return title_; }
+  const config::MessageText& detail_message() const { return detail_; }
+  // The same in built-in English, for the journal and STATUS=.
+  std::string title() const;
+  std::string detail() const;
   // The entries saved since start, by name.
   const std::vector<std::string>& saved() const { return saved_; }
 
  private:
   void Finish(double now_s, bool cancelled);
-  void Show(double now_s, std::string title, std::string detail);
+  void Show(double now_s, config::MessageText title, config::MessageText detail);
 
   config::RecordConfig config_;
   ClockKind clock_;
   Phase phase_ = Phase::kOff;
   double phase_since_s_ = 0;
   std::optional<StreamCapture> capture_;
-  std::string title_;
-  std::string detail_;
+  config::MessageText title_;
+  config::MessageText detail_;
   std::vector<std::string> saved_;
 };
 

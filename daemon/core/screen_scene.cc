@@ -15,23 +15,6 @@ namespace {
 
 using config::MessageId;
 
-// What other parts of the unit write in English for the screen, and the words they put in it
-// (config/message_id.h): shown in the screen's language by Messages::FromEnglish.
-constexpr MessageId kRecordScreenTexts[] = {
-    MessageId::kRecordCountdownTitle, MessageId::kRecordCountdownHint,
-    MessageId::kRecordingTitle,       MessageId::kRecordingProgressNoSensor,
-    MessageId::kRecordingProgress,    MessageId::kRecordSavedTitle,
-    MessageId::kRecordSavedLeftArm,   MessageId::kRecordSavedRightArm,
-    MessageId::kRecordSavedBothArms,  MessageId::kRecordNotSavedTitle,
-    MessageId::kRecordCancelled,      MessageId::kRecordNobodySeen,
-};
-constexpr MessageId kStoreNoticeTexts[] = {
-    MessageId::kStoreNotSaved,   MessageId::kStoreDiskFull,   MessageId::kStoreReadOnly,
-    MessageId::kStoreDiskError,  MessageId::kStoreCannotOpen, MessageId::kStoreBusy,
-    MessageId::kStoreRefused,    MessageId::kStoreAllSaved,   MessageId::kOutboxFull,
-    MessageId::kOutboxWaiting,
-};
-
 std::string ScoreLine(const config::Messages& m, double score) {
   return m.Format(MessageId::kScore, {{"score", config::WholeNumber(score)}});
 }
@@ -148,10 +131,10 @@ render::Scene StateScreen(const Session& session, const PatientView& patient,
 
 render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
                                render::FigureLayout layout, double aspect,
-                               std::string_view store_notice, ScreenAvatars avatars) {
+                               const config::MessageText& store_notice, ScreenAvatars avatars) {
   render::Scene scene = StateScreen(session, patient, layout, aspect, avatars);
   if (!store_notice.empty()) {
-    const std::string text = session.messages().FromEnglish(store_notice, kStoreNoticeTexts);
+    const std::string text = session.messages().Format(store_notice);
     render::TextDrawable notice =
         render::CentredLine(text, kStoreNoticeY, kStoreNoticeHeight, false);
     notice.panel = render::Rgba{1.0f, 1.0f, 1.0f, 0.85f};
@@ -163,8 +146,8 @@ render::Scene BuildScreenScene(const Session& session, const PatientView& patien
 render::Scene BuildRecordScreen(const RecordMode& record, const config::Messages& messages,
                                 const PatientView& demonstrator, double aspect,
                                 render::Avatar* avatar) {
-  const std::string title = messages.FromEnglish(record.title(), kRecordScreenTexts);
-  const std::string detail = messages.FromEnglish(record.detail(), kRecordScreenTexts);
+  const std::string title = messages.Format(record.title_message());
+  const std::string detail = messages.Format(record.detail_message());
   render::RecordingFrame frame;
   frame.title = title;
   frame.detail = detail;

@@ -9,8 +9,9 @@
 #include <cstdint>
 #include <span>
 #include <string>
-#include <string_view>
 
+#include "config/message_catalogue.h"
+#include "config/message_text.h"
 #include "daemon/core/record_mode.h"
 #include "daemon/core/session.h"
 #include "render/avatar.h"
@@ -33,12 +34,13 @@ struct ScreenAvatars {
 };
 
 // The scene for `session`'s state, framed for `aspect` (width / height), in the session's
-// language. `store_notice`, when not empty, is a line about the results in English
-// ("Results not saved yet: disk full", daemon/core/session_recorder.h), shown in that language
-// on a light panel under the screen's top line, on every screen.
+// language. `store_notice`, when not empty, is the line about the results
+// (StoreRecorder::ScreenNotice: "Results not saved yet: disk full"), said in that language on a
+// light panel under the screen's top line, on every screen.
 render::Scene BuildScreenScene(const Session& session, const PatientView& patient,
                                render::FigureLayout layout, double aspect,
-                               std::string_view store_notice = {}, ScreenAvatars avatars = {});
+                               const config::MessageText& store_notice = {},
+                               ScreenAvatars avatars = {});
 
 // Where the store's notice goes, fractions of the screen height: its top and its line height.
 inline constexpr double kStoreNoticeY = 0.21;  // under an instruction of two lines

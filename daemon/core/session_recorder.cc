@@ -254,17 +254,18 @@ int64_t StoreRecorder::session_id() const {
   return session_row_id_;
 }
 
-std::string StoreRecorder::ScreenNotice(double now_s) const {
+config::MessageText StoreRecorder::ScreenNotice(double now_s) const {
+  using config::MessageId;
   const std::lock_guard<std::mutex> lock(mutex_);
   if (fault_ != StoreFault::kNone) {
-    return "Results not saved yet: " + std::string(StoreFaultText(fault_));
+    return {MessageId::kStoreNotSaved, {{"reason", *StoreFaultMessage(fault_)}}};
   }
-  if (now_s - saved_at_s_ < kSavedNoticeS) return "All results saved";
-  if (outbox_.refused > 0) return "Results outbox full: new results stay on this unit";
+  if (now_s - saved_at_s_ < kSavedNoticeS) return {MessageId::kStoreAllSaved};
+  if (outbox_.refused > 0) return {MessageId::kOutboxFull};
   if (outbox_.pending >= kOutboxScreenRows) {
-    return std::to_string(outbox_.pending) + " results waiting to be sent to the clinic";
+    return {MessageId::kOutboxWaiting, {{"count", std::to_string(outbox_.pending)}}};
   }
-  return "";
+  return {};
 }
 
 std::string StoreRecorder::StatusText() const {

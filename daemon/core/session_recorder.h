@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "config/daemon_config.h"
+#include "config/message_text.h"
 #include "daemon/core/exercise_runner.h"
 #include "daemon/core/pending_writes.h"
 #include "daemon/core/store_fault.h"
@@ -111,11 +112,12 @@ class StoreRecorder : public SessionRecorder {
   // The store's row id of the session in progress (0 outside one, or while its row waits).
   int64_t session_id() const;
 
-  // The kiosk's line about the results at `now_s`: "Results not saved yet: disk full" while
-  // records wait, "All results saved" for kSavedNoticeS after; else, with a watched outbox,
-  // "Results outbox full: new results stay on this unit" once it refused any, or "N results
-  // waiting to be sent to the clinic" from kOutboxScreenRows; empty otherwise.
-  std::string ScreenNotice(double now_s) const;
+  // The kiosk's line about the results at `now_s`, for the screen to say in its language (in
+  // English: "Results not saved yet: disk full"): kStoreNotSaved with the fault's message while
+  // records wait, kStoreAllSaved for kSavedNoticeS after; else, with a watched outbox,
+  // kOutboxFull once it refused any, or kOutboxWaiting with the count from kOutboxScreenRows;
+  // empty otherwise.
+  config::MessageText ScreenNotice(double now_s) const;
   // The part of STATUS= about the store: "results not saved: disk full (12 waiting)" while
   // records wait; with a watched outbox "outbox: 12 to send (since <created>)", and ", 3 refused
   // (full)" when it refused any; empty when none of these applies.

@@ -26,24 +26,30 @@ bool IsRetried(StoreFault fault) {
   return fault != StoreFault::kNone && fault != StoreFault::kRefused;
 }
 
-std::string_view StoreFaultText(StoreFault fault) {
+std::optional<config::MessageId> StoreFaultMessage(StoreFault fault) {
+  using config::MessageId;
   switch (fault) {
     case StoreFault::kNone:
-      return "";
+      return std::nullopt;
     case StoreFault::kDiskFull:
-      return "disk full";
+      return MessageId::kStoreDiskFull;
     case StoreFault::kReadOnly:
-      return "storage is read-only";
+      return MessageId::kStoreReadOnly;
     case StoreFault::kDiskError:
-      return "disk error";
+      return MessageId::kStoreDiskError;
     case StoreFault::kCannotOpen:
-      return "database cannot be opened";
+      return MessageId::kStoreCannotOpen;
     case StoreFault::kBusy:
-      return "database busy";
+      return MessageId::kStoreBusy;
     case StoreFault::kRefused:
-      return "record refused";
+      return MessageId::kStoreRefused;
   }
-  return "";
+  return std::nullopt;
+}
+
+std::string_view StoreFaultText(StoreFault fault) {
+  const std::optional<config::MessageId> message = StoreFaultMessage(fault);
+  return message ? config::EnglishMessage(*message) : std::string_view();
 }
 
 }  // namespace vt::daemon

@@ -4,7 +4,10 @@
 // itself being refused (a constraint), which no retry changes.
 #pragma once
 
+#include <optional>
 #include <string_view>
+
+#include "config/message_id.h"
 
 namespace vt::daemon {
 
@@ -26,8 +29,13 @@ StoreFault ClassifyStoreError(int sqlite_code);
 // Whether a write that met `fault` is kept and tried again (every fault but kNone and kRefused).
 bool IsRetried(StoreFault fault);
 
-// A short lower-case phrase for `fault`: "disk full", "storage is read-only", "disk error",
-// "database cannot be opened", "database busy", "record refused"; empty for kNone.
+// The catalogue's message naming `fault` (kStoreDiskFull, ...), which the kiosk's notice says in
+// its language; none for kNone.
+std::optional<config::MessageId> StoreFaultMessage(StoreFault fault);
+
+// That message in built-in English, for the journal and STATUS=: a short lower-case phrase, "disk
+// full", "storage is read-only", "disk error", "database cannot be opened", "database busy",
+// "record refused"; empty for kNone.
 std::string_view StoreFaultText(StoreFault fault);
 
 }  // namespace vt::daemon

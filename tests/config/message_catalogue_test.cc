@@ -92,38 +92,53 @@ TEST(MessageCatalogue, FormatFillsNamedPlaceholdersInAnyOrder) {
   EXPECT_EQ(WholeNumber(86.6), "87");
 }
 
-// Texts other parts write in English (the recording screen, the store's line) are matched
-// against the built-in English of the ids given and shown in the language, values kept.
-TEST(MessageCatalogue, FromEnglishTranslatesATextMadeFromAnEnglishMessage) {
+// A text another part hands over with its values (config/message_text.h: the recording screen,
+// the store's line) is said in the language that formats it, the English unchanged.
+TEST(MessageCatalogue, AMessageTextIsSaidInTheLanguageThatFormatsIt) {
   auto german = LoadMessagesFile(MessagesDir() + "/de.toml");
   ASSERT_TRUE(german.ok()) << german.error().Message();
-  const MessageId record[] = {MessageId::kRecordCountdownTitle,
-                              MessageId::kRecordingProgressNoSensor, MessageId::kRecordingProgress,
-                              MessageId::kRecordSavedRightArm};
-  EXPECT_EQ((*german)->FromEnglish("Recording in 3", record), "Aufnahme in 3");
-  // The literal that ends a message must end the text: the line with the sensor's note is not
-  // the plain line with a longer value.
-  EXPECT_EQ((*german)->FromEnglish("4 s of 20: press START when done", record),
-            "4 s von 20: Drücken Sie START, wenn Sie fertig sind");
-  EXPECT_EQ(
-      (*german)->FromEnglish("4 s of 20: press START when done (sensor disconnected)", record),
-      "4 s von 20: Drücken Sie START, wenn Sie fertig sind (Sensor getrennt)");
-  EXPECT_EQ((*german)->FromEnglish("recorded-20261225-093000: right arm, 2 constraint(s)", record),
-            "recorded-20261225-093000: rechter Arm, 2 Regel(n)");
-  // What record mode writes for a two-arm exercise (daemon/core/record_mode.cc).
-  const MessageId both[] = {MessageId::kRecordSavedBothArms};
-  EXPECT_EQ((*german)->FromEnglish("lift: both arms, 1 constraint(s)", both),
-            "lift: beide Arme, 1 Regel(n)");
-  // A value that is itself one of the messages is translated too.
-  const MessageId store[] = {MessageId::kStoreNotSaved, MessageId::kStoreDiskFull};
-  EXPECT_EQ((*german)->FromEnglish("Results not saved yet: disk full", store),
-            "Ergebnisse noch nicht gespeichert: Speicher voll");
-  // No match, an empty value, or a message not among `ids`: the text as it is.
-  EXPECT_EQ((*german)->FromEnglish("cannot write /var/lib/x: No space", record),
-            "cannot write /var/lib/x: No space");
-  EXPECT_EQ((*german)->FromEnglish("Recording in ", record), "Recording in ");
-  EXPECT_EQ((*german)->FromEnglish("All results saved", store), "All results saved");
-  EXPECT_EQ(Messages::English()->FromEnglish("Recording in 3", record), "Recording in 3");
+  const auto english = Messages::English();
+  const MessageText countdown{MessageId::kRecordCountdownTitle, {{"seconds", "3"}}};
+  EXPECT_EQ((*german)->Format(countdown), "Aufnahme in 3");
+  EXPECT_EQ(english->Format(countdown), "Recording in 3");
+  const MessageText progress{MessageId::kRecordingProgress, {{"elapsed", "4"}, {"limit", "20"}}};
+  EXPECT_EQ((*german)->Format(progress), "4 s von 20: Drücken Sie START, wenn Sie fertig sind");
+  EXPECT_EQ(english->Format(progress), "4 s of 20: press START when done");
+  const MessageText no_sensor{MessageId::kRecordingProgressNoSensor,
+                              {{"elapsed", "4"}, {"limit", "20"}}};
+  EXPECT_EQ((*german)->Format(no_sensor),
+            "4 s von 20: Drücken Sie START, wenn Sie fertig sind (Sensor getrennt)");
+  EXPECT_EQ(english->Format(no_sensor), "4 s of 20: press START when done (sensor disconnected)");
+  // What record mode shows for a two-arm exercise (daemon/core/record_mode.cc).
+  const MessageText both{MessageId::kRecordSavedBothArms, {{"name", "lift"}, {"count", "1"}}};
+  EXPECT_EQ((*german)->Format(both), "lift: beide Arme, 1 Regel(n)");
+  EXPECT_EQ(english->Format(both), "lift: both arms, 1 constraint(s)");
+}
+
+// A value that is a message is said in the same language as the text around it.
+TEST(MessageCatalogue, AMessageValueIsSaidInTheSameLanguage) {
+  auto german = LoadMessagesFile(MessagesDir() + "/de.toml");
+  ASSERT_TRUE(german.ok()) << german.error().Message();
+  const MessageText not_saved{MessageId::kStoreNotSaved, {{"reason", MessageId::kStoreDiskFull}}};
+  EXPECT_EQ((*german)->Format(not_saved), "Ergebnisse noch nicht gespeichert: Speicher voll");
+  EXPECT_EQ(Messages::English()->Format(not_saved), "Results not saved yet: disk full");
+  EXPECT_EQ((*german)->Format(MessageId::kStoreNotSaved, {{"reason", MessageId::kStoreBusy}}),
+            "Ergebnisse noch nicht gespeichert: Datenbank belegt");
+}
+
+// A text no catalogue has (a library's error) is the same in every language; an empty one is
+// nothing.
+TEST(MessageCatalogue, AVerbatimTextIsShownAsItIs) {
+  auto german = LoadMessagesFile(MessagesDir() + "/de.toml");
+  ASSERT_TRUE(german.ok()) << german.error().Message();
+  const MessageText error = MessageText::Verbatim("cannot write /var/lib/x: No space");
+  EXPECT_FALSE(error.empty());
+  EXPECT_EQ((*german)->Format(error), "cannot write /var/lib/x: No space");
+  EXPECT_EQ(Messages::English()->Format(error), "cannot write /var/lib/x: No space");
+  const MessageText none;
+  EXPECT_TRUE(none.empty());
+  EXPECT_EQ((*german)->Format(none), "");
+  EXPECT_FALSE(MessageText{MessageId::kStoreAllSaved}.empty());
 }
 
 TEST(MessageCatalogue, EnglishScoreTextIsTheOneTheResultsStore) {

@@ -148,33 +148,42 @@ TEST_F(LocalizedSessionTest, ALanguageWithoutACatalogueShowsEnglish) {
   EXPECT_EQ(session_->messages().language(), "es");
 }
 
-// The store's line (daemon/core/session_recorder.h writes it in English) is shown in the
-// screen's language, its reason and its count with it; a line the catalogue does not know
-// stays as it is.
+// The store's line (StoreRecorder::ScreenNotice hands over its message and values) is said in
+// the screen's language, its reason and its count with it; a verbatim text stays as it is.
 TEST_F(LocalizedSessionTest, TheStoreNoticeIsShownInTheProgramsLanguage) {
-  const auto notice = [&](std::string_view english) {
-    const render::Scene scene = BuildScreenScene(*session_, {}, render::FigureLayout::kSideBySide,
-                                                 16.0 / 9, english);
+  const auto notice = [&](const config::MessageText& text) {
+    const render::Scene scene =
+        BuildScreenScene(*session_, {}, render::FigureLayout::kSideBySide, 16.0 / 9, text);
     return scene.texts.back().text;  // the notice comes last
+  };
+  const auto not_saved = [](MessageId reason) {
+    return config::MessageText{MessageId::kStoreNotSaved, {{"reason", reason}}};
   };
   UseLanguage("de");
   Run(0.5);
-  EXPECT_EQ(notice("Results not saved yet: disk full"),
+  EXPECT_EQ(notice(not_saved(MessageId::kStoreDiskFull)),
             "Ergebnisse noch nicht gespeichert: Speicher voll");
-  EXPECT_EQ(notice("All results saved"), "Alle Ergebnisse gespeichert");
-  EXPECT_EQ(notice("230 results waiting to be sent to the clinic"),
+  EXPECT_EQ(notice({MessageId::kStoreAllSaved}), "Alle Ergebnisse gespeichert");
+  EXPECT_EQ(notice({MessageId::kOutboxWaiting, {{"count", "230"}}}),
             "230 Ergebnisse warten auf das Senden an die Praxis");
-  EXPECT_EQ(notice("Results outbox full: new results stay on this unit"),
+  EXPECT_EQ(notice({MessageId::kOutboxFull}),
             "Ausgang voll: Neue Ergebnisse bleiben auf diesem Gerät");
-  EXPECT_EQ(notice("Something else"), "Something else");
+  EXPECT_EQ(notice(config::MessageText::Verbatim("Something else")), "Something else");
   UseLanguage("fr");
   Run(0.5);
-  EXPECT_EQ(notice("Results not saved yet: database busy"),
+  EXPECT_EQ(notice(not_saved(MessageId::kStoreBusy)),
             "Résultats pas encore enregistrés\u00a0: base de données occupée");
   UseLanguage("es");
   Run(0.5);
-  EXPECT_EQ(notice("Results not saved yet: storage is read-only"),
+  EXPECT_EQ(notice(not_saved(MessageId::kStoreReadOnly)),
             "Resultados aún no guardados: almacenamiento de solo lectura");
+  // English, byte for byte as before the catalogue named these.
+  UseLanguage("en");
+  Run(0.5);
+  EXPECT_EQ(notice(not_saved(MessageId::kStoreCannotOpen)),
+            "Results not saved yet: database cannot be opened");
+  EXPECT_EQ(notice({MessageId::kOutboxWaiting, {{"count", "230"}}}),
+            "230 results waiting to be sent to the clinic");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "config/message_catalogue.h"
 #include "daemon/core/session_recorder.h"
 #include "daemon/fleet/fhir_outbox_encoder.h"
 #include "daemon/store/session_store.h"
@@ -319,7 +320,7 @@ TEST_F(OutboxTest, TheRecorderSaysWhatWaitsToBeSent) {
   recorder.RepetitionDone(outcome);
   EXPECT_EQ(recorder.outbox().pending, 2);
   EXPECT_EQ(recorder.StatusText(), "outbox: 2 to send (since 2024-05-01T09:30:00+00:00)");
-  EXPECT_EQ(recorder.ScreenNotice(100), "");  // a couple of rows is no news for the patient
+  EXPECT_TRUE(recorder.ScreenNotice(100).empty());  // a couple of rows is no news for the patient
   // The uplink sends them; the recorder sees it at its next read.
   std::vector<int64_t> sent;
   for (const OutboxRow& row : All(*store)) sent.push_back(row.seq);
@@ -341,7 +342,8 @@ TEST_F(OutboxTest, TheRecorderSaysWhenTheOutboxIsFull) {
   recorder.ExerciseStarted(0, exercise, 120.0);
   recorder.RepetitionDone(RepetitionOutcome{});
   EXPECT_EQ(recorder.outbox().refused, 1);
-  EXPECT_EQ(recorder.ScreenNotice(100), "Results outbox full: new results stay on this unit");
+  EXPECT_EQ(config::Messages::English()->Format(recorder.ScreenNotice(100)),
+            "Results outbox full: new results stay on this unit");
   EXPECT_NE(recorder.StatusText().find(", 1 refused (full)"), std::string::npos)
       << recorder.StatusText();
 }

@@ -1,7 +1,8 @@
 // Recording an exercise on the unit, in the service on the virtual clock: a long START press
 // while idle, the countdown, the capture of a real recording (IRDS) replayed as the body source
 // with the demonstrator standing still before and after, and the new library entry; STOP
-// cancels and saves nothing; the screen shows each step.
+// cancels and saves nothing; the screen shows each step, in its language. Then record mode
+// alone, tick by tick: each line of its screen in German and in English.
 #include "daemon/core/record_mode.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "config/exercise_library.h"
 #include "config/message_catalogue.h"
@@ -51,16 +53,18 @@ struct RecordRun {
   int sessions = -1;
 };
 
-RecordRun RunWithScript(const std::string& script) {
+// `library`: where the entry is saved, under the test's folder.
+RecordRun RunWithScript(const std::string& script, const std::string& library = "recorded") {
   const auto dir = test::TempDir("record_mode_" + std::to_string(getpid()) + "_" +
-                                 std::to_string(std::hash<std::string>()(script) % 1000));
+                                 std::to_string(std::hash<std::string>()(script + library) % 1000));
   fs::remove_all(dir / "recorded");
   test::WriteText(dir / "buttons.txt", script);
+  const std::string record_section =
+      "[record]\nlibrary = \"" + library + "\"\ncountdown_s = 1\nresult_s = 2\n";
   const ServiceOptions options = test_fixture::VirtualService(
       dir,
       "[body_source]\nkind = \"replay\"\nfile = \"" + StandMoveStand(dir, 3.0, 2.0) +
-          "\"\n[buttons]\nkind = \"scripted\"\nscript = \"buttons.txt\"\n"
-          "[record]\nlibrary = \"recorded\"\ncountdown_s = 1\nresult_s = 2\n" +
+          "\"\n[buttons]\nkind = \"scripted\"\nscript = \"buttons.txt\"\n" + record_section +
           test_fixture::ShippedProgram(),
       0);
   Service service(options, nullptr);
@@ -140,7 +144,7 @@ TEST(RecordMode, StopCancelsAndSavesNothing) {
 }
 
 // The screen's texts come from the message catalogue: every title and line of a recording, in
-// German, from the countdown to the saved entry (record_mode.cc writes them in English).
+// German, from the countdown to the saved entry (record mode hands over messages and values).
 TEST(RecordMode, AGermanRecordingScreenShowsEveryStepInGerman) {
   const RecordRun run = RunWithScript("0.5 start long\n");
   ASSERT_EQ(run.saved.size(), 1u);
@@ -168,6 +172,119 @@ TEST(RecordMode, AShortStartStillStartsASession) {
   EXPECT_TRUE(run.saved.empty());
   EXPECT_EQ(run.phases, (std::vector<Phase>{Phase::kOff}));
   EXPECT_EQ(run.sessions, 1);
+}
+
+// A save the library refuses: the title in German, the library's own words as they are (no
+// catalogue has them), the same on the English screen and in the journal.
+TEST(RecordMode, ALibraryErrorIsShownAsItIsUnderAGermanTitle) {
+  const RecordRun run = RunWithScript("0.5 start long\n", "buttons.txt");  // a file, no folder
+  EXPECT_TRUE(run.saved.empty());
+  ASSERT_FALSE(run.german_titles.empty());
+  EXPECT_EQ(run.english_titles.back(), "Not saved");
+  EXPECT_EQ(run.german_titles.back(), "Nicht gespeichert");
+  EXPECT_NE(run.details.back().find("not a folder"), std::string::npos) << run.details.back();
+  EXPECT_EQ(run.german_details.back(), run.details.back());
+}
+
+// Record mode alone on a virtual clock, its screen read back in German and in English.
+class RecordScreen : public testing::Test {
+ protected:
+  static config::RecordConfig Config() {
+    config::RecordConfig config;
+    config.countdown_s = 3;
+    config.seconds = 20;
+    config.library = (test::TempDir("record_screen") / "library").string();
+    return config;
+  }
+
+  void SetUp() override {
+    auto german = config::LoadMessagesFile(test::ConfigDir() + "/messages/de.toml");
+    ASSERT_TRUE(german.ok()) << german.error().Message();
+    german_ = *german;
+  }
+
+  void Tick(double now_s, hal::SourceStatus status, std::vector<hal::ButtonEvent> buttons = {}) {
+    record_.Tick(now_s, buttons, status, hal::BodyFrame{}, {"head", "neck"});
+  }
+
+  // The screen's title and line in `messages`' language.
+  std::pair<std::string, std::string> Shown(const config::Messages& messages) const {
+    const render::Scene scene = BuildRecordScreen(record_, messages, PatientView{}, 16.0 / 9.0);
+    EXPECT_EQ(scene.texts.size(), 2u);
+    if (scene.texts.size() < 2) return {};
+    return {scene.texts[0].text, scene.texts[1].text};
+  }
+  std::pair<std::string, std::string> German() const { return Shown(*german_); }
+  std::pair<std::string, std::string> English() const {
+    return Shown(*config::Messages::English());
+  }
+
+  using Lines = std::pair<std::string, std::string>;
+  RecordMode record_{Config(), ClockKind::kVirtual};
+  std::shared_ptr<const config::Messages> german_;
+};
+
+// Every step of a recording in German; the English, and the journal, as record mode wrote them
+// before the catalogue named them.
+TEST_F(RecordScreen, EveryStepIsInGermanAndTheEnglishIsUnchanged) {
+  record_.Begin(0.0);
+  Tick(0.2, hal::SourceStatus::kNoNewFrame);
+  EXPECT_EQ(German(),
+            (Lines{"Aufnahme in 3", "Stehen Sie still und zeigen Sie dann die Übung einmal"}));
+  EXPECT_EQ(English(), (Lines{"Recording in 3", "Stand still, then show the exercise once"}));
+  Tick(3.0, hal::SourceStatus::kNoNewFrame);  // the capture begins
+  EXPECT_EQ(record_.phase(), RecordMode::Phase::kCapturing);
+  Tick(4.5, hal::SourceStatus::kNoNewFrame);
+  EXPECT_EQ(German(),
+            (Lines{"Aufnahme läuft", "1 s von 20: Drücken Sie START, wenn Sie fertig sind"}));
+  EXPECT_EQ(English(), (Lines{"Recording", "1 s of 20: press START when done"}));
+  Tick(10.9, hal::SourceStatus::kDisconnected);
+  EXPECT_EQ(German(),
+            (Lines{"Aufnahme läuft",
+                   "7 s von 20: Drücken Sie START, wenn Sie fertig sind (Sensor getrennt)"}));
+  EXPECT_EQ(English(),
+            (Lines{"Recording", "7 s of 20: press START when done (sensor disconnected)"}));
+  testing::internal::CaptureStderr();
+  Tick(11.0, hal::SourceStatus::kNoNewFrame, {hal::ButtonEvent{hal::Button::kStart}});
+  const std::string journal = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(record_.phase(), RecordMode::Phase::kResult);
+  EXPECT_EQ(German(), (Lines{"Nicht gespeichert", "Während der Aufnahme war niemand zu sehen"}));
+  EXPECT_EQ(English(), (Lines{"Not saved", "Nobody was seen during the recording"}));
+  EXPECT_EQ(record_.title() + ": " + record_.detail(),
+            "Not saved: Nobody was seen during the recording");
+  EXPECT_EQ(journal, "vtherapistd: record: Not saved: Nobody was seen during the recording\n");
+}
+
+TEST_F(RecordScreen, StopInTheCountdownSaysCancelledInGerman) {
+  record_.Begin(0.0);
+  Tick(0.5, hal::SourceStatus::kNoNewFrame);
+  testing::internal::CaptureStderr();
+  Tick(1.0, hal::SourceStatus::kNoNewFrame, {hal::ButtonEvent{hal::Button::kStop}});
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "vtherapistd: record: Not saved: Recording cancelled\n");
+  EXPECT_EQ(German(), (Lines{"Nicht gespeichert", "Aufnahme abgebrochen"}));
+  EXPECT_EQ(English(), (Lines{"Not saved", "Recording cancelled"}));
+}
+
+// The saved entry's line names its arm in the language, both arms too; an arm the catalogue has
+// no words for stays in English words, as before.
+TEST(RecordSavedText, NamesTheArmInTheLanguage) {
+  auto german = config::LoadMessagesFile(test::ConfigDir() + "/messages/de.toml");
+  ASSERT_TRUE(german.ok()) << german.error().Message();
+  const auto english = config::Messages::English();
+  const std::string name = "recorded-20261225-093000";
+  EXPECT_EQ((*german)->Format(RecordSavedText(name, "both", 1)), name + ": beide Arme, 1 Regel(n)");
+  EXPECT_EQ(english->Format(RecordSavedText(name, "both", 1)),
+            name + ": both arms, 1 constraint(s)");
+  EXPECT_EQ((*german)->Format(RecordSavedText(name, "right", 2)),
+            name + ": rechter Arm, 2 Regel(n)");
+  EXPECT_EQ(english->Format(RecordSavedText(name, "right", 2)),
+            name + ": right arm, 2 constraint(s)");
+  EXPECT_EQ((*german)->Format(RecordSavedText(name, "left", 0)), name + ": linker Arm, 0 Regel(n)");
+  EXPECT_EQ(english->Format(RecordSavedText(name, "left", 0)),
+            name + ": left arm, 0 constraint(s)");
+  EXPECT_EQ((*german)->Format(RecordSavedText(name, "none", 0)),
+            name + ": none arm, 0 constraint(s)");
 }
 
 }  // namespace

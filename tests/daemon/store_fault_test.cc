@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "config/message_catalogue.h"
 #include "daemon/core/pending_writes.h"
 #include "daemon/core/screen_scene.h"
 #include "daemon/core/service.h"
@@ -38,6 +39,16 @@ namespace vt::daemon {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The store's notice as the screen says it in English, and in German.
+std::string InEnglish(const config::MessageText& text) {
+  return config::Messages::English()->Format(text);
+}
+std::string InGerman(const config::MessageText& text) {
+  auto german = config::LoadMessagesFile(test::ConfigDir() + "/messages/de.toml");
+  EXPECT_TRUE(german.ok()) << german.error().Message();
+  return german.ok() ? (*german)->Format(text) : "";
+}
 
 fs::path Dir(const std::string& name) {
   return test::TempDir("store_fault_" + name + "_" + std::to_string(getpid()));
@@ -204,7 +215,9 @@ TEST(StoreRecorder, KeepsWhatTheFullDiskRefusedAndWritesItLateInOrder) {
   recorder.RepetitionDone(MakeOutcome(1));
   EXPECT_EQ(recorder.fault(), StoreFault::kDiskFull);
   EXPECT_EQ(recorder.pending(), 1u);
-  EXPECT_EQ(recorder.ScreenNotice(20.0), "Results not saved yet: disk full");
+  EXPECT_EQ(InEnglish(recorder.ScreenNotice(20.0)), "Results not saved yet: disk full");
+  EXPECT_EQ(InGerman(recorder.ScreenNotice(20.0)),
+            "Ergebnisse noch nicht gespeichert: Speicher voll");
   EXPECT_EQ(recorder.StatusText(), "results not saved: disk full (1 waiting)");
   // A second exercise begins while the disk is full: its repetitions wait behind it.
   recorder.ExerciseStarted(1, MakeExercise(), 80.0);
@@ -227,8 +240,9 @@ TEST(StoreRecorder, KeepsWhatTheFullDiskRefusedAndWritesItLateInOrder) {
   EXPECT_EQ(recorder.pending(), 0u);
   EXPECT_EQ(recorder.written_late(), 4);
   EXPECT_EQ(recorder.lost(), 0);
-  EXPECT_EQ(recorder.ScreenNotice(83.0), "All results saved");
-  EXPECT_EQ(recorder.ScreenNotice(82.0 + StoreRecorder::kSavedNoticeS + 1), "");
+  EXPECT_EQ(InEnglish(recorder.ScreenNotice(83.0)), "All results saved");
+  EXPECT_EQ(InGerman(recorder.ScreenNotice(83.0)), "Alle Ergebnisse gespeichert");
+  EXPECT_TRUE(recorder.ScreenNotice(82.0 + StoreRecorder::kSavedNoticeS + 1).empty());
   EXPECT_EQ(recorder.StatusText(), "");
   recorder.SessionEnded({"2024-05-01T10:00:00+02:00", SessionStatus::kCompleted, "3 of 3"});
   const std::string journal = testing::internal::GetCapturedStderr();
@@ -362,7 +376,7 @@ TEST(StoreRecorder, InTheBackgroundAFullDiskIsRetriedAndNothingIsLost) {
   for (int i = 0; i < 3; ++i) recorder.RepetitionDone(MakeOutcome(i));
   EXPECT_TRUE(WaitFor([&] { return recorder.fault() == StoreFault::kDiskFull; }));
   EXPECT_EQ(recorder.pending(), 3u);
-  EXPECT_EQ(recorder.ScreenNotice(10.0), "Results not saved yet: disk full");
+  EXPECT_EQ(InEnglish(recorder.ScreenNotice(10.0)), "Results not saved yet: disk full");
 
   FaultVfs::Clear();
   double now = 10.0;
@@ -420,9 +434,9 @@ TEST(StoreFaultScreen, ShowsTheStoresLineOnEveryScreen) {
   Service service(options, nullptr);
   const render::Scene plain =
       BuildScreenScene(service.session(), {}, render::FigureLayout::kSideBySide, 16.0 / 9);
-  const render::Scene noted =
-      BuildScreenScene(service.session(), {}, render::FigureLayout::kSideBySide, 16.0 / 9,
-                       "Results not saved yet: disk full");
+  const render::Scene noted = BuildScreenScene(
+      service.session(), {}, render::FigureLayout::kSideBySide, 16.0 / 9,
+      {config::MessageId::kStoreNotSaved, {{"reason", config::MessageId::kStoreDiskFull}}});
   ASSERT_EQ(noted.texts.size(), plain.texts.size() + 1);
   const render::TextDrawable& line = noted.texts.back();
   EXPECT_EQ(line.text, "Results not saved yet: disk full");
@@ -531,8 +545,9 @@ TEST_P(ServiceStoreFault, KeepsTheSessionRunningShowsTheFaultAndLosesNoRepetitio
     if (seen && service.ticks() < fault_to) {
       // From the first write it refused until the fault ends, the fault stays.
       EXPECT_EQ(recorder.fault(), c.fault);
-      shown = shown || recorder.ScreenNotice(static_cast<double>(service.ticks()) / 30) ==
-                           std::string("Results not saved yet: ") + c.words;
+      shown =
+          shown || InEnglish(recorder.ScreenNotice(static_cast<double>(service.ticks()) / 30)) ==
+                       std::string("Results not saved yet: ") + c.words;
       in_status = in_status || service.status_text().find(std::string("results not saved: ") +
                                                           c.words) != std::string::npos;
       most_waiting = std::max(most_waiting, recorder.pending());

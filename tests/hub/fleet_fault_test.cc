@@ -372,7 +372,10 @@ TEST_F(FleetFault, TheBrokerDownForASimulatedDayLosesAndDoublesNothing) {
 
   ASSERT_TRUE(broker_.Start());
   const double back = test::SteadySeconds();
-  ExpectExactlyTheUnitsResources(expected, 90);
+  // After a long outage both clients are at their longest backoff: the uplink's next try may be
+  // up to 60 s away (PublisherOptions::reconnect_max_s), the hub's 30 s, and the drain itself takes
+  // 6 s on an idle machine and several times that beside other fleet tests.
+  ExpectExactlyTheUnitsResources(expected, 150);
   std::printf(
       "  %zu resources (%lld repetitions) from a day offline: the day took %.1f s, the "
       "drain %.1f s after the broker was back (the uplink's backoff included)\n",
