@@ -370,11 +370,30 @@ TEST_F(FleetFault, TheBrokerDownForASimulatedDayLosesAndDoublesNothing) {
   EXPECT_EQ(Pending(), static_cast<int64_t>(expected.size())) << "sent while the broker was down";
   EXPECT_EQ(HubCount(), 0);
 
+  // The broker comes back while the uplink is held (SIGSTOP), which goes on once the hub has
+  // subscribed again. Mosquitto 2.0.11 restores a session's plain subscriptions from its
+  // persistence but not its shared ones (the hubs' $share/...), so what a unit publishes after a
+  // restart and before a hub subscribes again is dropped at the broker, and the uplink offers it
+  // again one probe per receipt_wait_s (config/mosquitto/README.md): a known weakness, slow but
+  // lossless, and a race between the two clients' backoffs that this test is not about.
+  ASSERT_EQ(kill(Uplink().pid(), SIGSTOP), 0);
   ASSERT_TRUE(broker_.Start());
   const double back = test::SteadySeconds();
-  // After a long outage both clients are at their longest backoff: the uplink's next try may be
-  // up to 60 s away (PublisherOptions::reconnect_max_s), the hub's 30 s, and the drain itself takes
-  // 6 s on an idle machine and several times that beside other fleet tests.
+  const auto subscriptions = [&] {
+    const std::string log = hub_->Log();
+    size_t count = 0;
+    for (size_t at = log.find("subscribed to"); at != std::string::npos;
+         at = log.find("subscribed to", at + 1)) {
+      ++count;
+    }
+    return count;
+  };
+  // The hub's next try may be 30 s away after a long outage (its reconnect_max_s).
+  const bool resubscribed = WaitFor([&] { return subscriptions() >= 2; }, 60);
+  ASSERT_EQ(kill(Uplink().pid(), SIGCONT), 0);
+  ASSERT_TRUE(resubscribed) << hub_->Log();
+  // The uplink's next try may be up to 60 s away (PublisherOptions::reconnect_max_s); the drain
+  // itself takes 6 s on an idle machine and several times that beside other fleet tests.
   ExpectExactlyTheUnitsResources(expected, 150);
   std::printf(
       "  %zu resources (%lld repetitions) from a day offline: the day took %.1f s, the "

@@ -159,6 +159,7 @@ class UplinkProgram {
   int End(int signal) { return process_.End(signal); }
   int Wait() { return process_.Wait(); }
   bool Exited(int* status) { return process_.Exited(status); }
+  pid_t pid() const { return process_.pid(); }
   std::string Log() const { return ReadLog(log_); }
 
  private:
