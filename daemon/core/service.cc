@@ -391,6 +391,14 @@ void Service::Tick() {
       return;
     }
     if (pending.reload) Reload(now);
+    if (pending.report_timings) {
+      // What the loop's stages took so far, then from nothing: a measurement of the steady loop
+      // leaves the start-up out (scripts/appliance-real-clock).
+      std::fprintf(stderr, "vtherapistd: SIGUSR1: %lld ticks timed; %s; the timings start over\n",
+                   static_cast<long long>(ticks_ - timed_from_tick_), timings_.Report().c_str());
+      timings_.Reset();
+      timed_from_tick_ = ticks_;
+    }
   }
   if (pending_config_) ApplyPendingConfig(now);
 
@@ -444,8 +452,14 @@ int Service::Run() {
   notifier_.Stopping();
   session_->Shutdown(clock_->Now());
   recorder_->FlushAtShutdown();
-  std::fprintf(stderr, "vtherapistd: %lld ticks; %s\n", static_cast<long long>(ticks_),
-               timings_.Report().c_str());
+  if (timed_from_tick_ == 0) {
+    std::fprintf(stderr, "vtherapistd: %lld ticks; %s\n", static_cast<long long>(ticks_),
+                 timings_.Report().c_str());
+  } else {
+    std::fprintf(stderr, "vtherapistd: %lld ticks (timed: the %lld since SIGUSR1); %s\n",
+                 static_cast<long long>(ticks_), static_cast<long long>(ticks_ - timed_from_tick_),
+                 timings_.Report().c_str());
+  }
   return 0;
 }
 

@@ -169,6 +169,8 @@ class Service {
   bool stop_ = false;
   bool running_ = false;
   int64_t ticks_ = 0;
+  // The tick the stage timings start from (the last SIGUSR1's; 0: the first).
+  int64_t timed_from_tick_ = 0;
   double last_status_s_ = -1e9;
   double last_overrun_log_s_ = -1e9;
   int64_t render_failures_ = 0;

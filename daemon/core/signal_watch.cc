@@ -17,6 +17,7 @@ sigset_t WatchedSignals() {
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGHUP);
+  sigaddset(&set, SIGUSR1);
   return set;
 }
 
@@ -27,8 +28,9 @@ Result<SignalWatch> SignalWatch::Create() {
   sigset_t previous;
   // pthread_sigmask returns the error number instead of setting errno.
   if (const int error = pthread_sigmask(SIG_BLOCK, &watched, &previous); error != 0) {
-    return Error{"", 0,
-                 std::string("cannot block SIGTERM, SIGINT and SIGHUP: ") + std::strerror(error)};
+    return Error{
+        "", 0,
+        std::string("cannot block SIGTERM, SIGINT, SIGHUP and SIGUSR1: ") + std::strerror(error)};
   }
   const int fd = signalfd(-1, &watched, SFD_NONBLOCK | SFD_CLOEXEC);
   if (fd < 0) {
@@ -77,6 +79,8 @@ PendingSignals SignalWatch::Poll() {
     const int number = static_cast<int>(info.ssi_signo);
     if (number == SIGHUP) {
       pending.reload = true;
+    } else if (number == SIGUSR1) {
+      pending.report_timings = true;
     } else if (number == SIGTERM || number == SIGINT) {
       pending.terminate = true;
       pending.terminate_signal = number;

@@ -1,6 +1,6 @@
-// The service's signals as data instead of handlers: SIGTERM and SIGINT (stop) and SIGHUP
-// (reload) are blocked and read from a signalfd, so the loop polls them between ticks and never
-// runs code in a signal handler.
+// The service's signals as data instead of handlers: SIGTERM and SIGINT (stop), SIGHUP (reload)
+// and SIGUSR1 (log the loop's timings and start them over) are blocked and read from a signalfd,
+// so the loop polls them between ticks and never runs code in a signal handler.
 #pragma once
 
 #include <signal.h>
@@ -13,18 +13,21 @@ namespace vt::daemon {
 struct PendingSignals {
   bool terminate = false;  // SIGTERM or SIGINT: end the session and stop
   bool reload = false;     // SIGHUP: re-read the configuration
+  // SIGUSR1: log the loop's stage timings so far and start them over, so that a measurement can
+  // leave out the start-up (scripts/appliance-real-clock).
+  bool report_timings = false;
   // The last stop signal's number (SIGTERM or SIGINT), 0 when none, for the log.
   int terminate_signal = 0;
 
-  bool any() const { return terminate || reload; }
+  bool any() const { return terminate || reload || report_timings; }
 };
 
 // Owns the signalfd. Move-only; a moved-from watch polls nothing.
 class SignalWatch {
  public:
-  // Blocks SIGTERM, SIGINT and SIGHUP in the calling thread and opens a non-blocking signalfd
-  // for them. Call it in main() before any thread starts: threads inherit the mask, and one
-  // that did not block the signals would receive them with their default action (terminate).
+  // Blocks SIGTERM, SIGINT, SIGHUP and SIGUSR1 in the calling thread and opens a non-blocking
+  // signalfd for them. Call it in main() before any thread starts: threads inherit the mask, and
+  // one that did not block the signals would receive them with their default action (terminate).
   // The error says which call failed and why.
   static Result<SignalWatch> Create();
 

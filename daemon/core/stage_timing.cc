@@ -32,8 +32,14 @@ std::string_view StageName(Stage stage) {
   return "unknown";
 }
 
-StageTimings::StageTimings() {
-  for (Series& s : series_) s.window.assign(kWindow, 0.0);
+StageTimings::StageTimings() { Reset(); }
+
+void StageTimings::Reset() {
+  for (Series& s : series_) {
+    s.window.assign(kWindow, 0.0);
+    s.count = 0;
+    s.max_s = 0;
+  }
 }
 
 void StageTimings::Record(Stage stage, double seconds) {

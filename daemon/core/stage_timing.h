@@ -38,6 +38,8 @@ class StageTimings {
   TimingSummary Summary(Stage stage) const;
   // "capture p50 12 us p99 40 us max 90 us; metrics ..." for every stage with samples.
   std::string Report() const;
+  // Forgets every sample: the summaries start over.
+  void Reset();
 
  private:
   struct Series {

@@ -40,6 +40,17 @@ TEST(SignalWatch, ReceivesSighupAsReload) {
   EXPECT_FALSE(Readable(watch->fd()));
 }
 
+TEST(SignalWatch, ReceivesSigusr1AsReportTimings) {
+  auto watch = SignalWatch::Create();
+  ASSERT_TRUE(watch) << watch.error().Message();
+  ASSERT_EQ(raise(SIGUSR1), 0);  // blocked, so pending instead of ending the test
+  const PendingSignals pending = watch->Poll();
+  EXPECT_TRUE(pending.report_timings);
+  EXPECT_FALSE(pending.reload);
+  EXPECT_FALSE(pending.terminate);
+  EXPECT_FALSE(watch->Poll().any());
+}
+
 TEST(SignalWatch, ReceivesSigtermAndSigintAsTerminate) {
   auto watch = SignalWatch::Create();
   ASSERT_TRUE(watch) << watch.error().Message();

@@ -63,5 +63,19 @@ TEST(StageTimings, SummarisesPercentilesOverTheWindowAndTheMaxOverAll) {
   EXPECT_NEAR(timings.Summary(Stage::kMetrics).max_s, 100e-6, 1e-12);
 }
 
+TEST(StageTimings, StartOverForgetsEverySample) {
+  StageTimings timings;
+  for (int i = 1; i <= 100; ++i) timings.Record(Stage::kCapture, i * 1e-3);  // a slow start-up
+  timings.Reset();
+  EXPECT_EQ(timings.Summary(Stage::kCapture).samples, 0);
+  EXPECT_EQ(timings.Report(), "");
+  for (int i = 0; i < 10; ++i) timings.Record(Stage::kCapture, 2e-6);
+  const TimingSummary s = timings.Summary(Stage::kCapture);
+  EXPECT_EQ(s.samples, 10);
+  // Neither the percentiles nor the max remember what came before.
+  EXPECT_NEAR(s.p99_s, 2e-6, 1e-12);
+  EXPECT_NEAR(s.max_s, 2e-6, 1e-12);
+}
+
 }  // namespace
 }  // namespace vt::daemon

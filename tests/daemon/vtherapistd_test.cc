@@ -200,6 +200,35 @@ TEST(Vtherapistd, AReloadWithABadFileKeepsTheRunningConfiguration) {
   EXPECT_NE(daemon.err().find("stopping"), std::string::npos);
 }
 
+TEST(Vtherapistd, Sigusr1LogsTheTimingsSoFarAndTheStopReportCountsOnlyTheTicksAfter) {
+  const auto dir = Dir("sigusr1");
+  const std::string config = (dir / "vt.toml").string();
+  test::WriteText(config, QuickConfig(false));
+  DaemonProcess daemon(dir, {"--config", config, "--db", (dir / "sessions.db").string()});
+  ASSERT_TRUE(test::WaitFor([&] { return daemon.err().find("buttons:") != std::string::npos; }, 20))
+      << daemon.err();
+  daemon.Signal(SIGUSR1);
+  ASSERT_TRUE(test::WaitFor(
+      [&] { return daemon.err().find("the timings start over") != std::string::npos; }, 20))
+      << daemon.err();
+  EXPECT_NE(daemon.err().find("vtherapistd: SIGUSR1: "), std::string::npos) << daemon.err();
+  daemon.Signal(SIGTERM);
+  EXPECT_EQ(daemon.Wait(), 0) << daemon.err();
+  // "vtherapistd: N ticks (timed: the M since SIGUSR1); capture p50 ...", with M < N.
+  const std::string err = daemon.err();
+  const size_t at = err.find(" since SIGUSR1); ");
+  ASSERT_NE(at, std::string::npos) << err;
+  const size_t line = err.rfind("vtherapistd: ", at);
+  long long total = 0, timed = 0;
+  ASSERT_EQ(
+      std::sscanf(err.c_str() + line, "vtherapistd: %lld ticks (timed: the %lld", &total, &timed),
+      2)
+      << err.substr(line);
+  EXPECT_GT(total, 0);
+  EXPECT_LT(timed, total);
+  EXPECT_NE(err.find("capture p50", at), std::string::npos) << err;
+}
+
 TEST(Vtherapistd, TellsSystemdReadyWatchdogStatusAndStopping) {
   const auto dir = Dir("notify");
   const std::string socket_path = (dir / "notify").string();
