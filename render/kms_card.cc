@@ -16,13 +16,15 @@
 namespace vt::render {
 namespace {
 
-// libdrm's mode-setting calls return -errno; the text of that errno.
-std::string DrmErrorText(int returned) { return ErrnoText(returned < 0 ? -returned : errno); }
+// The errno of a failed libdrm mode-setting call, which returns -errno.
+int DrmErrno(int returned) { return returned < 0 ? -returned : errno; }
+// Its text.
+std::string DrmErrorText(int returned) { return ErrnoText(DrmErrno(returned)); }
 
 // EBUSY and EACCES from a mode set or flip mean another process holds DRM master (a compositor
 // started on the card, a VT switch to one).
 bool IsTaken(int returned) {
-  const int error = returned < 0 ? -returned : errno;
+  const int error = DrmErrno(returned);
   return error == EBUSY || error == EACCES || error == EPERM;
 }
 
@@ -31,6 +33,15 @@ void OnPageFlip(int, unsigned, unsigned, unsigned, void* data) {
 }
 
 }  // namespace
+
+int AddOnePlaneFramebuffer(int fd, uint32_t width, uint32_t height, uint32_t format,
+                           uint32_t handle, uint32_t pitch, uint32_t* fb) {
+  const uint32_t handles[4] = {handle, 0, 0, 0};
+  const uint32_t pitches[4] = {pitch, 0, 0, 0};
+  const uint32_t offsets[4] = {0, 0, 0, 0};
+  const int added = drmModeAddFB2(fd, width, height, format, handles, pitches, offsets, fb, 0);
+  return added == 0 ? 0 : DrmErrno(added);
+}
 
 struct KmsCard::State {
   std::string device;
@@ -207,13 +218,10 @@ Error KmsCard::Fail(const std::string& what) const { return state_->Fail(what); 
 bool KmsCard::flip_pending() const { return state_->flip_pending; }
 
 Result<uint32_t> KmsCard::AddFramebuffer(uint32_t handle, uint32_t pitch) const {
-  const uint32_t handles[4] = {handle, 0, 0, 0};
-  const uint32_t pitches[4] = {pitch, 0, 0, 0};
-  const uint32_t offsets[4] = {0, 0, 0, 0};
   uint32_t fb = 0;
-  const int added = drmModeAddFB2(state_->fd, state_->mode.hdisplay, state_->mode.vdisplay,
-                                  DRM_FORMAT_XRGB8888, handles, pitches, offsets, &fb, 0);
-  if (added != 0) return Fail("drmModeAddFB2 (XRGB8888) failed: " + DrmErrorText(added));
+  const int error = AddOnePlaneFramebuffer(state_->fd, state_->mode.hdisplay, state_->mode.vdisplay,
+                                           DRM_FORMAT_XRGB8888, handle, pitch, &fb);
+  if (error != 0) return Fail("drmModeAddFB2 (XRGB8888) failed: " + ErrnoText(error));
   return fb;
 }
 

@@ -30,6 +30,12 @@ struct KmsOptions {
   bool draw_through_gbm = true;
 };
 
+// drmModeAddFB2 for a buffer of one plane: `handle` (its GEM handle on card `fd`), `pitch` bytes
+// a row, `width` x `height` pixels of DRM fourcc `format`. 0 with `*fb` set, else the errno. The
+// card's dumb buffers and the GBM surface's buffer objects are both shown through it.
+int AddOnePlaneFramebuffer(int fd, uint32_t width, uint32_t height, uint32_t format,
+                           uint32_t handle, uint32_t pitch, uint32_t* fb);
+
 class KmsCard {
  public:
   // Opens `options.device` (or scans card0..card7), checks it is a KMS device, picks a connected

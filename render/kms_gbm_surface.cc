@@ -6,6 +6,7 @@
 #include <cerrno>
 
 #include "base/errno_text.h"
+#include "render/kms_card.h"
 
 namespace vt::render {
 namespace {
@@ -72,16 +73,11 @@ Result<KmsGbmSurface::Scanout> KmsGbmSurface::LockFront() {
   if (auto* known = static_cast<BoFramebuffer*>(gbm_bo_get_user_data(bo))) {
     return Scanout{bo, known->fb};
   }
-  const uint32_t width = gbm_bo_get_width(bo);
-  const uint32_t height = gbm_bo_get_height(bo);
-  const uint32_t handles[4] = {gbm_bo_get_handle(bo).u32, 0, 0, 0};
-  const uint32_t pitches[4] = {gbm_bo_get_stride(bo), 0, 0, 0};
-  const uint32_t offsets[4] = {0, 0, 0, 0};
   uint32_t fb = 0;
-  const int added =
-      drmModeAddFB2(fd_, width, height, gbm_bo_get_format(bo), handles, pitches, offsets, &fb, 0);
-  if (added != 0) {
-    const int error = added < 0 ? -added : errno;
+  const int error = AddOnePlaneFramebuffer(fd_, gbm_bo_get_width(bo), gbm_bo_get_height(bo),
+                                           gbm_bo_get_format(bo), gbm_bo_get_handle(bo).u32,
+                                           gbm_bo_get_stride(bo), &fb);
+  if (error != 0) {
     gbm_surface_release_buffer(surface_, bo);
     return Error{device_, 0, "drmModeAddFB2 of a GBM buffer failed: " + ErrnoText(error)};
   }

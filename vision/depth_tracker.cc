@@ -25,14 +25,12 @@ constexpr double kDefaultFrameS = 1.0 / 30.0;
 // explains the points clearly better (FitArm's switch margin).
 void AddProposedArms(const JointProposals& proposals, int shoulder, const UpperBodyPose& pose,
                      std::vector<ArmHypothesis>* hypotheses) {
-  const int side = shoulder == kUpperShoulderL ? 0 : 1;
-  const int first = side == 0 ? kProposeShoulderLeft : kProposeShoulderRight;
-  const JointProposal& elbow = proposals[static_cast<size_t>(first + 1)];
-  const JointProposal& wrist = proposals[static_cast<size_t>(first + 2)];
+  const JointProposal& elbow = ArmProposal(proposals, shoulder, 1);
+  const JointProposal& wrist = ArmProposal(proposals, shoulder, 2);
   if (ProposalConfident(elbow) && ProposalConfident(wrist)) {
     hypotheses->insert(hypotheses->begin(), {elbow.position, wrist.position});
   }
-  const JointProposal& hand = proposals[static_cast<size_t>(first + 3)];
+  const JointProposal& hand = ArmProposal(proposals, shoulder, 3);
   if (ProposalConfident(hand)) {
     const auto reaching = ArmHypothesesFromHand(pose, shoulder, hand.position);
     hypotheses->insert(hypotheses->end(), reaching.begin() + 1, reaching.end());
@@ -68,14 +66,15 @@ bool PlaceFromProposals(const JointProposals& proposals, UpperBodyPose* pose) {
   j[kUpperBase] = j[kUpperTop] - len.spine_m * up;
   j[kUpperHead] = j[kUpperTop] + len.head_m * Normalised(head - j[kUpperTop], up);
   for (const int shoulder : {kUpperShoulderL, kUpperShoulderR}) {
-    const int first = shoulder == kUpperShoulderL ? kProposeShoulderLeft : kProposeShoulderRight;
+    const JointProposal& proposed_elbow = ArmProposal(proposals, shoulder, 1);
+    const JointProposal& proposed_wrist = ArmProposal(proposals, shoulder, 2);
     const auto s = static_cast<size_t>(shoulder);
     const auto elbow = static_cast<size_t>(ElbowOf(shoulder));
     const auto wrist = static_cast<size_t>(WristOf(shoulder));
-    j[elbow] = confident(first + 1) ? proposals[static_cast<size_t>(first + 1)].position
-                                    : j[s] - len.upper_arm_m * up;
-    j[wrist] = confident(first + 2) ? proposals[static_cast<size_t>(first + 2)].position
-                                    : j[elbow] - len.forearm_m * up;
+    j[elbow] =
+        ProposalConfident(proposed_elbow) ? proposed_elbow.position : j[s] - len.upper_arm_m * up;
+    j[wrist] =
+        ProposalConfident(proposed_wrist) ? proposed_wrist.position : j[elbow] - len.forearm_m * up;
   }
   EnforceUpperBodyConstraints(pose);
   return true;

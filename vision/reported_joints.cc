@@ -5,12 +5,6 @@
 namespace vt::vision {
 namespace {
 
-// The proposal of the joint `k` (0 shoulder, 1 elbow, 2 wrist) of the arm of `shoulder`.
-const JointProposal& ArmProposal(const JointProposals& proposals, int shoulder, int k) {
-  const int first = shoulder == kUpperShoulderL ? kProposeShoulderLeft : kProposeShoulderRight;
-  return proposals[static_cast<size_t>(first + k)];
-}
-
 // Whether the proposal `p` for joint `k` (1 elbow, 2 wrist) of the arm of `shoulder` lies within
 // the arm's reach of `pose`'s shoulder: no farther than kReachMargin times the upper arm (elbow)
 // or the whole arm (wrist). The margin covers the lengths the fit has learnt and the shoulder's

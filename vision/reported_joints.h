@@ -22,6 +22,13 @@ inline bool ProposalConfident(const JointProposal& p) {
   return p.found && p.confidence >= kMinProposalConfidence;
 }
 
+// The proposal of joint `k` (0 shoulder, 1 elbow, 2 wrist, 3 hand) of the arm of `shoulder`
+// (kUpperShoulderL or kUpperShoulderR).
+inline const JointProposal& ArmProposal(const JointProposals& proposals, int shoulder, int k) {
+  const int first = shoulder == kUpperShoulderL ? kProposeShoulderLeft : kProposeShoulderRight;
+  return proposals[static_cast<size_t>(first + k)];
+}
+
 // Whether `proposal` is confident and lies more than kProposalDisputeM from `joint`.
 bool ProposalDisputes(const JointProposal& proposal, const Eigen::Vector3d& joint);
 

@@ -95,6 +95,24 @@ class FleetFault : public ::testing::Test {
         0)
         << sql;
   }
+  // Starts the uplink to drain the outbox and exit; expects exactly `expected` at the hub and a
+  // clean exit.
+  void DrainAndExit(const std::vector<std::string>& expected) {
+    Uplink().Start(/*exit_when_empty=*/true);
+    ExpectExactlyTheUnitsResources(expected, 60);
+    int status = 0;
+    EXPECT_TRUE(WaitFor([&] { return Uplink().Exited(&status); }, 10)) << Uplink().Log();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Uplink().Log();
+  }
+  // DrainAndExit for every resource but the damaged row `damaged_id`, which the uplink says the
+  // hub refused, `why` ("(it could not read its id)").
+  void DrainAllButTheRefusedRow(const std::string& damaged_id, const std::string& why) {
+    std::vector<std::string> expected = UnitResourceIds();
+    expected.erase(std::find(expected.begin(), expected.end(), damaged_id));
+    DrainAndExit(expected);
+    EXPECT_NE(Uplink().Log().find("the hub refused " + damaged_id + " " + why), std::string::npos)
+        << Uplink().Log();
+  }
   test::UplinkProgram& Uplink() {
     if (!uplink_) {
       uplink_ = std::make_unique<test::UplinkProgram>(dir_ / "unit" / "vtherapist.toml", Db(),
@@ -247,11 +265,7 @@ TEST_F(FleetFault, TheUplinkKilledTwentyTimesWhileDrainingLosesAndDoublesNothing
   }
   EXPECT_LT(at_hub_at_kill.back(), total) << "the outbox drained before the 20th kill";
   const int64_t pending_after = Pending();
-  Uplink().Start(/*exit_when_empty=*/true);
-  ExpectExactlyTheUnitsResources(expected, 60);
-  int status = 0;
-  EXPECT_TRUE(WaitFor([&] { return Uplink().Exited(&status); }, 10));
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Uplink().Log();
+  DrainAndExit(expected);
   std::printf("  %zu resources; at the hub at each kill:", expected.size());
   for (long long count : at_hub_at_kill) std::printf(" %lld", count);
   std::printf("; %lld still in the outbox after the 20th\n", static_cast<long long>(pending_after));
@@ -277,17 +291,7 @@ TEST_F(FleetFault, AnOutboxRowWhoseIdCannotBeReadIsQuarantinedAndLeavesTheOutbox
   }
   ASSERT_FALSE(damaged_id.empty());
   ASSERT_NO_FATAL_FAILURE(OverwriteOutboxPayload(damaged_id, damaged));
-  std::vector<std::string> expected = UnitResourceIds();
-  expected.erase(std::find(expected.begin(), expected.end(), damaged_id));
-
-  Uplink().Start(/*exit_when_empty=*/true);
-  ExpectExactlyTheUnitsResources(expected, 60);
-  int status = 0;
-  EXPECT_TRUE(WaitFor([&] { return Uplink().Exited(&status); }, 10)) << Uplink().Log();
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Uplink().Log();
-  EXPECT_NE(Uplink().Log().find("the hub refused " + damaged_id + " (it could not read its id)"),
-            std::string::npos)
-      << Uplink().Log();
+  DrainAllButTheRefusedRow(damaged_id, "(it could not read its id)");
   // Kept whole at the hub, once, with no id and its reason.
   EXPECT_EQ(postgres_.Query(kDatabase,
                             "SELECT convert_from(payload, 'UTF8') FROM rejected_messages WHERE "
@@ -326,18 +330,7 @@ TEST_F(FleetFault, AnOutboxRowWhoseMessageNamesAnotherIdIsQuarantinedAndLeavesTh
   // The payload as an SQL literal (a JSON dump holds no single quote, but be sure).
   ASSERT_EQ(damaged.find('\''), std::string::npos);
   ASSERT_NO_FATAL_FAILURE(OverwriteOutboxPayload(damaged_id, damaged));
-  std::vector<std::string> expected = UnitResourceIds();
-  expected.erase(std::find(expected.begin(), expected.end(), damaged_id));
-
-  Uplink().Start(/*exit_when_empty=*/true);
-  ExpectExactlyTheUnitsResources(expected, 60);
-  int status = 0;
-  EXPECT_TRUE(WaitFor([&] { return Uplink().Exited(&status); }, 10)) << Uplink().Log();
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Uplink().Log();
-  EXPECT_NE(Uplink().Log().find("the hub refused " + damaged_id +
-                                " (the message it got named another id)"),
-            std::string::npos)
-      << Uplink().Log();
+  DrainAllButTheRefusedRow(damaged_id, "(the message it got named another id)");
   // Kept whole at the hub, once, under the id it carried, with its reason.
   EXPECT_EQ(postgres_.Query(kDatabase,
                             "SELECT convert_from(payload, 'UTF8') FROM rejected_messages WHERE "
