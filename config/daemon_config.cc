@@ -32,6 +32,7 @@ bool EndsWithOni(const std::string& text) {
 
 void ReadLoop(TableReader& t, LoopConfig* out) {
   t.Number("rate_hz", Range::Closed(1, 240), &out->rate_hz);
+  t.Bool("own_core", &out->own_core);
 }
 
 void ReadSession(TableReader& t, SessionConfig* out) {

@@ -4,7 +4,8 @@
 // silently. Relative paths are resolved against the configuration file's directory.
 //
 // Sections, keys, ranges and defaults (every key is optional unless it says "required"):
-//   [loop]         rate_hz [1, 240] Hz = 30
+//   [loop]         rate_hz [1, 240] Hz = 30, own_core = true (on the real clock with two or more
+//                  cores the loop's thread keeps one to itself; base/loop_core.h)
 //   [session]      countdown_s [0, 60] = 3, rest_s [0, 600] = 10 (between exercises),
 //                  done_s [0, 600] = 15 (score screen before idle), patient_id (1..64 bytes)
 //                  = "demo", auto_start = false
@@ -96,6 +97,9 @@ namespace vt::config {
 struct LoopConfig {
   // Ticks per second, [1, 240]; 30 matches the sensor's frame rate.
   double rate_hz = 30.0;
+  // On the real clock, with two or more cores, the loop's thread keeps one core to itself and the
+  // display, store and speech threads run on the others (base/loop_core.h). Read at start.
+  bool own_core = true;
 };
 
 // The session state machine's timing and identity.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "base/loop_core.h"
+
 namespace vt::hal {
 
 SpeechPlayer::SpeechPlayer(std::unique_ptr<SpeechOutput> output, SpeechOptions options,
@@ -33,6 +35,7 @@ void SpeechPlayer::Say(std::string text, std::string language) {
 }
 
 void SpeechPlayer::Run() {
+  StayOffTheLoopCore();  // synthesis takes milliseconds of CPU a word
   for (;;) {
     Utterance utterance;
     {

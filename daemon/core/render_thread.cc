@@ -11,6 +11,8 @@
 #include <future>
 #include <utility>
 
+#include "base/loop_core.h"
+
 namespace vt::daemon {
 
 Result<std::unique_ptr<RenderThread>> RenderThread::Start(const render::RendererOptions& options,
@@ -35,6 +37,7 @@ namespace {
 // context is made, so llvmpipe's rasterizer threads, made by this thread, inherit it.
 void YieldToTheLoop() {
   pthread_setname_np(pthread_self(), "vt-render");
+  StayOffTheLoopCore();
   errno = 0;
   const int nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
   if (errno != 0) return;

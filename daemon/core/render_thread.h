@@ -6,7 +6,8 @@
 //
 // The GL context belongs to the thread that makes it, so the renderer is made, used and
 // destroyed on this thread only; the sink is used only here after it is handed over. The thread
-// runs below the loop's priority (kRenderThreadNiceness), and the loop's side of the hand-over
+// runs off the loop's core when it has one (base/loop_core.h) and below its priority
+// (kRenderThreadNiceness), and the loop's side of the hand-over
 // takes no lock, so a display thread that waits for a core never holds the loop up.
 #pragma once
 
@@ -28,8 +29,9 @@
 namespace vt::daemon {
 
 // How much lower the display thread's priority is than the loop's (nice steps, Linux
-// setpriority): under contention the loop's thread runs first, and waking the display thread
-// does not preempt the loop.
+// setpriority): the display gives way to the loop's helpers on the cores they share. It does not
+// keep a frame off the loop's core (measured: it still preempted the loop for milliseconds);
+// base/loop_core.h does that.
 inline constexpr int kRenderThreadNiceness = 10;
 
 class RenderThread {

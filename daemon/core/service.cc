@@ -33,6 +33,10 @@ Service::Service(const ServiceOptions& options, SignalWatch* signals)
     clock_ = std::make_unique<VirtualClock>(0.0);
   } else {
     clock_ = std::make_unique<MonotonicClock>();
+    if (config_.loop.own_core) {
+      loop_core_ = std::make_unique<LoopCore>();
+      std::fprintf(stderr, "vtherapistd: %s\n", loop_core_->Describe().c_str());
+    }
   }
   const std::string db = options_.db_path.empty() ? config_.store.database : options_.db_path;
   auto store = SessionStore::Open(db, options_.store_vfs);

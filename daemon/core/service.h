@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "base/loop_core.h"
 #include "config/daemon_config.h"
 #include "daemon/core/clock.h"
 #include "daemon/core/frame_plausibility.h"
@@ -131,6 +132,9 @@ class Service {
   config::DaemonConfig config_;
   std::optional<config::DaemonConfig> pending_config_;
   std::unique_ptr<Clock> clock_;
+  // The loop's own core on the real clock ([loop] own_core); made before any thread is started,
+  // so each of them can keep off it.
+  std::unique_ptr<LoopCore> loop_core_;
   std::optional<SessionStore> store_;
   std::unique_ptr<StoreRecorder> recorder_;
   SystemdNotifier notifier_;

@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 
+#include "base/loop_core.h"
 #include "daemon/core/metrics_json.h"
 
 namespace vt::daemon {
@@ -42,7 +43,10 @@ RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id)
 
 StoreRecorder::StoreRecorder(SessionStore* store, StoreWriting writing, size_t capacity)
     : store_(store), pending_(capacity) {
-  if (writing == StoreWriting::kBackground) writer_ = std::thread([this] { WriteInBackground(); });
+  if (writing == StoreWriting::kBackground) writer_ = std::thread([this] {
+      StayOffTheLoopCore();
+      WriteInBackground();
+    });
 }
 
 StoreRecorder::~StoreRecorder() { StopWriter(); }

@@ -91,6 +91,7 @@ TEST(DaemonConfig, ShippedDefaultStatesTheStructDefaults) {
   const auto config = LoadDaemonConfig(vt::test::ConfigDir() + "/vtherapist.toml");
   ASSERT_TRUE(config.ok()) << config.error().Message();
   EXPECT_EQ(config->loop.rate_hz, LoopConfig{}.rate_hz);
+  EXPECT_EQ(config->loop.own_core, LoopConfig{}.own_core);
   const SessionConfig session;
   EXPECT_EQ(config->session.countdown_s, session.countdown_s);
   EXPECT_EQ(config->session.rest_s, session.rest_s);
@@ -112,6 +113,7 @@ TEST(DaemonConfig, SilentFileGivesTheStructDefaults) {
   const auto config = LoadDaemonConfig(WriteConfig(dir, kMinimalConfig));
   ASSERT_TRUE(config.ok()) << config.error().Message();
   EXPECT_EQ(config->loop.rate_hz, 30.0);
+  EXPECT_TRUE(config->loop.own_core);
   const SessionConfig session;
   EXPECT_EQ(config->session.countdown_s, 3.0);
   EXPECT_EQ(config->session.rest_s, 10.0);
@@ -165,7 +167,7 @@ TEST(DaemonConfig, ReadsEverySectionAndTheExercisesInOrder) {
   WriteExercise(dir, "lower");
   WriteFile(dir, "p/slow.toml", "speed_fraction = 0.5\nseed = 4\n");
   const auto path = WriteConfig(dir,
-                                "[loop]\nrate_hz = 59.94\n"
+                                "[loop]\nrate_hz = 59.94\nown_core = false\n"
                                 "[session]\ncountdown_s = 0\nrest_s = 20\ndone_s = 5.5\n"
                                 "patient_id = \"p-017\"\nauto_start = true\n"
                                 "[body_source]\nkind = \"simulated\"\npatient = \"p/slow.toml\"\n"
@@ -192,6 +194,7 @@ TEST(DaemonConfig, ReadsEverySectionAndTheExercisesInOrder) {
   const auto config = LoadDaemonConfig(path);
   ASSERT_TRUE(config.ok()) << config.error().Message();
   EXPECT_EQ(config->loop.rate_hz, 59.94);
+  EXPECT_FALSE(config->loop.own_core);
   EXPECT_EQ(config->session.countdown_s, 0.0);
   EXPECT_EQ(config->session.rest_s, 20.0);
   EXPECT_EQ(config->session.done_s, 5.5);
@@ -369,6 +372,7 @@ TEST(DaemonConfig, UnknownKeysAreErrors) {
 TEST(DaemonConfig, WrongTypesAreErrors) {
   ExpectErrors({
       {With("[loop]\nrate_hz = \"30\"\n"), 2, "loop.rate_hz: expected a number, got a string"},
+      {With("[loop]\nown_core = \"yes\"\n"), 2, "loop.own_core: expected a boolean, got a string"},
       {With("[session]\nauto_start = 1\n"), 2,
        "session.auto_start: expected a boolean, got an integer"},
       {With("[session]\npatient_id = 17\n"), 2,

@@ -5,12 +5,15 @@
 #include "daemon/core/render_thread.h"
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <condition_variable>
 #include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
+
+#include "base/loop_core.h"
 
 namespace vt::daemon {
 namespace {
@@ -27,6 +30,7 @@ class HeldSink final : public render::FrameSink {
     bool fail = false;
     std::vector<int> reds;  // the first pixel's red, per frame shown
     std::thread::id thread;
+    cpu_set_t cores;  // those of the thread that showed the last frame
   };
   explicit HeldSink(Shared* shared) : shared_(shared) {}
 
@@ -38,6 +42,7 @@ class HeldSink final : public render::FrameSink {
     shared_->inside = false;
     shared_->reds.push_back(frame.Pixel(0, 0)[0]);
     shared_->thread = std::this_thread::get_id();
+    sched_getaffinity(0, sizeof shared_->cores, &shared_->cores);
     if (shared_->fail) return Error{"/dev/held", 0, "the sink refused the frame"};
     return {};
   }
@@ -126,6 +131,22 @@ TEST(RenderThread, ARendererThatCannotBeMadeIsTheStartsError) {
   auto thread = RenderThread::Start(options, std::make_unique<HeldSink>(&shared));
   ASSERT_FALSE(thread);
   EXPECT_NE(thread.error().Message().find("4x32"), std::string::npos) << thread.error().Message();
+}
+
+// While a loop holds a core of its own, frames are drawn on the other cores, so a frame being
+// drawn never takes the loop's core (base/loop_core.h).
+TEST(RenderThread, DrawsOffTheLoopsCore) {
+  const LoopCore loop;
+  if (!loop.reserved()) GTEST_SKIP() << "one core: nothing to keep off";
+  HeldSink::Shared shared;
+  auto thread = RenderThread::Start(SmallRenderer(), std::make_unique<HeldSink>(&shared));
+  ASSERT_TRUE(thread) << thread.error().Message();
+  (*thread)->Submit(Coloured(30));
+  (*thread)->Drain();
+  const std::lock_guard<std::mutex> lock(shared.mutex);
+  ASSERT_EQ(shared.reds.size(), 1u);
+  EXPECT_FALSE(CPU_ISSET(loop.core(), &shared.cores));
+  EXPECT_GE(CPU_COUNT(&shared.cores), 1);
 }
 
 }  // namespace
