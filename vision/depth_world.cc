@@ -120,6 +120,8 @@ Result<std::unique_ptr<DepthWorld>> DepthWorld::Create(const motion::SkeletonStr
   if (world->world_.frames.empty()) return Error{name, 0, "no frames"};
   // The augmentation draws from its own generator, so the world's other draws stay as they are.
   std::mt19937 augmentation_rng(AugmentationSeed(options.seed));
+  const bool arm_rested =
+      options.augmentation.rest_arm && RestIdleArm(&augmentation_rng, &world->world_);
   JitterArms(options.augmentation.arm_jitter_rad, &augmentation_rng, &world->world_);
   if (options.augmentation.occluders) {
     world->occluder_passes_ = RandomOccluderPasses(
@@ -213,6 +215,7 @@ Result<std::unique_ptr<DepthWorld>> DepthWorld::Create(const motion::SkeletonStr
            ? ", arms turned up to " +
                  Fixed(options.augmentation.arm_jitter_rad * kDegreesPerRadian, 0) + " deg"
            : "") +
+      (arm_rested ? ", the other arm resting across the body" : "") +
       (world->occluder_passes_.empty()
            ? ""
            : ", " + std::to_string(world->occluder_passes_.size()) + " boards held in front");

@@ -96,7 +96,80 @@ void JitterArm(const ArmJitter& jitter, int side, double t, KinectFrame* frame) 
   }
 }
 
+// The path a side's wrist travels about its shoulder over the recording (metres).
+double WristTravel(int side, const WorldRecording& world) {
+  double travel = 0.0;
+  std::optional<Vector3d> last;
+  for (const KinectFrame& frame : world.frames) {
+    const auto& shoulder = frame[static_cast<size_t>(kinect::kShoulder[side])];
+    const auto& wrist = frame[static_cast<size_t>(kinect::kWrist[side])];
+    if (!shoulder || !wrist) continue;
+    const Vector3d offset = *wrist - *shoulder;
+    if (last) travel += (offset - *last).norm();
+    last = offset;
+  }
+  return travel;
+}
+
+// Turns the arm of `side` below `about` (the shoulder: kArmBelowShoulder[side] from 0; the
+// elbow: from 1) so that the segment from `about` to `to` points along `wanted`.
+void PointSegment(int side, bool from_elbow, const Vector3d& about, const Vector3d& to,
+                  const Vector3d& wanted, KinectFrame* frame) {
+  const Vector3d now = to - about;
+  if (now.norm() < 1e-6 || wanted.norm() < 1e-6) return;
+  const Eigen::Matrix3d turn =
+      Eigen::Quaterniond::FromTwoVectors(now, wanted).normalized().toRotationMatrix();
+  for (int k = from_elbow ? 1 : 0; k < 5; ++k)
+    Rotate(turn, about, &(*frame)[static_cast<size_t>(kArmBelowShoulder[side][k])]);
+}
+
 }  // namespace
+
+bool RestIdleArm(std::mt19937* rng, WorldRecording* world) {
+  const double travel[2] = {WristTravel(0, *world), WristTravel(1, *world)};
+  const int idle = travel[0] <= travel[1] ? 0 : 1;
+  // Drawn always, so a world's other augmentation draws do not depend on the recording.
+  const bool rest = UniformDraw(rng, 0.0, 1.0) < 0.5;
+  const double flexion = UniformDraw(rng, 10.0, 35.0) * std::numbers::pi / 180.0;
+  const double adduction = UniformDraw(rng, 0.0, 15.0) * std::numbers::pi / 180.0;
+  const double ahead_m = UniformDraw(rng, 0.15, 0.25);
+  const double past_midline_m = UniformDraw(rng, 0.0, 0.15);
+  const SmoothCurve sway = SmoothCurve::Draw(rng);
+  constexpr double kSwayRad = 4.0 * std::numbers::pi / 180.0;
+  // A recording that moves an arm at all (its wrist travels half a metre), and mostly one.
+  constexpr double kMovingTravelM = 0.5;
+  if (!rest || !(travel[1 - idle] >= kMovingTravelM && travel[1 - idle] >= 2.0 * travel[idle])) {
+    return false;
+  }
+  for (size_t f = 0; f < world->frames.size(); ++f) {
+    KinectFrame& frame = world->frames[f];
+    const auto& shoulder = frame[static_cast<size_t>(kinect::kShoulder[idle])];
+    const auto& other = frame[static_cast<size_t>(kinect::kShoulder[1 - idle])];
+    const auto& spine_mid = frame[static_cast<size_t>(kinect::kSpineMid)];
+    const auto& elbow = frame[static_cast<size_t>(kinect::kElbow[idle])];
+    if (!shoulder || !other || !spine_mid || !elbow) continue;
+    // Level directions: inward (toward the other shoulder) and forward.
+    Vector3d inward = *other - *shoulder;
+    inward.y() = 0.0;
+    if (inward.norm() < 1e-6) continue;
+    inward.normalize();
+    const Vector3d forward = Vector3d::UnitZ() - Vector3d::UnitZ().dot(inward) * inward;
+    const Vector3d down = -Vector3d::UnitY();
+    const double swayed = flexion + kSwayRad * sway.At(world->times[f]);
+    const Vector3d upper = std::cos(swayed) * std::cos(adduction) * down +
+                           std::sin(swayed) * forward.normalized() +
+                           std::cos(swayed) * std::sin(adduction) * inward;
+    const Vector3d s = *shoulder;
+    PointSegment(idle, false, s, *elbow, upper, &frame);
+    const auto& moved_elbow = frame[static_cast<size_t>(kinect::kElbow[idle])];
+    const auto& wrist = frame[static_cast<size_t>(kinect::kWrist[idle])];
+    if (!moved_elbow || !wrist) continue;
+    const Vector3d hand_at = *spine_mid + ahead_m * forward.normalized() + past_midline_m * inward;
+    const Vector3d e = *moved_elbow;
+    PointSegment(idle, true, e, *wrist, hand_at - e, &frame);
+  }
+  return true;
+}
 
 void JitterArms(double max_rad, std::mt19937* rng, WorldRecording* world) {
   if (!(max_rad > 0.0)) return;

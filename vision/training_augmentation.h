@@ -27,6 +27,9 @@ struct TrainingAugmentation {
   // Boards and panels held in front of the body for 0.4-1.5 s at a time, in about a quarter of
   // the frames, labelled as furniture.
   bool occluders = false;
+  // In half the worlds whose recording moves one arm, the other rests across the front of the
+  // body, the hand on the belly (RestIdleArm).
+  bool rest_arm = false;
 };
 
 // A seed for the augmentation's own draws, so that turning it on changes nothing else a world's
@@ -37,6 +40,16 @@ inline uint32_t AugmentationSeed(uint32_t world_seed) { return world_seed ^ 0x5b
 // TrainingAugmentation::arm_jitter_rad says. Abduction only away from the trunk, so the arm
 // does not pass into it; the elbow's bend stays between straight and 140 degrees.
 void JitterArms(double max_rad, std::mt19937* rng, WorldRecording* world);
+
+// Where a patient keeps the arm that is not exercising: often not hanging but across the front of
+// the body, the hand on the belly or the other side's hip, as UI-PRMD's subject holds the left arm
+// through the shoulder extension; the training subjects never do (BENCHMARKS.md, "the tracker's
+// error, row by row"). When one wrist of `world` travels at least half a metre about its
+// shoulder and twice as far as the other, a draw of one in two rests the other arm so for the whole
+// recording: the upper arm 10-35 degrees forward and 0-15 inward of hanging, the forearm toward a
+// point 15-25 cm in front of SpineMid and 0-15 cm past the midline, swaying slowly by a few
+// degrees. Returns whether it did (in the room's frame, y up, the person facing +Z).
+bool RestIdleArm(std::mt19937* rng, WorldRecording* world);
 
 // One board held in front of the body for a while.
 struct OccluderPass {

@@ -19,6 +19,7 @@
 #include "daemon/cli/depth_commands.h"
 #include "daemon/cli/depth_world_input.h"
 #include "daemon/cli/shipped_config_dir.h"
+#include "vision/body_name.h"
 #include "vision/depth_manifest.h"
 #include "vision/depth_synthesis.h"
 #include "vision/depth_tracker.h"
@@ -41,6 +42,7 @@ struct EvalTrackerArgs {
   int max_frames = 0;
   std::string model;
   bool baseline = false;
+  bool per_recording = false;
   std::string event_name;
   std::optional<vision::RecoveryEvent> event;
 };
@@ -293,6 +295,45 @@ void PrintTable(const SplitGroups& groups) {
   }
 }
 
+// Each row on its own (--per-recording): a scene's mean weighs its recordings by their frames, so
+// one long recording, or one subject's way of holding the other arm, can make most of it.
+nlohmann::json RecordingsJson(const std::vector<const vision::DepthManifestRow*>& rows,
+                              const std::vector<RowResult>& results, size_t tracker) {
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (!results[i].error.empty()) continue;
+    const vision::DepthManifestRow& row = *rows[i];
+    nlohmann::json entry = SummaryJson(results[i].errors[tracker].Summary());
+    entry.erase("recordings");
+    entry["line"] = row.line;
+    entry["recording"] = row.recording;
+    entry["body"] = vision::FormatBodyName(row.body);
+    entry["scene"] = vision::SceneKindName(row.scene);
+    entry["sensor"] = vision::DepthSensorName(row.sensor);
+    entry["split"] = vision::DepthSplitName(row.split);
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+void PrintRecordings(const std::vector<const vision::DepthManifestRow*>& rows,
+                     const std::vector<RowResult>& results, size_t tracker) {
+  std::printf("%5s %-10s %-10s %-7s %-50s %-44s %6s %8s %8s %7s %6s\n", "line", "split", "scene",
+              "sensor", "recording", "body", "frames", "arm cm", "wrist cm", "off", "lost");
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (!results[i].error.empty()) continue;
+    const vision::DepthManifestRow& row = *rows[i];
+    const vision::TrackerErrorSummary s = results[i].errors[tracker].Summary();
+    std::printf("%5d %-10s %-10s %-7s %-50s %-44s %6lld %8s %8s %7s %6s\n", row.line,
+                std::string(vision::DepthSplitName(row.split)).c_str(),
+                std::string(vision::SceneKindName(row.scene)).c_str(),
+                std::string(vision::DepthSensorName(row.sensor)).c_str(), row.recording.c_str(),
+                vision::FormatBodyName(row.body).c_str(), static_cast<long long>(s.frames),
+                Cm(s.arm_error_m.mean).c_str(), Cm(s.joints[2].error_m.mean).c_str(),
+                Percent(s.joint_off_share).c_str(), Percent(s.lost_share).c_str());
+  }
+}
+
 // How many recordings the tracker came back on, of a group (--event).
 struct RecoveryCounts {
   int64_t recordings = 0;
@@ -412,6 +453,7 @@ int RunEvalTracker(EvalTrackerArgs args) {
     nlohmann::json& tracker_json = baseline ? out["baseline"] : out;
     if (args.json) {
       tracker_json["splits"] = SplitsJson(groups);
+      if (args.per_recording) tracker_json["recordings"] = RecordingsJson(rows, results, t);
       if (args.event) {
         tracker_json["recovery"] = {{"event", vision::RecoveryEventName(*args.event)},
                                     {"splits", RecoveryJson(GroupRecovery(rows, results, t))}};
@@ -422,6 +464,7 @@ int RunEvalTracker(EvalTrackerArgs args) {
                                      : ("with the part model " + args.model + ":").c_str());
       }
       PrintTable(groups);
+      if (args.per_recording) PrintRecordings(rows, results, t);
       if (args.event) PrintRecovery(*args.event, GroupRecovery(rows, results, t));
     }
   }
@@ -446,6 +489,9 @@ void AddEvalTrackerCommand(CLI::App& app, int* exit_status) {
   cmd->add_option("--model", args->model, "the tracker's body-part model (vtherapist train-parts)");
   cmd->add_flag("--baseline", args->baseline,
                 "also evaluate the tracker without a part model on the same frames");
+  cmd->add_flag("--per-recording", args->per_recording,
+                "also report each manifest row on its own (its line, recording, body, scene, "
+                "sensor)");
   cmd->add_option("--event", args->event_name,
                   "also track each recording with a 1 s event drawn in and report how soon the "
                   "tracker comes back: leave (the person leaves the view) or occlude (a board "

@@ -40,6 +40,7 @@ struct TrainPartsArgs {
   int jobs = 1;
   double arm_jitter_deg = 0.0;
   bool occluders = false;
+  bool rest_arm = false;
 };
 
 // Variant k of a training row (k = 0 is the row itself): the same recording and body in another
@@ -71,6 +72,7 @@ RowImages RowTrainingImages(const vision::DepthManifestRow& row, const TrainPart
   vision::TrainingAugmentation augmentation;
   augmentation.arm_jitter_rad = args.arm_jitter_deg * std::numbers::pi / 180.0;
   augmentation.occluders = args.occluders;
+  augmentation.rest_arm = args.rest_arm;
   auto world = ManifestRowWorld(row, args.data, args.bodies, manifest_name, {}, augmentation);
   if (!world) {
     out.error = world.error().Message();
@@ -92,6 +94,7 @@ std::string Metadata(const TrainPartsArgs& args, size_t rows, size_t images) {
   // Only when asked for, so a model trained without them keeps its metadata.
   if (args.arm_jitter_deg > 0.0) text << "arms turned up to: " << args.arm_jitter_deg << " deg\n";
   if (args.occluders) text << "boards held in front: yes\n";
+  if (args.rest_arm) text << "the other arm resting across the body: in half the worlds\n";
   text << "trees: " << args.trees << "\ndepth: " << args.depth << "\nseed: " << args.seed
        << "\npixels per image: " << args.pixels << "\nclasses:";
   for (int part = 0; part < vision::kBodyPartClassCount; ++part) {
@@ -196,6 +199,9 @@ void AddTrainPartsCommand(CLI::App& app, int* exit_status) {
                   "by 0.6 of it, along slow curves: poses the subjects never held (0)");
   cmd->add_flag("--occluders", args->occluders,
                 "hold boards in front of the body in about a quarter of the frames");
+  cmd->add_flag("--rest-arm", args->rest_arm,
+                "in half the worlds of a one-arm recording, rest the other arm across the front "
+                "of the body");
   cmd->add_option("--data", args->data, "folder relative recordings are read from (shared/data)");
   cmd->add_option("--bodies", args->bodies,
                   "folder of *_hires.glb bodies ($VT_BODIES_DIR, else shared/assets/human)");

@@ -28,8 +28,8 @@ TEST(DepthWorldCli, EvalTrackerReportsEachSplitAndScene) {
            "uiprmd_m07_s01_e01_correct.csv,female_thin,chair,tof,5,validation\n"
            "uiprmd_m07_s01_e01_correct.csv,female_thin,standing,capsule-legacy,5,validation\n";
   }
-  const auto run =
-      RunCli("eval-tracker --manifest " + manifest + " --json --max-frames 12 --jobs 2");
+  const auto run = RunCli("eval-tracker --manifest " + manifest +
+                          " --json --max-frames 12 --jobs 2 --per-recording");
   ASSERT_EQ(run.status, 0) << run.err;
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_EQ(json["failed_rows"], 0);
@@ -52,6 +52,23 @@ TEST(DepthWorldCli, EvalTrackerReportsEachSplitAndScene) {
   }
   // The capsule row is today's tracker on its own capsules: it tracks.
   EXPECT_LT(validation["scenes"]["standing"]["lost_share"].get<double>(), 0.5);
+  // --per-recording: each row on its own, named by its line, in the manifest's order.
+  const auto& recordings = json["recordings"];
+  ASSERT_EQ(recordings.size(), 3u);
+  EXPECT_EQ(recordings[0]["line"], 3);
+  EXPECT_EQ(recordings[0]["split"], "train");
+  EXPECT_EQ(recordings[1]["line"], 4);
+  EXPECT_EQ(recordings[1]["recording"], "uiprmd_m07_s01_e01_correct.csv");
+  EXPECT_EQ(recordings[1]["body"], "female_thin");
+  EXPECT_EQ(recordings[1]["scene"], "chair");
+  EXPECT_EQ(recordings[1]["sensor"], "tof");
+  EXPECT_EQ(recordings[2]["sensor"], "capsule-legacy");
+  for (const auto& recording : recordings) {
+    EXPECT_EQ(recording["frames"], 12);
+    EXPECT_TRUE(recording.contains("arm_m"));
+  }
+  EXPECT_EQ(recordings[2]["lost_share"], validation["scenes"]["standing"]["lost_share"])
+      << "a scene of one recording is that recording";
 }
 
 TEST(DepthWorldCli, EvalTrackerNamesTheBadLineOfAManifest) {

@@ -68,6 +68,74 @@ TEST(TrainingAugmentation, TurnedArmsKeepTheirBonesTheTrunkAndAnElbowThatBends) 
   EXPECT_EQ(*untouched.frames[10][kinect::kWristLeft], *placed->frames[10][kinect::kWristLeft]);
 }
 
+// The KIMORE recording with its left arm held where it is in the first frame (relative to the
+// shoulder), so that only the right arm moves.
+WorldRecording WithTheLeftArmStill(const WorldRecording& world) {
+  WorldRecording still = world;
+  const KinectFrame& first = world.frames[0];
+  const Eigen::Vector3d shoulder0 = *first[kinect::kShoulderLeft];
+  for (KinectFrame& frame : still.frames) {
+    for (int joint : {kinect::kElbowLeft, kinect::kWristLeft, kinect::kHandLeft, 21, 22}) {
+      frame[static_cast<size_t>(joint)] =
+          *frame[kinect::kShoulderLeft] + (*first[static_cast<size_t>(joint)] - shoulder0);
+    }
+  }
+  return still;
+}
+
+TEST(TrainingAugmentation, TheStillArmRestsAcrossTheFrontOfTheBodyInHalfTheWorlds) {
+  auto placed = RecordingToWorld(Recording(300), 1.0, "kimore");
+  ASSERT_TRUE(placed) << placed.error().Message();
+  const WorldRecording one_arm = WithTheLeftArmStill(*placed);
+  int rested_worlds = 0;
+  for (uint32_t seed = 1; seed <= 12; ++seed) {
+    WorldRecording world = one_arm;
+    std::mt19937 rng(seed);
+    if (!RestIdleArm(&rng, &world)) {
+      EXPECT_EQ(*world.frames[50][kinect::kWristLeft], *one_arm.frames[50][kinect::kWristLeft]);
+      continue;
+    }
+    ++rested_worlds;
+    for (size_t f = 0; f < world.frames.size(); ++f) {
+      const KinectFrame& before = one_arm.frames[f];
+      const KinectFrame& after = world.frames[f];
+      for (int joint : {kinect::kSpineMid, kinect::kShoulderLeft, kinect::kShoulderRight,
+                        kinect::kElbowRight, kinect::kWristRight, kinect::kHead}) {
+        ASSERT_EQ(*before[static_cast<size_t>(joint)], *after[static_cast<size_t>(joint)]);
+      }
+      const int s = kinect::kShoulderLeft, e = kinect::kElbowLeft, w = kinect::kWristLeft;
+      EXPECT_NEAR(Distance(before, s, e), Distance(after, s, e), 1e-9);
+      EXPECT_NEAR(Distance(before, e, w), Distance(after, e, w), 1e-9);
+      EXPECT_NEAR(Distance(before, w, kinect::kHandLeft), Distance(after, w, kinect::kHandLeft),
+                  1e-9);
+      // The elbow below the shoulder and ahead of it (the person faces +Z); the wrist ahead of
+      // the spine and past the elbow toward the other side.
+      const Eigen::Vector3d upper = *after[e] - *after[s];
+      EXPECT_LT(upper.y(), -0.7 * upper.norm());
+      EXPECT_GT(upper.z(), std::sin(5.0 * M_PI / 180.0) * upper.norm());
+      const Eigen::Vector3d inward = (*after[kinect::kShoulderRight] - *after[s]).normalized();
+      EXPECT_GT((*after[w] - *after[e]).dot(inward), 0.05);
+      EXPECT_GT(after[w]->z(), after[kinect::kSpineMid]->z() + 0.05);
+    }
+  }
+  EXPECT_GE(rested_worlds, 3);
+  EXPECT_LE(rested_worlds, 9);
+
+  // Both arms still: no recording of one arm, nothing rests.
+  WorldRecording both_still = WithTheLeftArmStill(*placed);
+  for (KinectFrame& frame : both_still.frames) {
+    for (int joint : {kinect::kElbowRight, kinect::kWristRight, kinect::kHandRight, 23, 24}) {
+      frame[static_cast<size_t>(joint)] =
+          *frame[kinect::kShoulderRight] + (*placed->frames[0][static_cast<size_t>(joint)] -
+                                            *placed->frames[0][kinect::kShoulderRight]);
+    }
+  }
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    EXPECT_FALSE(RestIdleArm(&rng, &both_still));
+  }
+}
+
 TEST(TrainingAugmentation, ABoardFacesTheSensorBetweenItAndTheJoint) {
   KinectFrame truth;
   truth[kinect::kElbowRight] = Eigen::Vector3d(0.3, 0.1, 2.0);
