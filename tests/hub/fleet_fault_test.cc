@@ -180,6 +180,39 @@ class FleetFault : public ::testing::Test {
     return store ? store->Outbox().value().pending : -1;
   }
 
+  // How many times the hub has subscribed to the results so far (its log's "subscribed to").
+  size_t HubSubscriptions() {
+    const std::string log = hub_->Log();
+    size_t count = 0;
+    for (size_t at = log.find("subscribed to"); at != std::string::npos;
+         at = log.find("subscribed to", at + 1)) {
+      ++count;
+    }
+    return count;
+  }
+
+  // Starts the stopped broker again while the uplink is held (SIGSTOP), and lets the uplink go on
+  // once the hub has subscribed again. Mosquitto 2.0.11 restores a session's plain subscriptions
+  // from its persistence but not its shared ones (the hubs' $share/...), so what a unit publishes
+  // after a restart and before a hub subscribes again is dropped at the broker, and the uplink
+  // offers it again one probe per receipt_wait_s (config/mosquitto/README.md): a known weakness,
+  // slow but lossless, and a race between the two clients' backoffs that these tests are not
+  // about (in one CI run the hub came back 50 s after the uplink, and the probes had not brought
+  // the last 38 rows when the wait ended). False (with the reason reported) when the broker did
+  // not start or the hub did not subscribe; `back_s`, when the broker was back.
+  bool StartTheBrokerHoldingTheUplink(double* back_s = nullptr) {
+    const size_t before = HubSubscriptions();
+    EXPECT_EQ(kill(Uplink().pid(), SIGSTOP), 0);
+    const bool started = broker_.Start();
+    EXPECT_TRUE(started);
+    if (back_s != nullptr) *back_s = test::SteadySeconds();
+    // The hub's next try may be 30 s away after a long outage (its reconnect_max_s).
+    const bool resubscribed = started && WaitFor([&] { return HubSubscriptions() > before; }, 90);
+    EXPECT_EQ(kill(Uplink().pid(), SIGCONT), 0);
+    EXPECT_TRUE(resubscribed) << hub_->Log();
+    return started && resubscribed;
+  }
+
   // Waits until the hub holds `count` of the unit's resources and a moment more, then checks
   // that they are exactly `expected` and that the unit's outbox is empty.
   void ExpectExactlyTheUnitsResources(const std::vector<std::string>& expected, double seconds) {
@@ -219,8 +252,9 @@ TEST_F(FleetFault, TheBrokerKilledMidPublishAndStartedAgainLosesAndDoublesNothin
   EXPECT_LT(at_kill, static_cast<long long>(expected.size()))
       << "the broker was not killed mid-publish; make the outbox larger";
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ASSERT_TRUE(broker_.Start());
-  ExpectExactlyTheUnitsResources(expected, 60);
+  ASSERT_TRUE(StartTheBrokerHoldingTheUplink());
+  // The uplink's next try may be seconds away (its backoff grew while the broker was down).
+  ExpectExactlyTheUnitsResources(expected, 90);
   // "stopping; N published (N offered again), ...": what the broker had acknowledged and lost,
   // offered again.
   Uplink().End(SIGTERM);
@@ -363,28 +397,8 @@ TEST_F(FleetFault, TheBrokerDownForASimulatedDayLosesAndDoublesNothing) {
   EXPECT_EQ(Pending(), static_cast<int64_t>(expected.size())) << "sent while the broker was down";
   EXPECT_EQ(HubCount(), 0);
 
-  // The broker comes back while the uplink is held (SIGSTOP), which goes on once the hub has
-  // subscribed again. Mosquitto 2.0.11 restores a session's plain subscriptions from its
-  // persistence but not its shared ones (the hubs' $share/...), so what a unit publishes after a
-  // restart and before a hub subscribes again is dropped at the broker, and the uplink offers it
-  // again one probe per receipt_wait_s (config/mosquitto/README.md): a known weakness, slow but
-  // lossless, and a race between the two clients' backoffs that this test is not about.
-  ASSERT_EQ(kill(Uplink().pid(), SIGSTOP), 0);
-  ASSERT_TRUE(broker_.Start());
-  const double back = test::SteadySeconds();
-  const auto subscriptions = [&] {
-    const std::string log = hub_->Log();
-    size_t count = 0;
-    for (size_t at = log.find("subscribed to"); at != std::string::npos;
-         at = log.find("subscribed to", at + 1)) {
-      ++count;
-    }
-    return count;
-  };
-  // The hub's next try may be 30 s away after a long outage (its reconnect_max_s).
-  const bool resubscribed = WaitFor([&] { return subscriptions() >= 2; }, 60);
-  ASSERT_EQ(kill(Uplink().pid(), SIGCONT), 0);
-  ASSERT_TRUE(resubscribed) << hub_->Log();
+  double back = 0;
+  ASSERT_TRUE(StartTheBrokerHoldingTheUplink(&back));
   // The uplink's next try may be up to 60 s away (PublisherOptions::reconnect_max_s); the drain
   // itself takes 6 s on an idle machine and several times that beside other fleet tests.
   ExpectExactlyTheUnitsResources(expected, 150);
