@@ -41,6 +41,8 @@ void OutboxPublisher::Fail(double now_s, const std::string& why) {
   inflight_.clear();
   last_published_seq_ = 0;
   scanned_to_end_ = false;
+  probe_seq_ = 0;
+  probe_answered_ = false;
   ++connection_failures_;
   // The first failure and each change of reason are logged; a broker down for days is not a line
   // per retry.
@@ -86,7 +88,8 @@ void OutboxPublisher::OnReceipt(std::string_view payload) {
     const Unconfirmed& row = unconfirmed_.at(seq);
     // A "rejected-message" that finds its row came after a "rejected <id>" that did not: the
     // message named an id that is not its row's.
-    const char* why = receipt->outcome == ReceiptOutcome::kUnreadable ? " (it could not read its id)"
+    const char* why = receipt->outcome == ReceiptOutcome::kUnreadable
+                          ? " (it could not read its id)"
                       : receipt->outcome == ReceiptOutcome::kRejectedMessage
                           ? " (the message it got named another id)"
                           : "";
@@ -97,6 +100,12 @@ void OutboxPublisher::OnReceipt(std::string_view payload) {
   ++receipts_;
   receipted_rows_.push_back(seq);
   Forget(seq);
+  if (seq == probe_seq_) {
+    // Answered within receipt_wait_s: the hub's queue is short, so the rows that have waited
+    // longer were dropped, not queued (a slow answer, a day's backlog at the hub, chains nothing).
+    probe_seq_ = 0;
+    probe_answered_ = now_s_ - published_s < options_.receipt_wait_s;
+  }
   last_receipt_s_ = now_s_;
   probe_interval_s_ = options_.receipt_wait_s;
   next_probe_s_ = 0;
@@ -205,22 +214,30 @@ bool OutboxPublisher::Offer(int64_t seq, bool again) {
 
 void OutboxPublisher::OfferAgain() {
   // While no receipt comes at all, one row is offered again, as a probe: its receipt shows the
-  // hub back, and past the rows sent before it.
+  // hub back, and past the rows sent before it. Once a probe is answered quickly (OnReceipt), the
+  // next row that has waited receipt_wait_s goes at once, one at a time: the hub is there with a
+  // short queue, so such a row was dropped (a broker restarted before the hub subscribed again),
+  // and the rows come back at the hub's pace, not one per receipt_wait_s.
+  const bool chained = probe_answered_;
   if (offer_again_.empty() && !acknowledged_by_time_.empty() &&
-      now_s_ - last_receipt_s_ >= options_.receipt_wait_s &&
-      now_s_ - acknowledged_by_time_.begin()->first >= options_.receipt_wait_s &&
-      now_s_ >= next_probe_s_) {
+      (chained ||
+       (now_s_ - last_receipt_s_ >= options_.receipt_wait_s && now_s_ >= next_probe_s_)) &&
+      now_s_ - acknowledged_by_time_.begin()->first >= options_.receipt_wait_s) {
     const int64_t oldest = acknowledged_by_time_.begin()->second;
     acknowledged_by_time_.erase(acknowledged_by_time_.begin());
     offer_again_.insert(oldest);
-    if (!logged_probe_) {
+    probe_seq_ = oldest;
+    probe_answered_ = false;
+    if (!chained && !logged_probe_) {
       Log("no receipt from the hub for " +
           std::to_string(static_cast<int>(now_s_ - last_receipt_s_)) + " s; offering one of the " +
           std::to_string(unconfirmed_.size()) + " unconfirmed rows again");
       logged_probe_ = true;
     }
-    next_probe_s_ = now_s_ + probe_interval_s_;
-    probe_interval_s_ = std::min(kMaxProbeIntervalS, probe_interval_s_ * 2);
+    if (!chained) {
+      next_probe_s_ = now_s_ + probe_interval_s_;
+      probe_interval_s_ = std::min(kMaxProbeIntervalS, probe_interval_s_ * 2);
+    }
   }
   while (!offer_again_.empty() && static_cast<int>(inflight_.size()) < options_.max_inflight) {
     const int64_t seq = *offer_again_.begin();

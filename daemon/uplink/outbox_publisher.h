@@ -19,7 +19,10 @@
 // shows the hub back, and past the rows sent before it when the probe went on a new connection
 // (the broker restarted); on the same connection its receipt may be its first copy's, which
 // proves nothing of the others, so those go again once a row first sent after them is receipted,
-// or as further probes.
+// or as further probes, which follow each other as fast as the hub answers them while it answers
+// within receipt_wait_s (one at a time, each a row that has waited receipt_wait_s): after a broker
+// restart, what a unit sent before a hub subscribed again is dropped (Mosquitto does not restore
+// shared subscriptions), and at one probe per receipt_wait_s 65 such rows took half an hour.
 //
 // Single-threaded: the caller's loop calls Step. Never throws; failures are logged (throttled)
 // and retried with a backoff.
@@ -169,6 +172,10 @@ class OutboxPublisher {
   double connected_since_s_ = 0;
   double next_probe_s_ = 0;
   double probe_interval_s_ = 0;
+  // The row offered as the latest probe (0: none), and whether its receipt came within
+  // receipt_wait_s: then the next overdue row goes as a probe at once (OfferAgain).
+  int64_t probe_seq_ = 0;
+  bool probe_answered_ = false;
   int64_t published_ = 0;
   int64_t acknowledged_ = 0;
   int64_t receipts_ = 0;

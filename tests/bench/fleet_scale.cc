@@ -107,8 +107,7 @@ struct Day {
   size_t size() const { return payloads.size(); }
 };
 
-Day EncodeDay(const DayRecords& day,
-                                   const daemon::fleet::FleetIdentity& unit) {
+Day EncodeDay(const DayRecords& day, const daemon::fleet::FleetIdentity& unit) {
   const daemon::fleet::FhirOutboxEncoder encoder(unit);
   Day out;
   const auto add = [&](std::vector<daemon::OutboxEntry> entries) {
@@ -133,14 +132,15 @@ Day EncodeDay(const DayRecords& day,
 // A simulated unit: its client and where it is in its day. Rows are offered again by the
 // uplink's rules (daemon/uplink/outbox_publisher.h): once a receipt shows the hub past a row
 // published more than ReceiptOrderSlackS earlier, and, while no receipt comes, one row as a
-// probe after receipt_wait_s at doubling intervals.
+// probe after receipt_wait_s at doubling intervals, the next at once (a row that has waited
+// receipt_wait_s) while the probes are answered within receipt_wait_s.
 struct Unit {
   std::string id;
   std::unique_ptr<daemon::uplink::MqttClient> client;
   std::string topic;
   const Day* day = nullptr;
   std::unordered_map<std::string, size_t> index_of;
-  std::vector<double> published_s;  // each row's latest publish; -1 before the first
+  std::vector<double> published_s;        // each row's latest publish; -1 before the first
   std::vector<double> first_published_s;  // each row's first publish; -1 before it
   std::vector<bool> receipted;
   std::deque<size_t> again;  // rows to offer again
@@ -149,9 +149,13 @@ struct Unit {
   int inflight = 0;
   size_t receipts = 0;
   size_t offered_again = 0;
-  size_t late_receipts = 0;  // receipts for rows receipted already (a re-offer's, or its original's)
-  size_t order_offers = 0;   // rows queued again because a later row's receipt came first
+  size_t late_receipts =
+      0;                    // receipts for rows receipted already (a re-offer's, or its original's)
+  size_t order_offers = 0;  // rows queued again because a later row's receipt came first
   size_t probes = 0;
+  size_t chained_probes = 0;  // of the probes, those sent at once after a quick answer
+  size_t probe_row = SIZE_MAX;
+  bool probe_answered = false;
   double last_receipt_s = 0;
   double next_probe_s = 0;
   double probe_interval_s = kReceiptWaitS;
@@ -171,6 +175,10 @@ struct Unit {
     const size_t row = found->second;
     receipted[row] = true;
     ++receipts;
+    if (row == probe_row) {
+      probe_row = SIZE_MAX;
+      probe_answered = now_s - published_s[row] < kReceiptWaitS;
+    }
     last_receipt_s = now_s;
     probe_interval_s = kReceiptWaitS;
     next_probe_s = 0;
@@ -185,12 +193,20 @@ struct Unit {
     }
   }
   void Probe(double now_s) {
-    if (!again.empty() || oldest >= next || now_s - last_receipt_s < kReceiptWaitS ||
-        now_s < next_probe_s) {
+    const bool chained = probe_answered;
+    if (!again.empty() || oldest >= next ||
+        (!chained && (now_s - last_receipt_s < kReceiptWaitS || now_s < next_probe_s)) ||
+        now_s - published_s[oldest] < kReceiptWaitS) {
       return;
     }
     again.push_back(oldest);
     ++probes;
+    probe_row = oldest;
+    probe_answered = false;
+    if (chained) {
+      ++chained_probes;
+      return;
+    }
     next_probe_s = now_s + probe_interval_s;
     probe_interval_s = std::min(daemon::uplink::kMaxProbeIntervalS, probe_interval_s * 2);
   }
@@ -209,30 +225,30 @@ struct RunResult {
 
 // A worker's progress on stderr: what has been receipted, and what the re-offer rules cost
 // (rows offered again, by which rule, and receipts that came for rows receipted already).
-void Report(const std::vector<Unit>& fleet, int first, int last, double elapsed_s,
-            size_t receipted, size_t resources) {
-  size_t again = 0, order = 0, probes = 0, late = 0, waiting = 0;
+void Report(const std::vector<Unit>& fleet, int first, int last, double elapsed_s, size_t receipted,
+            size_t resources) {
+  size_t again = 0, order = 0, probes = 0, chained = 0, late = 0, waiting = 0;
   for (const Unit& unit : fleet) {
     again += unit.offered_again;
     order += unit.order_offers;
     probes += unit.probes;
+    chained += unit.chained_probes;
     late += unit.late_receipts;
     waiting += unit.next - unit.receipts;
   }
   std::fprintf(stderr,
                "fleet_scale: units %d-%d at %.0f s: %zu of %zu receipted, %zu published without "
-               "a receipt; %zu offered again (%zu by the order rule, %zu probes), %zu late "
-               "receipts\n",
+               "a receipt; %zu offered again (%zu by the order rule, %zu probes, %zu of them "
+               "chained), %zu late receipts\n",
                first, last - 1, elapsed_s, receipted, resources, waiting, again, order, probes,
-               late);
+               chained, late);
 }
 
 // A worker's part of the fleet, units [first, last): connects them, says so on `ready_fd`, waits
 // for the go on `go_fd`, publishes each unit's day and returns once every resource is receipted.
 bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
-                  const std::vector<std::string>& names,
-                  const std::vector<Day>& days, int first, int last, int ready_fd,
-                  int go_fd, double limit_s) {
+                  const std::vector<std::string>& names, const std::vector<Day>& days, int first,
+                  int last, int ready_fd, int go_fd, double limit_s) {
   std::vector<Unit> fleet(static_cast<size_t>(last - first));
   size_t resources = 0;
   for (int i = first; i < last; ++i) {
@@ -305,7 +321,8 @@ bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
     const double now_s = Now();
     for (Unit& unit : fleet) {
       unit.Probe(now_s);
-      while (unit.inflight < kMaxInflight && (!unit.again.empty() || unit.next < unit.day->size())) {
+      while (unit.inflight < kMaxInflight &&
+             (!unit.again.empty() || unit.next < unit.day->size())) {
         size_t row = unit.next;
         if (!unit.again.empty()) {
           row = unit.again.front();
@@ -335,8 +352,8 @@ bool PublishSlice(const fs::path& run_dir, int port, const std::string& ca,
       next_report_s += kReportEveryS;
     }
     if (over) {
-      std::fprintf(stderr, "fleet_scale: %zu of %zu receipted after %.0f s\n", receipted,
-                   resources, limit_s);
+      std::fprintf(stderr, "fleet_scale: %zu of %zu receipted after %.0f s\n", receipted, resources,
+                   limit_s);
       return false;
     }
   }
@@ -421,7 +438,8 @@ RunResult Run(const fs::path& dir, int units, int hubs, const std::vector<Day>& 
   for (pid_t child : children) waitpid(child, nullptr, 0);
   for (int fd : {ready[0], ready[1], go[0], go[1], done[0], done[1]}) close(fd);
   // A run that failed to publish still reads the memory and the hubs' counts: they say why.
-  if (!published) std::fprintf(stderr, "fleet_scale: publishing failed (under %s)\n", run_dir.c_str());
+  if (!published)
+    std::fprintf(stderr, "fleet_scale: publishing failed (under %s)\n", run_dir.c_str());
   result.broker_mib = PeakRssMib(broker.pid());
   // max_queued_messages (the shipped 100,000) full for a hub: the broker drops and says so once.
   if (broker.Log().find("are being dropped") != std::string::npos) {

@@ -194,11 +194,11 @@ class FleetFault : public ::testing::Test {
   // Starts the stopped broker again while the uplink is held (SIGSTOP), and lets the uplink go on
   // once the hub has subscribed again. Mosquitto 2.0.11 restores a session's plain subscriptions
   // from its persistence but not its shared ones (the hubs' $share/...), so what a unit publishes
-  // after a restart and before a hub subscribes again is dropped at the broker, and the uplink
-  // offers it again one probe per receipt_wait_s (config/mosquitto/README.md): a known weakness,
-  // slow but lossless, and a race between the two clients' backoffs that these tests are not
-  // about (in one CI run the hub came back 50 s after the uplink, and the probes had not brought
-  // the last 38 rows when the wait ended). False (with the reason reported) when the broker did
+  // after a restart and before a hub subscribes again is dropped at the broker and comes back as
+  // probes (config/mosquitto/README.md; WhatTheBrokerDroppedBeforeTheHubSubscribedAgain... tests
+  // that gap): a race between the two clients' backoffs that these tests are not about (in one CI
+  // run, before probes were chained, the hub came back 50 s after the uplink and the last 38 rows
+  // were still waiting when the wait ended). False (with the reason reported) when the broker did
   // not start or the hub did not subscribe; `back_s`, when the broker was back.
   bool StartTheBrokerHoldingTheUplink(double* back_s = nullptr) {
     const size_t before = HubSubscriptions();
@@ -263,6 +263,34 @@ TEST_F(FleetFault, TheBrokerKilledMidPublishAndStartedAgainLosesAndDoublesNothin
   std::printf("  %zu resources, %lld at the hub when the broker was killed; uplink: %s",
               expected.size(), at_kill,
               stopping == std::string::npos ? "\n" : log.substr(stopping + 10).c_str());
+}
+
+TEST_F(FleetFault, WhatTheBrokerDroppedBeforeTheHubSubscribedAgainComesAtTheHubsPace) {
+  // The gap StartTheBrokerHoldingTheUplink keeps the other tests out of: after a broker restart
+  // the uplink is back before the hub (held here), so everything it sends is dropped at the
+  // broker (Mosquitto does not restore the hub's shared subscription). Offered again one probe
+  // per receipt_wait_s (2 s), the 600 rows would take 20 minutes; once a probe is answered the
+  // next goes at once, so they come as fast as the hub answers.
+  unit_.sessions = 60;
+  RunUnit();
+  const std::vector<std::string> expected = UnitResourceIds();
+  ASSERT_EQ(Pending(), static_cast<int64_t>(expected.size()));
+  broker_.Stop();
+  ASSERT_EQ(kill(hub_->pid(), SIGSTOP), 0);
+  const size_t subscriptions = HubSubscriptions();
+  ASSERT_TRUE(broker_.Start());
+  Uplink().Start();
+  // Until the broker has acknowledged every row (the uplink then waits for receipts).
+  const bool dropped = WaitFor(
+      [&] { return Uplink().Log().find("no receipt from the hub") != std::string::npos; }, 30);
+  ASSERT_EQ(kill(hub_->pid(), SIGCONT), 0);
+  ASSERT_TRUE(dropped) << Uplink().Log();
+  ASSERT_TRUE(WaitFor([&] { return HubSubscriptions() > subscriptions; }, 60)) << hub_->Log();
+  const double back = test::SteadySeconds();
+  ExpectExactlyTheUnitsResources(expected, 60);
+  std::printf(
+      "  %zu resources sent while the hub was away, at the hub %.1f s after it subscribed\n",
+      expected.size(), test::SteadySeconds() - back);
 }
 
 TEST_F(FleetFault, TheUplinkKilledTwentyTimesWhileDrainingLosesAndDoublesNothing) {
