@@ -43,7 +43,8 @@ RepetitionRecord ToRecord(const RepetitionOutcome& outcome, int64_t exercise_id)
 
 StoreRecorder::StoreRecorder(SessionStore* store, StoreWriting writing, size_t capacity)
     : store_(store), pending_(capacity) {
-  if (writing == StoreWriting::kBackground) writer_ = std::thread([this] {
+  if (writing == StoreWriting::kBackground)
+    writer_ = std::thread([this] {
       StayOffTheLoopCore();
       WriteInBackground();
     });
@@ -55,7 +56,7 @@ void StoreRecorder::Journal(const std::string& line) {
   std::fprintf(stderr, "vtherapistd: session store: %s\n", line.c_str());
 }
 
-void StoreRecorder::Record(PendingWrite write, bool now) {
+void StoreRecorder::Record(PendingWrite write, bool now, bool ends_session) {
   bool flush = now;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -64,6 +65,10 @@ void StoreRecorder::Record(PendingWrite write, bool now) {
     } else {
       DropPastCapacity();
     }
+    // With the end in the inbox, in one step: a Flush that sees the session over and its pending
+    // writes done forgets the session's keys, and one that ran between the two would have
+    // forgotten them before the end was written (the end then had no session row to go to).
+    if (ends_session) session_over_ = true;
     // While records wait for a retry, new ones join them and go on the retry's schedule.
     flush = flush || fault_ == StoreFault::kNone;
   }
@@ -336,12 +341,11 @@ void StoreRecorder::SessionEnded(const SessionEnd& end) {
     const std::lock_guard<std::mutex> lock(mutex_);
     session_key = session_key_;
     session_key_ = 0;
-    session_over_ = true;
   }
   if (session_key == 0) return;
   exercise_key_ = 0;
   // The end is tried at once, with everything still waiting before it.
-  Record({end, 0, session_key}, true);
+  Record({end, 0, session_key}, true, /*ends_session=*/true);
 }
 
 int64_t StoreRecorder::CurrentSessionKey() const {

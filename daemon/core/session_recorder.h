@@ -125,8 +125,8 @@ class StoreRecorder : public SessionRecorder {
 
  private:
   // Queues `write` and, unless records already wait (their retry comes on its schedule), or
-  // when `now` is set, has what waits written.
-  void Record(PendingWrite write, bool now);
+  // when `now` is set, has what waits written. `ends_session`: `write` is the session's end.
+  void Record(PendingWrite write, bool now, bool ends_session = false);
   // Writes now (inline) or wakes the writer thread.
   void RequestFlush();
   // Writes what waits and keeps the fault's state, the counts and the journal up to date. Runs
