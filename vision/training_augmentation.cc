@@ -53,6 +53,14 @@ void Rotate(const Eigen::Matrix3d& rotation, const Vector3d& about, std::optiona
   if (*p) **p = about + rotation * (**p - about);
 }
 
+// Turns the joints of the arm of `side` below the shoulder (from_elbow false: the elbow and all
+// below it) or below the elbow (true) by `rotation` about `about`.
+void TurnArm(const Eigen::Matrix3d& rotation, const Vector3d& about, int side, bool from_elbow,
+             KinectFrame* frame) {
+  for (int k = from_elbow ? 1 : 0; k < 5; ++k)
+    Rotate(rotation, about, &(*frame)[static_cast<size_t>(kArmBelowShoulder[side][k])]);
+}
+
 void JitterArm(const ArmJitter& jitter, int side, double t, KinectFrame* frame) {
   const auto& shoulder_joint = (*frame)[static_cast<size_t>(kinect::kShoulder[side])];
   const auto& neck = (*frame)[static_cast<size_t>(kinect::kSpineShoulder)];
@@ -75,8 +83,7 @@ void JitterArm(const ArmJitter& jitter, int side, double t, KinectFrame* frame) 
   const Eigen::Matrix3d turn = (AngleAxisd(abduction, down.cross(outward).normalized()) *
                                 AngleAxisd(flexion, down.cross(forward).normalized()))
                                    .toRotationMatrix();
-  for (int joint : kArmBelowShoulder[side])
-    Rotate(turn, shoulder, &(*frame)[static_cast<size_t>(joint)]);
+  TurnArm(turn, shoulder, side, /*from_elbow=*/false, frame);
 
   const auto& wrist_joint = (*frame)[static_cast<size_t>(kinect::kWrist[side])];
   if (!wrist_joint) return;
@@ -91,9 +98,7 @@ void JitterArm(const ArmJitter& jitter, int side, double t, KinectFrame* frame) 
   const double wanted =
       std::clamp(bend + jitter.elbow * jitter.elbow_curve.At(t), 0.0, kMaxElbowBendRad);
   const Eigen::Matrix3d bend_turn = AngleAxisd(wanted - bend, axis.normalized()).toRotationMatrix();
-  for (int k = 1; k < 5; ++k) {
-    Rotate(bend_turn, elbow, &(*frame)[static_cast<size_t>(kArmBelowShoulder[side][k])]);
-  }
+  TurnArm(bend_turn, elbow, side, /*from_elbow=*/true, frame);
 }
 
 // The path a side's wrist travels about its shoulder over the recording (metres).
@@ -111,16 +116,14 @@ double WristTravel(int side, const WorldRecording& world) {
   return travel;
 }
 
-// Turns the arm of `side` below `about` (the shoulder: kArmBelowShoulder[side] from 0; the
-// elbow: from 1) so that the segment from `about` to `to` points along `wanted`.
+// Turns the arm of `side` below `about` (the shoulder, or with from_elbow the elbow; TurnArm) so
+// that the segment from `about` to `to` points along `wanted`.
 void PointSegment(int side, bool from_elbow, const Vector3d& about, const Vector3d& to,
                   const Vector3d& wanted, KinectFrame* frame) {
   const Vector3d now = to - about;
   if (now.norm() < 1e-6 || wanted.norm() < 1e-6) return;
-  const Eigen::Matrix3d turn =
-      Eigen::Quaterniond::FromTwoVectors(now, wanted).normalized().toRotationMatrix();
-  for (int k = from_elbow ? 1 : 0; k < 5; ++k)
-    Rotate(turn, about, &(*frame)[static_cast<size_t>(kArmBelowShoulder[side][k])]);
+  TurnArm(Eigen::Quaterniond::FromTwoVectors(now, wanted).normalized().toRotationMatrix(), about,
+          side, from_elbow, frame);
 }
 
 }  // namespace
@@ -153,18 +156,19 @@ bool RestIdleArm(std::mt19937* rng, WorldRecording* world) {
     inward.y() = 0.0;
     if (inward.norm() < 1e-6) continue;
     inward.normalize();
-    const Vector3d forward = Vector3d::UnitZ() - Vector3d::UnitZ().dot(inward) * inward;
+    const Vector3d forward =
+        (Vector3d::UnitZ() - Vector3d::UnitZ().dot(inward) * inward).normalized();
     const Vector3d down = -Vector3d::UnitY();
     const double swayed = flexion + kSwayRad * sway.At(world->times[f]);
     const Vector3d upper = std::cos(swayed) * std::cos(adduction) * down +
-                           std::sin(swayed) * forward.normalized() +
+                           std::sin(swayed) * forward +
                            std::cos(swayed) * std::sin(adduction) * inward;
     const Vector3d s = *shoulder;
     PointSegment(idle, false, s, *elbow, upper, &frame);
     const auto& moved_elbow = frame[static_cast<size_t>(kinect::kElbow[idle])];
     const auto& wrist = frame[static_cast<size_t>(kinect::kWrist[idle])];
     if (!moved_elbow || !wrist) continue;
-    const Vector3d hand_at = *spine_mid + ahead_m * forward.normalized() + past_midline_m * inward;
+    const Vector3d hand_at = *spine_mid + ahead_m * forward + past_midline_m * inward;
     const Vector3d e = *moved_elbow;
     PointSegment(idle, true, e, *wrist, hand_at - e, &frame);
   }
